@@ -1,0 +1,10 @@
+# Google Benchmark programs. Speed targets are checked here, never in unit tests.
+find_package(benchmark REQUIRED)
+foreach(part model runtime factory)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    if(part STREQUAL "factory" AND NOT G2T_BUILD_FACTORY)
+      continue()
+    endif()
+    add_subdirectory(${part})
+  endif()
+endforeach()

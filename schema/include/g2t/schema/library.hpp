@@ -1,0 +1,144 @@
+#pragma once
+/// @file library.hpp
+/// The in-memory form of one primitive library: what the factory writes and the runtime reads. This is
+/// plain data; the HDF5 layout that stores it is documented in schema/README.md and implemented in
+/// library_io.hpp (the only code that knows the file format).
+///
+/// Units: metres, radians; "time" t is the truck's travelled distance (|v| = 1 after time scaling), so
+/// T and t are in metres too. Frames: a primitive is position invariant; its trajectory is stored in the
+/// frame of its start lattice state translated to the origin, i.e. x3(0) = y3(0) = 0 and theta3(0) is the
+/// start heading's angle (the world frame's orientation is kept, only the translation is removed).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "g2t/model/lattice.hpp"
+#include "g2t/model/vehicle.hpp"
+
+namespace g2t::schema {
+
+/// Version of the file layout. Readers refuse other major versions.
+constexpr int kSchemaVersion = 1;
+
+/// The discrete lattice the primitives connect.
+struct LatticeInfo {
+  double resolution_m = 0.5;                     ///< grid spacing r
+  std::vector<model::GridVec> heading_vectors;   ///< heading k points along this integer vector
+  std::vector<double> heading_angles;            ///< rad, atan2 of heading_vectors
+  std::vector<double> alpha_e;                   ///< Phi: equilibrium steering angles, rad, ascending
+  std::vector<double> beta3e;                    ///< equilibrium trailer-dolly angle per alpha_e, rad
+  std::vector<double> beta2e;                    ///< equilibrium dolly-truck angle per alpha_e, rad
+  int headingCount() const { return static_cast<int>(heading_vectors.size()); }
+  int alphaCount() const { return static_cast<int>(alpha_e.size()); }
+};
+
+/// What a planner adds up. A primitive's cost is stored in it; the switch cost is added by the planner.
+struct CostParams {
+  double backward_factor = 1.0;         ///< cost per metre of trailer path driven backward / forward
+  double direction_switch_cost = 0.0;   ///< added between consecutive primitives of opposite direction, m
+};
+
+/// Direction of travel of a primitive (the sign of v).
+enum class Direction : int8_t { kBackward = -1, kForward = 1 };
+
+/// One motion primitive between two equilibrium lattice states.
+struct Primitive {
+  int32_t start_heading = 0;   ///< index into LatticeInfo::heading_angles
+  int32_t start_alpha = 0;     ///< index into LatticeInfo::alpha_e
+  int32_t end_heading = 0;
+  int32_t end_alpha = 0;
+  int32_t dx = 0;              ///< end position minus start position, grid cells
+  int32_t dy = 0;
+  Direction direction = Direction::kForward;
+  int8_t level = 0;            ///< complexity level, 0 = the roomiest
+  double T = 0.0;              ///< duration, m of truck travel
+  double length_m = 0.0;       ///< trailer rear-axle path length
+  double cost = 0.0;           ///< g(p) = length_m, times backward_factor when backward
+  /// Trajectory on the solver's grid: n samples of t (m), 7 states per sample (row-major: x3, y3, theta3,
+  /// beta3, beta2, alpha, omega) and the control u (rad/m^2). Sample 0 is the start state.
+  std::vector<double> t;
+  std::vector<double> states;
+  std::vector<double> u;
+  int32_t ocp = -1;            ///< index into Library::ocps of the problem it was made from
+  int8_t symmetry = 0;         ///< index into model::gridSymmetries() mapping that problem's solution here
+  double verify_pos_err_m = 0.0;    ///< end error after independent re-integration, m
+  double verify_ang_err_rad = 0.0;  ///< largest end angle error after re-integration, rad
+  bool reduced_away = false;   ///< removed by the reduction of Section IV-B (kept for traceability)
+
+  std::size_t samples() const { return t.size(); }
+  double state(std::size_t i, int k) const { return states[i * 7 + static_cast<std::size_t>(k)]; }
+};
+
+/// Solver outcome of one optimal-control problem (a forward TPBVP between canonical lattice states).
+enum class OcpStatus : int8_t {
+  kSolved = 0,       ///< Ipopt converged and the solution passed verification
+  kInfeasible = 1,   ///< Ipopt reported local infeasibility
+  kFailed = 2,       ///< any other Ipopt failure (iteration limit, restoration failure, ...)
+  kTimeout = 3,      ///< exceeded the per-problem time limit
+  kCrashed = 4,      ///< the worker process died while solving
+  kRejected = 5,     ///< converged but failed independent verification
+};
+
+inline const char* toString(OcpStatus s) {
+  switch (s) {
+    case OcpStatus::kSolved: return "solved";
+    case OcpStatus::kInfeasible: return "infeasible";
+    case OcpStatus::kFailed: return "failed";
+    case OcpStatus::kTimeout: return "timeout";
+    case OcpStatus::kCrashed: return "crashed";
+    case OcpStatus::kRejected: return "rejected";
+  }
+  return "unknown";
+}
+
+/// One attempted optimal-control problem, solved or not. Its start is a canonical lattice state.
+struct OcpRecord {
+  int32_t start_heading = 0, start_alpha = 0, end_heading = 0, end_alpha = 0;
+  int32_t dx = 0, dy = 0;      ///< target displacement, grid cells
+  int8_t level = 0;
+  OcpStatus status = OcpStatus::kFailed;
+  int32_t ipopt_status = 0;    ///< Ipopt's ApplicationReturnStatus
+  int32_t iterations = 0;
+  double objective = 0.0;      ///< integral of 10 omega^2 + u^2 (plus any configured time weight)
+  double solve_time_s = 0.0;   ///< wall time; stored under /provenance (not reproducible)
+};
+
+/// Where a library came from. Everything that differs between two runs of the same config (times, host,
+/// worker count) lives here and only here.
+struct Provenance {
+  std::string config_text;      ///< the full resolved config, YAML
+  std::string config_sha256;    ///< hex SHA-256 of config_text
+  std::string factory_version;  ///< git describe of the factory
+  std::string ipopt_version, hdf5_version, eigen_version, tbb_version;
+  std::string host;
+  std::string start_time, end_time;  ///< ISO 8601 UTC
+  int32_t workers = 1;
+  std::string solver_options;   ///< the Ipopt options used, one "name value" per line
+  int64_t attempted = 0, solved = 0, failed = 0, rejected = 0;
+};
+
+/// Free-space cost-to-go table (HLUT, filled by the factory's reduction step; optional).
+struct HeuristicTable {
+  int32_t radius_cells = 0;   ///< table covers |dx|, |dy| <= radius_cells
+  /// Canonical start states the table is stored for (heading index, alpha index), one slab each.
+  std::vector<int32_t> start_heading, start_alpha;
+  /// cost[slab][(dy + R) * W + (dx + R)][end_heading * A + end_alpha], W = 2R + 1, A = alpha count;
+  /// infinity where unreachable within the radius. float to halve the size.
+  std::vector<float> cost;
+};
+
+/// One complete primitive library.
+struct Library {
+  int32_t schema_version = kSchemaVersion;
+  model::VehicleParams vehicle;
+  LatticeInfo lattice;
+  CostParams cost;
+  std::vector<Primitive> primitives;
+  std::vector<OcpRecord> ocps;
+  Provenance provenance;
+  std::optional<HeuristicTable> heuristic;
+};
+
+}  // namespace g2t::schema

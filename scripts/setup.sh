@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package the build, the tests and the benchmarks need.
+# Idempotent and non-interactive: packages already present are skipped; safe to run twice.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev               # model, runtime (header-only linear algebra, AutoDiff)
+  coinor-libipopt-dev         # factory: Ipopt 3.11 with MUMPS (sequential)
+  libtbb-dev                  # factory: task orchestration
+  libhdf5-dev hdf5-tools      # schema/runtime: the primitive library format; h5dump for users
+  libsuitesparse-dev          # runtime (later): sparse refinement
+  libyaml-cpp-dev             # configs and scenario files
+  libcli11-dev                # command-line programs
+  libspdlog-dev libfmt-dev    # logging and formatting
+  libssl-dev                  # SHA-256 of configs (libcrypto)
+  libgtest-dev libgmock-dev   # tests
+  libbenchmark-dev            # benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ "${#missing[@]}" -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "setup: installing ${missing[*]}"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "setup: done"

@@ -1,0 +1,22 @@
+# GoogleTest suites, one folder per part of the product. Run with ctest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# g2t_add_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2)
+function(g2t_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} g2t_warnings GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    G2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}" G2T_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+foreach(part model schema runtime factory)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    if(part STREQUAL "factory" AND NOT G2T_BUILD_FACTORY)
+      continue()
+    endif()
+    add_subdirectory(${part})
+  endif()
+endforeach()

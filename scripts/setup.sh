@@ -12,6 +12,7 @@ packages=(
   libsuitesparse-dev          # runtime (later): sparse refinement
   libyaml-cpp-dev             # configs and scenario files
   libcli11-dev                # command-line programs
+  nlohmann-json3-dev          # JSON output of plans and sweep indexes
   libspdlog-dev libfmt-dev    # logging and formatting
   libssl-dev                  # SHA-256 of configs (libcrypto)
   libgtest-dev libgmock-dev   # tests

@@ -1,0 +1,38 @@
+# The paper's whole setup (Ljungqvist et al., Sections III-V): the primitive library the planner uses for
+# the three paper scenarios. Units: metres and radians. Every key is documented in factory/README.md.
+name: paper
+vehicle: vehicles/paper_truck.yaml   # relative to this file (or an inline mapping with the same keys)
+
+lattice:
+  resolution_m: 0.5                  # r
+  headings: 16                       # |Theta|: (1,0), (2,1), (1,1), (1,2) and their rotations/reflections
+  equilibria:
+    trailer_radii_m: [20.0]          # Phi = {-a, 0, a}, a = 0.21150 rad from eq. (3) (paper: 0.2117)
+    straight: true
+
+primitives:
+  heading_changes: [0, 1, -1, 2, -2, 4, -4]   # heading steps of 22.5 degrees
+  levels:                            # three complexity levels (Fig. 3), roomiest first
+    - {turn_radius_m: 24.0, straight_length_m: 8.0}
+    - {turn_radius_m: 18.0, straight_length_m: 4.0}
+    - {turn_radius_m: 13.0, straight_length_m: 2.0}
+
+cost:
+  backward_factor: 1.5               # backward metres cost 1.5 forward metres
+  direction_switch_cost: 10.0        # m, added by the planner at every change of direction
+
+solver:
+  intervals: 40                      # Hermite-Simpson intervals
+  time_weight: 0.0                   # the paper's objective: integral of 10 omega^2 + u^2 only
+  max_iterations: 200
+  tolerance: 1.0e-8
+  time_limit_s: 5.0
+
+verification:
+  position_tol_m: 1.0e-3
+  angle_tol_rad: 1.0e-3
+  step_m: 1.0e-3
+
+reduction:
+  m: 1.2
+  heuristic_radius_m: 40.0

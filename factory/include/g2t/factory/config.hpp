@@ -1,0 +1,121 @@
+#pragma once
+/// @file config.hpp
+/// The factory's input: one YAML file (e.g. configs/paper.yaml) describing the vehicle, the lattice
+/// (r, Theta, Phi), which primitives to pose, their costs, the reduction factor m and the solver options.
+/// Loading validates everything; any problem throws ConfigError naming the file, the key and the reason.
+///
+/// Units: metres and radians throughout (see each field).
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "g2t/model/vehicle.hpp"
+
+namespace g2t::factory {
+
+/// A bad config: `file`, dotted `key` (e.g. "lattice.headings") and the reason are in what().
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(const std::string& file, const std::string& key, const std::string& reason)
+      : std::runtime_error(file + ": " + (key.empty() ? std::string() : "key '" + key + "': ") + reason),
+        file_(file), key_(key) {}
+  const std::string& file() const { return file_; }
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string file_, key_;
+};
+
+/// Lattice discretisation (Section III).
+struct LatticeConfig {
+  double resolution_m = 0.5;  ///< r: grid spacing of (x3, y3)
+  int headings = 16;          ///< |Theta|: 4 or a multiple of 8; grid-aligned set (model::gridAlignedHeadings)
+  /// Phi, rad, ascending and symmetric about 0 (the grid's reflections map alpha_e to -alpha_e). Given in
+  /// the file either directly (`alpha_e: [...]`) or as trailer radii (`trailer_radii_m: [20]` gives
+  /// {-a, 0, a} with a from eq. (3) for R3 = 20 m; `straight: false` drops the 0).
+  std::vector<double> alpha_e;
+};
+
+/// One complexity level of Section IV-A (Fig. 3): how much room a transition gets.
+///
+/// Final positions are picked by a documented rule (factory/README.md): a turn by delta_theta from heading
+/// theta_i ends near the end of a circular trailer arc of radius `turn_radius_m` (chord
+/// 2 R sin(delta_theta / 2) in direction theta_i + delta_theta / 2), snapped to the nearest grid point; a
+/// transition without heading change ends on the start heading's grid line after about
+/// `straight_length_m`. Smaller values are tighter manoeuvres that need more steering effort.
+struct LevelConfig {
+  double turn_radius_m = 20.0;
+  double straight_length_m = 4.0;
+};
+
+/// Which transitions are posed from every start state (Section IV-A).
+struct PrimitiveConfig {
+  /// Final heading minus start heading, in heading steps (e.g. {0, +-1, +-2, +-4}).
+  std::vector<int> heading_changes{0, 1, -1, 2, -2, 4, -4};
+  /// Roomiest first. The paper uses three.
+  std::vector<LevelConfig> levels{{24.0, 8.0}, {18.0, 4.0}, {13.0, 2.0}};
+};
+
+/// Costs g(p) (Section III).
+struct CostConfig {
+  /// Cost per metre of trailer path driven backward, relative to forward (>= 1 keeps the Euclidean
+  /// heuristic admissible). Higher values make the planner prefer forward driving.
+  double backward_factor = 1.5;
+  /// Added by the planner whenever consecutive primitives change direction, m of equivalent path.
+  double direction_switch_cost = 10.0;
+};
+
+/// Ipopt and transcription options of the TPBVP (eq. 4).
+struct SolverConfig {
+  int intervals = 40;            ///< Hermite-Simpson intervals N; more is more accurate and slower
+  double time_weight = 0.0;      ///< objective += time_weight * T; 0 is the paper's objective
+  int max_iterations = 200;      ///< Ipopt max_iter: hopeless problems stop here
+  double tolerance = 1e-8;       ///< Ipopt tol
+  double time_limit_s = 5.0;     ///< per OCP: Ipopt max_cpu_time; the worker is killed at 2x + 1 s
+};
+
+/// Acceptance test of every stored primitive (independent RK4 re-integration of the stored control).
+struct VerifyConfig {
+  double position_tol_m = 1e-3;
+  double angle_tol_rad = 1e-3;
+  double step_m = 1e-3;          ///< RK4 step, m of truck travel
+};
+
+/// Section IV-B and the heuristic table.
+struct ReductionConfig {
+  double m = 1.2;                ///< remove p if other primitives make its transition at cost <= m c(p)
+  double heuristic_radius_m = 40.0;
+};
+
+/// One complete factory config.
+struct FactoryConfig {
+  std::string source_path;       ///< the file it was loaded from (empty when built in code)
+  std::string name = "paper";
+  model::VehicleParams vehicle;
+  LatticeConfig lattice;
+  PrimitiveConfig primitives;
+  CostConfig cost;
+  SolverConfig solver;
+  VerifyConfig verify;
+  ReductionConfig reduction;
+};
+
+/// Loads and validates a config file. The vehicle may be given inline or as a path to a vehicle file
+/// (relative to the config's folder). Throws ConfigError.
+FactoryConfig loadConfig(const std::string& path);
+
+/// Parses config text; `file` names it in errors and resolves relative vehicle paths.
+FactoryConfig parseConfig(const std::string& yaml_text, const std::string& file);
+
+/// Loads a vehicle file (configs/vehicles/*.yaml). Throws ConfigError.
+model::VehicleParams loadVehicle(const std::string& path);
+
+/// Validates a config built in code; throws ConfigError with file = source_path or "<config>".
+void validate(const FactoryConfig& config);
+
+/// The fully resolved config (vehicle inlined, every default written out) as YAML: what the library's
+/// provenance stores and hashes. Loading it again gives the same config.
+std::string resolvedYaml(const FactoryConfig& config);
+
+}  // namespace g2t::factory

@@ -1,0 +1,78 @@
+#pragma once
+/// @file plan_output.hpp
+/// A planned path as handed to users and controllers (PlanReport), and its two file writers: JSON for
+/// programs (format: runtime/io/PLAN_FORMAT.md) and an SVG picture like the paper's Figs. 5-7.
+/// PlanReport is plain data, independent of the planner's types; the command-line app fills it.
+///
+/// Units: metres and radians, world frame of the map; headings counter-clockwise from +x.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "g2t/model/vehicle.hpp"
+#include "g2t/runtime/occupancy_grid.hpp"
+
+namespace g2t::io {
+
+/// The start or goal the planner actually used (snapped to the lattice) and how far it is from the
+/// requested one: offset = snapped - requested (dheading wrapped to (-pi, pi]).
+struct PlanEndpoint {
+  double x = 0.0;         ///< trailer rear axle, m
+  double y = 0.0;         ///< m
+  double heading = 0.0;   ///< theta3, rad
+  double steering = 0.0;  ///< equilibrium steering angle alpha_e, rad
+  double dx = 0.0;        ///< m
+  double dy = 0.0;        ///< m
+  double dheading = 0.0;  ///< rad
+};
+
+/// One motion primitive of the solution, in driving order.
+struct PlanPrimitive {
+  int id = 0;         ///< index of the primitive in the library file
+  int direction = 1;  ///< +1 forward, -1 backward
+};
+
+/// One state along the path, sampled densely along the trailer's arc length.
+struct PlanSample {
+  double x3 = 0.0, y3 = 0.0;  ///< trailer rear axle, m
+  double theta3 = 0.0;        ///< trailer heading, rad
+  double beta3 = 0.0;         ///< trailer-dolly angle, rad
+  double beta2 = 0.0;         ///< dolly-truck angle, rad
+  double alpha = 0.0;         ///< truck steering angle, rad
+  int direction = 1;          ///< +1 forward, -1 backward
+  double s = 0.0;             ///< trailer rear-axle arc length from the start, m (non-decreasing)
+};
+
+struct PlanReport {
+  std::string status;             ///< e.g. "success", "no_path", "timeout" (the planner's word)
+  double cost = 0.0;              ///< planner cost of the solution; not finite when there is none
+  double planning_time_ms = 0.0;  ///< wall-clock planning time, ms
+  std::int64_t expanded_states = 0;
+  std::int64_t evaluated_edges = 0;
+  PlanEndpoint start;
+  PlanEndpoint goal;
+  std::vector<PlanPrimitive> primitives;
+  std::vector<PlanSample> path;  ///< empty when no path was found
+  std::string scenario;          ///< scenario name
+  std::string library;           ///< primitive library file name
+};
+
+/// Writes the report as JSON (PLAN_FORMAT.md) to a temporary file beside `path`, then renames it, so a
+/// reader never sees a half-written file. Throws std::invalid_argument for a direction other than +-1,
+/// OutputError when the file cannot be written.
+void writePlanJson(const PlanReport& report, const std::string& path);
+
+/// Drawing options of writePlanSvg.
+struct SvgOptions {
+  double outline_spacing_m = 8.0;  ///< vehicle outlines every this much trailer arc length, m (> 0)
+  double max_width_px = 1200.0;    ///< the map is scaled to about this width in pixels
+};
+
+/// Draws the map, the trailer-axle path coloured by direction, vehicle outlines along it, start and
+/// goal, a legend, a scale bar and a title (y axis up). Temporary file + rename like writePlanJson.
+/// Throws std::invalid_argument for bad directions or options, OutputError when the file cannot be written.
+void writePlanSvg(const PlanReport& report, const runtime::OccupancyGrid& map, const model::VehicleParams& vehicle,
+                  const std::string& path, const SvgOptions& options = {});
+
+}  // namespace g2t::io

@@ -1,0 +1,70 @@
+#pragma once
+/// @file planner.hpp
+/// The whole runtime pipeline in one object: snap start/goal onto the lattice, check them, run A*, and
+/// return the plan as library primitives and a dense world-frame path. Owns the PrimitiveSet, the
+/// heuristic (the library's look-up table if it has one, else the Euclidean one) and the A* buffers, and
+/// caches the swept-footprint table for the last map resolution / origin phase it saw (rebuilt only
+/// when that changes). The Library must outlive the Planner. Not thread-safe: one Planner per thread.
+
+#include <memory>
+#include <vector>
+
+#include "g2t/runtime/astar.hpp"
+#include "g2t/runtime/heuristic.hpp"
+#include "g2t/runtime/lattice_state.hpp"
+#include "g2t/runtime/occupancy_grid.hpp"
+#include "g2t/runtime/path.hpp"
+#include "g2t/runtime/primitive_set.hpp"
+#include "g2t/runtime/swept_footprint.hpp"
+
+namespace g2t::runtime {
+
+struct PlannerOptions {
+  SearchLimits limits;
+  SweptFootprintOptions footprint;
+  ValidationTolerances validation;
+  /// Use Library::heuristic when present. The table is far better informed (headings, non-holonomy)
+  /// than the Euclidean bound, typically cutting expansions by one to two orders of magnitude; off
+  /// only for comparisons.
+  bool use_lookup_table = true;
+  /// Densest spacing of the output path's samples, m of trailer travel. 0.1 m: finer than any
+  /// controller's look-ahead needs, and a 100 m plan is still only ~1000 samples.
+  double path_spacing_m = 0.1;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kNoPath;
+  double cost = 0.0;                   ///< m, incl. direction-switch costs (only when found)
+  std::vector<PlannedMotion> motions;  ///< the primitive sequence, in driving order
+  std::vector<PathSample> path;        ///< dense world-frame path (only when found)
+  SearchStats stats;
+  SnapResult start, goal;              ///< the lattice states planned between and how far snapping moved
+  double footprint_build_s = 0.0;      ///< time spent (re)building the swept-footprint table, s
+};
+
+class Planner {
+ public:
+  /// Validates the library (std::invalid_argument naming the first inconsistency).
+  explicit Planner(const schema::Library& lib, const PlannerOptions& options = {});
+
+  /// Snaps start and goal onto the lattice and plans between them.
+  PlanResult plan(const OccupancyGrid& grid, const ContinuousState& start, const ContinuousState& goal);
+  /// Plans between lattice states (no snapping; offsets reported as zero).
+  PlanResult plan(const OccupancyGrid& grid, const LatticeState& start, const LatticeState& goal);
+
+  const PrimitiveSet& primitives() const { return set_; }
+  const Heuristic& heuristic() const { return *heuristic_; }
+  /// The swept-footprint table for `grid` (built on first use for its resolution and phase).
+  const SweptFootprints& footprintsFor(const OccupancyGrid& grid);
+
+ private:
+  const schema::Library* lib_;
+  PlannerOptions options_;
+  PrimitiveSet set_;
+  std::unique_ptr<Heuristic> heuristic_;
+  std::unique_ptr<SweptFootprints> footprints_;
+  AStarSearch search_;
+  double last_build_s_ = 0.0;
+};
+
+}  // namespace g2t::runtime

@@ -1,0 +1,152 @@
+#include "g2t/runtime/astar.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+#include <string>
+
+namespace g2t::runtime {
+
+const char* toString(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::kFound: return "found";
+    case PlanStatus::kNoPath: return "no_path";
+    case PlanStatus::kInvalidStart: return "invalid_start";
+    case PlanStatus::kInvalidGoal: return "invalid_goal";
+    case PlanStatus::kLimitReached: return "limit_reached";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// Min-heap on f; among equal f prefer the larger g (deeper, closer to the goal).
+struct Later {
+  template <typename E>
+  bool operator()(const E& a, const E& b) const {
+    return a.f > b.f || (a.f == b.f && a.g < b.g);
+  }
+};
+
+void checkState(const PrimitiveSet& set, const LatticeState& s, const char* which) {
+  if (s.heading < 0 || s.heading >= set.headingCount() || s.alpha < 0 || s.alpha >= set.alphaCount() ||
+      std::abs(s.x) > kMaxGridIndex || std::abs(s.y) > kMaxGridIndex) {
+    throw std::invalid_argument(std::string("A*: ") + which + " state (" + std::to_string(s.x) + ", " +
+                                std::to_string(s.y) + ", heading " + std::to_string(s.heading) + ", alpha " +
+                                std::to_string(s.alpha) + ") is outside the lattice");
+  }
+}
+
+}  // namespace
+
+AStarSearch::AStarSearch(const PrimitiveSet& set, const Heuristic& heuristic, const SearchLimits& limits)
+    : set_(&set), heuristic_(&heuristic), switch_cost_(set.library().cost.direction_switch_cost) {
+  if (set.headingCount() > 256 || set.alphaCount() > 64) {
+    throw std::invalid_argument("A*: " + std::to_string(set.headingCount()) + " headings x " +
+                                std::to_string(set.alphaCount()) +
+                                " alpha_e do not fit the packed state key (at most 256 x 64)");
+  }
+  setLimits(limits);
+}
+
+void AStarSearch::setLimits(const SearchLimits& limits) {
+  if (limits.max_expansions == 0 || limits.max_states == 0 || !(limits.max_time_s > 0.0)) {
+    throw std::invalid_argument("A*: limits must be positive (max_expansions " +
+                                std::to_string(limits.max_expansions) + ", max_states " +
+                                std::to_string(limits.max_states) + ", max_time_s " +
+                                std::to_string(limits.max_time_s) + ")");
+  }
+  limits_ = limits;
+}
+
+SearchResult AStarSearch::search(const CollisionChecker& checker, const LatticeState& start,
+                                 const LatticeState& goal) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  SearchResult res;
+  checkState(*set_, start, "start");
+  checkState(*set_, goal, "goal");
+  auto finish = [&](PlanStatus st) {
+    res.status = st;
+    res.stats.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    return res;
+  };
+  if (!checker.stateFree(start)) return finish(PlanStatus::kInvalidStart);
+  if (!checker.stateFree(goal)) return finish(PlanStatus::kInvalidGoal);
+
+  nodes_.clear();
+  heap_.clear();
+  const std::size_t expect = std::min<std::size_t>(limits_.max_states, 1 << 16);
+  nodes_.reserve(expect);
+  heap_.reserve(expect);
+  map_.reset(expect);
+
+  const std::vector<Motion>& motions = set_->motions();
+  const double h0 = heuristic_->estimate(start, goal);
+  nodes_.push_back({start, 0.0, h0, StateMap::kNone, 0, 0, false});
+  map_.insert(packSearchState(start, 0), 0);
+  heap_.push_back({h0, 0.0, 0});
+  res.stats.generated = 1;
+  const Later later;
+
+  while (!heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), later);
+    const HeapEntry top = heap_.back();
+    heap_.pop_back();
+    Node& cur = nodes_[top.node];
+    if (cur.closed || top.g != cur.g) continue;  // stale entry (lazy deletion)
+    if (cur.s == goal) {
+      res.cost = cur.g;
+      for (uint32_t n = top.node; nodes_[n].parent != StateMap::kNone; n = nodes_[n].parent) {
+        res.steps.push_back({nodes_[n].motion, nodes_[nodes_[n].parent].s});
+      }
+      std::reverse(res.steps.begin(), res.steps.end());
+      return finish(PlanStatus::kFound);
+    }
+    if (res.stats.expanded >= limits_.max_expansions) return finish(PlanStatus::kLimitReached);
+    if ((res.stats.expanded & 63u) == 0 &&
+        std::chrono::duration<double>(Clock::now() - t0).count() > limits_.max_time_s) {
+      return finish(PlanStatus::kLimitReached);
+    }
+    cur.closed = true;
+    ++res.stats.expanded;
+    const LatticeState s = cur.s;  // `cur` is invalidated when nodes_ grows
+    const double g = cur.g;
+    const uint8_t dir = cur.dir;
+    const uint32_t m_end = set_->motionsEnd(s.heading, s.alpha);
+    for (uint32_t m = set_->motionsBegin(s.heading, s.alpha); m < m_end; ++m) {
+      const Motion& mo = motions[m];
+      const uint8_t nd = mo.direction > 0 ? 1 : 2;
+      const double g2 = g + mo.cost + ((dir != 0 && dir != nd) ? switch_cost_ : 0.0);
+      const LatticeState ns{s.x + mo.dx, s.y + mo.dy, mo.end_heading, mo.end_alpha};
+      const uint64_t key = packSearchState(ns, nd);
+      const uint32_t j = map_.find(key);
+      if (j != StateMap::kNone && nodes_[j].g <= g2) continue;
+      ++res.stats.evaluated_edges;
+      if (!checker.motionFree(s, m)) continue;
+      if (j == StateMap::kNone) {
+        if (nodes_.size() >= limits_.max_states) return finish(PlanStatus::kLimitReached);
+        const double h = heuristic_->estimate(ns, goal);
+        const uint32_t id = static_cast<uint32_t>(nodes_.size());
+        nodes_.push_back({ns, g2, h, top.node, m, nd, false});
+        map_.insert(key, id);
+        heap_.push_back({g2 + h, g2, id});
+        ++res.stats.generated;
+      } else {
+        Node& n = nodes_[j];
+        if (n.closed) {
+          n.closed = false;
+          ++res.stats.reopened;
+        }
+        n.g = g2;
+        n.parent = top.node;
+        n.motion = m;
+        heap_.push_back({g2 + n.h, g2, j});
+      }
+      std::push_heap(heap_.begin(), heap_.end(), later);
+    }
+  }
+  return finish(PlanStatus::kNoPath);
+}
+
+}  // namespace g2t::runtime

@@ -1,0 +1,19 @@
+#include "g2t/runtime/library_loader.hpp"
+
+#include <stdexcept>
+
+#include "g2t/schema/library_io.hpp"
+
+namespace g2t::runtime {
+
+schema::Library loadLibrary(const std::string& path, const ValidationTolerances& tol) {
+  schema::Library lib = schema::readLibrary(path);
+  try {
+    validateLibrary(lib, tol);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(path + ": " + e.what());
+  }
+  return lib;
+}
+
+}  // namespace g2t::runtime

@@ -1,0 +1,214 @@
+#include "g2t/runtime/swept_footprint.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "g2t/model/body_poses.hpp"
+#include "rasterize.hpp"
+
+namespace g2t::runtime {
+
+namespace {
+
+using model::BodyRect;
+using Pose = model::Pose<double>;
+
+BodyRect grow(const BodyRect& r, double h) { return {r.x_min - h, r.x_max + h, r.width + 2 * h}; }
+
+double cornerRadius(const BodyRect& r) {
+  return std::hypot(std::max(std::abs(r.x_min), std::abs(r.x_max)), 0.5 * r.width);
+}
+
+Pose sampleAt(const schema::Primitive& p, std::size_t i) {
+  Pose q;
+  for (int j = 0; j < model::kPoseDim; ++j) q(j) = p.state(i, j);
+  return q;
+}
+
+/// Calls f(pose) at sample 0 and at steps along the linear interpolation of the stored samples such
+/// that no point of any (grown) body rectangle moves more than delta_m between calls (header bound).
+template <typename F>
+void forEachStepPose(const schema::Primitive& p, const model::Geometry& g, const std::array<double, 3>& rho,
+                     double delta_m, F&& f) {
+  Pose a = sampleAt(p, 0);
+  f(a);
+  for (std::size_t i = 1; i < p.samples(); ++i) {
+    Pose b = sampleAt(p, i);
+    Pose d = b - a;
+    d(model::kTheta3) = std::remainder(d(model::kTheta3), 2 * M_PI);  // robust to wrapped headings
+    const double dp3 = std::hypot(d(model::kX3), d(model::kY3));
+    const double dth3 = std::abs(d(model::kTheta3));
+    const double dth2 = std::abs(d(model::kTheta3) + d(model::kBeta3));
+    const double dth1 = std::abs(d(model::kTheta3) + d(model::kBeta3) + d(model::kBeta2));
+    const double trailer = dp3 + rho[0] * dth3;
+    const double dolly = dp3 + g.L3 * dth3 + rho[1] * dth2;
+    const double truck = dp3 + g.L3 * dth3 + g.L2 * dth2 + (g.M1 + rho[2]) * dth1;
+    const double worst = std::max({trailer, dolly, truck});
+    const int steps = std::max(1, static_cast<int>(std::ceil(worst / delta_m)));
+    for (int s = 1; s <= steps; ++s) f(Pose(a + (static_cast<double>(s) / steps) * d));
+    a = a + d;  // continue from the unwrapped end so headings stay continuous
+  }
+}
+
+struct Polygon {
+  double x[4], y[4];
+};
+
+/// Rasterises polygons (cell units) into a deduplicated, (dy, dx)-sorted offset list.
+void rasterizeAll(const std::vector<Polygon>& polys, std::vector<CellOffset>& out, CellBox& box) {
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  for (const Polygon& q : polys) {
+    for (int k = 0; k < 4; ++k) {
+      xmin = std::min(xmin, q.x[k]);
+      xmax = std::max(xmax, q.x[k]);
+      ymin = std::min(ymin, q.y[k]);
+      ymax = std::max(ymax, q.y[k]);
+    }
+  }
+  const int x0 = static_cast<int>(std::floor(xmin)) - 1, y0 = static_cast<int>(std::floor(ymin)) - 1;
+  const int w = static_cast<int>(std::floor(xmax)) + 2 - x0, h = static_cast<int>(std::floor(ymax)) + 2 - y0;
+  if (x0 < -32000 || y0 < -32000 || x0 + w > 32000 || y0 + h > 32000) {
+    throw std::invalid_argument("swept footprint spans more than 32000 map cells; the map resolution is too fine");
+  }
+  std::vector<uint8_t> bitmap(static_cast<std::size_t>(w) * h, 0);
+  for (const Polygon& q : polys) {
+    detail::forEachTouchedCell<4>(q.x, q.y, [&](int cx, int cy) {
+      bitmap[static_cast<std::size_t>(cy - y0) * w + (cx - x0)] = 1;
+    });
+  }
+  box = {32767, -32768, 32767, -32768};
+  for (int r = 0; r < h; ++r) {
+    for (int c = 0; c < w; ++c) {
+      if (!bitmap[static_cast<std::size_t>(r) * w + c]) continue;
+      const int dx = c + x0, dy = r + y0;
+      out.push_back({static_cast<int16_t>(dx), static_cast<int16_t>(dy)});
+      box.min_dx = std::min(box.min_dx, dx);
+      box.max_dx = std::max(box.max_dx, dx);
+      box.min_dy = std::min(box.min_dy, dy);
+      box.max_dy = std::max(box.max_dy, dy);
+    }
+  }
+}
+
+double cellPhase(double origin_m, double resolution_m) {
+  const double c = -origin_m / resolution_m;
+  double f = c - std::floor(c);
+  if (f > 1.0 - 1e-9 || f < 1e-9) f = 0.0;
+  return f;
+}
+
+}  // namespace
+
+SweptFootprints::SweptFootprints(const PrimitiveSet& set, double map_resolution_m, double map_origin_x_m,
+                                 double map_origin_y_m, const SweptFootprintOptions& options)
+    : set_(&set), map_resolution_(map_resolution_m) {
+  if (!(std::isfinite(map_resolution_m) && map_resolution_m > 0.0)) {
+    throw std::invalid_argument("swept footprint: map resolution " + std::to_string(map_resolution_m) +
+                                " m must be positive");
+  }
+  if (!std::isfinite(map_origin_x_m) || !std::isfinite(map_origin_y_m)) {
+    throw std::invalid_argument("swept footprint: map origin is not finite");
+  }
+  if (!(std::isfinite(options.max_point_step_cells) && options.max_point_step_cells > 0.0 &&
+        options.max_point_step_cells <= 1.0)) {
+    throw std::invalid_argument("swept footprint: max_point_step_cells = " +
+                                std::to_string(options.max_point_step_cells) + " must be in (0, 1]");
+  }
+  const double ratio = set.lattice().resolution_m / map_resolution_m;
+  const double k = std::round(ratio);
+  if (k < 1.0 || std::abs(ratio - k) > 1e-6 * ratio) {
+    std::ostringstream os;
+    os << "swept footprint: map resolution " << map_resolution_m << " m does not divide the lattice resolution "
+       << set.lattice().resolution_m << " m (ratio " << ratio
+       << "); primitives are only position invariant on the map when the ratio is a positive integer";
+    throw std::invalid_argument(os.str());
+  }
+  k_ = static_cast<int>(k);
+  phase_x_ = cellPhase(map_origin_x_m, map_resolution_m);
+  phase_y_ = cellPhase(map_origin_y_m, map_resolution_m);
+  build(options);
+}
+
+SweptFootprints::SweptFootprints(const PrimitiveSet& set, const OccupancyGrid& grid,
+                                 const SweptFootprintOptions& options)
+    : SweptFootprints(set, grid.resolution(), grid.originX(), grid.originY(), options) {}
+
+void SweptFootprints::build(const SweptFootprintOptions& options) {
+  const schema::Library& lib = set_->library();
+  const model::VehicleParams& v = lib.vehicle;
+  const double delta_m = options.max_point_step_cells * map_resolution_;
+  const double h = 0.5 * delta_m;
+  model::VehicleParams grown = v;
+  grown.footprint.trailer = grow(v.footprint.trailer, h);
+  grown.footprint.dolly = grow(v.footprint.dolly, h);
+  grown.footprint.truck = grow(v.footprint.truck, h);
+  const std::array<double, 3> rho = {cornerRadius(grown.footprint.trailer), cornerRadius(grown.footprint.dolly),
+                                     cornerRadius(grown.footprint.truck)};
+  const double inv = 1.0 / map_resolution_;
+  std::vector<Polygon> polys;
+  auto addPose = [&](const model::VehicleParams& params, const Pose& q) {
+    const model::FootprintPolygons fp = model::footprintPolygons(params, q);
+    for (const auto* corners : {&fp.trailer, &fp.dolly, &fp.truck}) {
+      Polygon poly;
+      for (int c = 0; c < 4; ++c) {
+        poly.x[c] = phase_x_ + (*corners)[c].x * inv;
+        poly.y[c] = phase_y_ + (*corners)[c].y * inv;
+      }
+      polys.push_back(poly);
+    }
+  };
+
+  const auto& motions = set_->motions();
+  motion_begin_.assign(motions.size() + 1, 0);
+  motion_box_.resize(motions.size());
+  for (std::size_t m = 0; m < motions.size(); ++m) {
+    polys.clear();
+    const schema::Primitive& p = lib.primitives[motions[m].primitive];
+    forEachStepPose(p, v.geometry, rho, delta_m, [&](const Pose& q) { addPose(grown, q); });
+    rasterizeAll(polys, cells_, motion_box_[m]);
+    motion_begin_[m + 1] = static_cast<uint32_t>(cells_.size());
+  }
+  const int starts = set_->headingCount() * set_->alphaCount();
+  state_begin_.assign(static_cast<std::size_t>(starts) + 1, static_cast<uint32_t>(cells_.size()));
+  state_box_.resize(starts);
+  for (int hd = 0; hd < set_->headingCount(); ++hd) {
+    for (int a = 0; a < set_->alphaCount(); ++a) {
+      polys.clear();
+      Pose q;
+      q << 0.0, 0.0, lib.lattice.heading_angles[hd], lib.lattice.beta3e[a], lib.lattice.beta2e[a];
+      addPose(v, q);  // standing still: the exact rectangles, rasterised conservatively
+      const int s = set_->startIndex(hd, a);
+      state_begin_[s] = static_cast<uint32_t>(cells_.size());
+      rasterizeAll(polys, cells_, state_box_[s]);
+      state_begin_[s + 1] = static_cast<uint32_t>(cells_.size());
+    }
+  }
+}
+
+bool SweptFootprints::compatibleWith(const OccupancyGrid& grid) const {
+  return std::abs(grid.resolution() - map_resolution_) <= 1e-9 * map_resolution_ &&
+         std::abs(cellPhase(grid.originX(), grid.resolution()) - phase_x_) < 1e-6 &&
+         std::abs(cellPhase(grid.originY(), grid.resolution()) - phase_y_) < 1e-6;
+}
+
+int32_t SweptFootprints::cellX(int32_t lattice_x, const OccupancyGrid& grid) const {
+  return lattice_x * k_ + static_cast<int32_t>(std::llround(-grid.originX() / map_resolution_ - phase_x_));
+}
+int32_t SweptFootprints::cellY(int32_t lattice_y, const OccupancyGrid& grid) const {
+  return lattice_y * k_ + static_cast<int32_t>(std::llround(-grid.originY() / map_resolution_ - phase_y_));
+}
+
+const CellOffset* SweptFootprints::stateBegin(int heading, int alpha) const {
+  return cells_.data() + state_begin_.at(set_->startIndex(heading, alpha));
+}
+const CellOffset* SweptFootprints::stateEnd(int heading, int alpha) const {
+  return cells_.data() + state_begin_.at(set_->startIndex(heading, alpha) + 1);
+}
+const CellBox& SweptFootprints::stateBox(int heading, int alpha) const {
+  return state_box_.at(set_->startIndex(heading, alpha));
+}
+
+}  // namespace g2t::runtime

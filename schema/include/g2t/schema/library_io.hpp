@@ -1,0 +1,47 @@
+#pragma once
+/// @file library_io.hpp
+/// Writing and reading a primitive library as one HDF5 file (layout: schema/README.md). This is the only
+/// code that knows the file format. Both functions throw g2t::schema::FormatError on any failure and never
+/// let HDF5 print to stderr. Thread safe: calls are serialised internally.
+///
+/// Units are those of library.hpp (metres, radians, "time" = metres of truck travel).
+
+#include <string>
+
+#include "g2t/schema/format_error.hpp"
+#include "g2t/schema/library.hpp"
+
+namespace g2t::schema {
+
+/// What readLibrary() loads. Skipped parts are left empty in the returned Library; their shapes and the
+/// indices into them are still checked. The runtime wants everything but the OCP records.
+struct ReadOptions {
+  bool load_trajectories = true;  ///< Primitive::t, states, u (the bulk of the file)
+  bool load_ocps = true;          ///< Library::ocps (with their solve times from /provenance)
+  bool load_heuristic = true;     ///< Library::heuristic, when the file has one
+
+  /// Everything a planner needs: no OCP records.
+  static ReadOptions runtime() {
+    ReadOptions o;
+    o.load_ocps = false;
+    return o;
+  }
+};
+
+/// How writeLibrary() stores the large datasets. Any setting reads back identically; the same Library and
+/// options always give the same bytes.
+struct WriteOptions {
+  /// zlib level 1..9 (with the shuffle filter) for the trajectory and heuristic datasets; 0 = store them
+  /// contiguous and uncompressed.
+  int deflate_level = 4;
+};
+
+/// Validates `lib` (see validate.hpp), then writes it to `path + ".tmp.<pid>"` and renames that onto `path`
+/// once complete, closed and synced. On failure the temporary file is removed and `path` is untouched.
+void writeLibrary(const Library& lib, const std::string& path, const WriteOptions& options = {});
+
+/// Reads and fully validates the library at `path`: format tag, schema version, presence, rank, shape and
+/// type of every object, every index, finiteness, the vehicle (model::validate).
+Library readLibrary(const std::string& path, const ReadOptions& options = {});
+
+}  // namespace g2t::schema

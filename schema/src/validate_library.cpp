@@ -1,0 +1,219 @@
+// The consistency rules of a Library (see validate.hpp). Object paths name where the value is stored.
+#include "g2t/schema/validate.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "g2t/model/vehicle.hpp"
+
+namespace g2t::schema {
+namespace {
+
+constexpr double kAngleTol = 1e-9;   // heading_angles vs atan2(heading_vectors), rad
+constexpr double kOriginTol = 1e-6;  // trajectory start at the origin / start heading, m and rad
+constexpr int32_t kMaxRadius = 4096;
+
+class Checker {
+ public:
+  explicit Checker(const std::string& file) : file_(file) {}
+
+  [[noreturn]] void fail(const std::string& object, const std::string& problem) const {
+    throw FormatError(file_, object, problem);
+  }
+  static std::string at(const std::string& path, std::size_t i) { return path + "[" + std::to_string(i) + "]"; }
+  static std::string num(double v) {
+    std::ostringstream os;
+    os.precision(17);
+    os << v;
+    return os.str();
+  }
+  void index(const std::string& obj, int64_t v, int64_t lo, int64_t n, const std::string& what) const {
+    if (v < lo || v >= n) {
+      fail(obj, "value " + std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(n) +
+                    ") (" + what + ")");
+    }
+  }
+  void finite(const std::string& obj, double v) const {
+    if (!std::isfinite(v)) fail(obj, "value " + num(v) + " is not finite");
+  }
+  void finiteNonNegative(const std::string& obj, double v) const {
+    finite(obj, v);
+    if (v < 0) fail(obj, "value " + num(v) + " is negative");
+  }
+
+ private:
+  const std::string& file_;
+};
+
+void checkLattice(const Checker& c, const LatticeInfo& l) {
+  if (!(std::isfinite(l.resolution_m) && l.resolution_m > 0)) {
+    c.fail("/lattice@resolution_m", "value " + Checker::num(l.resolution_m) + " must be a positive length");
+  }
+  const std::size_t H = l.heading_vectors.size(), A = l.alpha_e.size();
+  if (H == 0) c.fail("/lattice/heading_vectors", "no headings");
+  if (l.heading_angles.size() != H) {
+    c.fail("/lattice/heading_angles", std::to_string(l.heading_angles.size()) + " angles for " + std::to_string(H) +
+                                          " heading vectors");
+  }
+  for (std::size_t k = 0; k < H; ++k) {
+    const model::GridVec v = l.heading_vectors[k];
+    if (v.x == 0 && v.y == 0) c.fail(Checker::at("/lattice/heading_vectors", k), "zero vector");
+    const double want = std::atan2(static_cast<double>(v.y), static_cast<double>(v.x));
+    const std::string obj = Checker::at("/lattice/heading_angles", k);
+    c.finite(obj, l.heading_angles[k]);
+    if (std::abs(std::remainder(l.heading_angles[k] - want, 2 * M_PI)) > kAngleTol) {
+      c.fail(obj, "angle " + Checker::num(l.heading_angles[k]) + " rad is not atan2 of heading vector (" +
+                      std::to_string(v.x) + ", " + std::to_string(v.y) + ") = " + Checker::num(want));
+    }
+  }
+  if (A == 0) c.fail("/lattice/alpha_e", "no equilibrium steering angles");
+  if (l.beta3e.size() != A) c.fail("/lattice/beta3e", std::to_string(l.beta3e.size()) + " values for " + std::to_string(A) + " alpha_e");
+  if (l.beta2e.size() != A) c.fail("/lattice/beta2e", std::to_string(l.beta2e.size()) + " values for " + std::to_string(A) + " alpha_e");
+  for (std::size_t a = 0; a < A; ++a) {
+    c.finite(Checker::at("/lattice/alpha_e", a), l.alpha_e[a]);
+    c.finite(Checker::at("/lattice/beta3e", a), l.beta3e[a]);
+    c.finite(Checker::at("/lattice/beta2e", a), l.beta2e[a]);
+    if (a > 0 && !(l.alpha_e[a] > l.alpha_e[a - 1])) c.fail(Checker::at("/lattice/alpha_e", a), "not strictly ascending");
+  }
+}
+
+void checkTrajectory(const Checker& c, const Library& lib, const Primitive& p, std::size_t i, std::size_t base) {
+  const std::size_t n = p.t.size();
+  const std::string prim = " (primitive " + std::to_string(i) + ")";
+  if (p.states.size() != 7 * n) {
+    c.fail("/primitives/traj_states" + prim,
+           std::to_string(p.states.size()) + " state values for " + std::to_string(n) + " samples (need 7 each)");
+  }
+  if (p.u.size() != n) {
+    c.fail("/primitives/traj_u" + prim, std::to_string(p.u.size()) + " controls for " + std::to_string(n) + " samples");
+  }
+  // Paths are only built on failure: this loop runs over every sample of the library.
+  auto row = [&](const char* ds, std::size_t s) { return "/primitives/" + std::string(ds) + "[" + std::to_string(base + s) + "]"; };
+  for (std::size_t s = 0; s < n; ++s) {
+    if (!std::isfinite(p.t[s])) c.finite(row("traj_t", s) + prim, p.t[s]);
+    if (!std::isfinite(p.u[s])) c.finite(row("traj_u", s) + prim, p.u[s]);
+    for (int k = 0; k < 7; ++k) {
+      if (!std::isfinite(p.state(s, k))) {
+        c.finite(row("traj_states", s) + "[" + std::to_string(k) + "]" + prim, p.state(s, k));
+      }
+    }
+    if (s > 0 && p.t[s] < p.t[s - 1]) c.fail(row("traj_t", s) + prim, "time decreases");
+  }
+  if (n > 0) {
+    const std::string row0 = "/primitives/traj_states[" + std::to_string(base) + "]" + prim;
+    if (std::abs(p.state(0, 0)) > kOriginTol || std::abs(p.state(0, 1)) > kOriginTol) {
+      c.fail(row0, "sample 0 is at (" + Checker::num(p.state(0, 0)) + ", " + Checker::num(p.state(0, 1)) +
+                       "), not at the origin (trajectories are stored translated to the origin)");
+    }
+    const double want = lib.lattice.heading_angles[static_cast<std::size_t>(p.start_heading)];
+    if (std::abs(std::remainder(p.state(0, 2) - want, 2 * M_PI)) > kOriginTol) {
+      c.fail(row0, "sample 0 has theta3 = " + Checker::num(p.state(0, 2)) + " rad, not the start heading's angle " +
+                       Checker::num(want));
+    }
+  }
+}
+
+void checkPrimitives(const Checker& c, const Library& lib, std::size_t ocp_count) {
+  const int64_t H = lib.lattice.headingCount(), A = lib.lattice.alphaCount();
+  const std::string hw = "number of headings", aw = "number of alpha_e";
+  std::size_t base = 0;
+  for (std::size_t i = 0; i < lib.primitives.size(); ++i) {
+    const Primitive& p = lib.primitives[i];
+    auto at = [i](const char* col) { return Checker::at(std::string("/primitives/") + col, i); };
+    c.index(at("start_heading"), p.start_heading, 0, H, hw);
+    c.index(at("start_alpha"), p.start_alpha, 0, A, aw);
+    c.index(at("end_heading"), p.end_heading, 0, H, hw);
+    c.index(at("end_alpha"), p.end_alpha, 0, A, aw);
+    const int d = static_cast<int>(p.direction);
+    if (d != -1 && d != 1) c.fail(at("direction"), "value " + std::to_string(d) + " is neither -1 nor 1");
+    if (p.level < 0) c.fail(at("level"), "value " + std::to_string(p.level) + " is negative");
+    c.finiteNonNegative(at("T"), p.T);
+    c.finiteNonNegative(at("length_m"), p.length_m);
+    c.finiteNonNegative(at("cost"), p.cost);
+    c.index(at("ocp"), p.ocp, -1, static_cast<int64_t>(ocp_count), "number of OCP records; -1 = none");
+    c.index(at("symmetry"), p.symmetry, 0, 8, "the 8 grid symmetries");
+    c.finiteNonNegative(at("verify_pos_err_m"), p.verify_pos_err_m);
+    c.finiteNonNegative(at("verify_ang_err_rad"), p.verify_ang_err_rad);
+    checkTrajectory(c, lib, p, i, base);
+    base += p.t.size();
+  }
+}
+
+void checkOcps(const Checker& c, const Library& lib) {
+  const int64_t H = lib.lattice.headingCount(), A = lib.lattice.alphaCount();
+  for (std::size_t i = 0; i < lib.ocps.size(); ++i) {
+    const OcpRecord& o = lib.ocps[i];
+    auto at = [i](const char* col) { return Checker::at(std::string("/ocps/") + col, i); };
+    c.index(at("start_heading"), o.start_heading, 0, H, "number of headings");
+    c.index(at("start_alpha"), o.start_alpha, 0, A, "number of alpha_e");
+    c.index(at("end_heading"), o.end_heading, 0, H, "number of headings");
+    c.index(at("end_alpha"), o.end_alpha, 0, A, "number of alpha_e");
+    if (o.level < 0) c.fail(at("level"), "value " + std::to_string(o.level) + " is negative");
+    c.index(at("status"), static_cast<int>(o.status), 0, 6, "OcpStatus");
+    if (o.iterations < 0) c.fail(at("iterations"), "value " + std::to_string(o.iterations) + " is negative");
+    if (o.status == OcpStatus::kSolved) c.finite(at("objective"), o.objective);
+    if (o.solve_time_s < 0) {
+      c.fail(Checker::at("/provenance/ocp_solve_time_s", i), "value " + Checker::num(o.solve_time_s) + " is negative");
+    }
+  }
+}
+
+void checkHeuristic(const Checker& c, const Library& lib, const HeuristicTable& h) {
+  if (h.radius_cells < 0 || h.radius_cells > kMaxRadius) {
+    c.fail("/heuristic@radius_cells", "value " + std::to_string(h.radius_cells) + " is out of range [0, " +
+                                          std::to_string(kMaxRadius) + "]");
+  }
+  if (h.start_alpha.size() != h.start_heading.size()) {
+    c.fail("/heuristic/start_alpha", std::to_string(h.start_alpha.size()) + " entries for " +
+                                         std::to_string(h.start_heading.size()) + " start headings");
+  }
+  for (std::size_t k = 0; k < h.start_heading.size(); ++k) {
+    c.index(Checker::at("/heuristic/start_heading", k), h.start_heading[k], 0, lib.lattice.headingCount(), "number of headings");
+    c.index(Checker::at("/heuristic/start_alpha", k), h.start_alpha[k], 0, lib.lattice.alphaCount(), "number of alpha_e");
+  }
+  const std::size_t W = 2 * static_cast<std::size_t>(h.radius_cells) + 1;
+  const std::size_t want = h.start_heading.size() * W * W * static_cast<std::size_t>(lib.lattice.headingCount()) *
+                           static_cast<std::size_t>(lib.lattice.alphaCount());
+  if (h.cost.size() != want) {
+    c.fail("/heuristic/cost", std::to_string(h.cost.size()) + " values, expected K*W*W*H*A = " + std::to_string(want));
+  }
+  for (std::size_t i = 0; i < h.cost.size(); ++i) {
+    if (std::isnan(h.cost[i]) || h.cost[i] < 0) {
+      c.fail("/heuristic/cost (flat index " + std::to_string(i) + ")",
+             "value " + Checker::num(h.cost[i]) + " is NaN or negative (unreachable is +inf)");
+    }
+  }
+}
+
+}  // namespace
+
+void validateLibrary(const Library& lib, const std::string& file, std::optional<std::size_t> ocp_count) {
+  const Checker c(file);
+  if (lib.schema_version != kSchemaVersion) {
+    c.fail("/@schema_version", "schema_version " + std::to_string(lib.schema_version) +
+                                   " is not supported: this code reads and writes schema_version " +
+                                   std::to_string(kSchemaVersion) + " only");
+  }
+  try {
+    model::validate(lib.vehicle);
+  } catch (const std::invalid_argument& e) {
+    c.fail("/vehicle", std::string("invalid vehicle: ") + e.what());
+  }
+  checkLattice(c, lib.lattice);
+  c.finite("/cost@backward_factor", lib.cost.backward_factor);
+  if (!(lib.cost.backward_factor > 0)) c.fail("/cost@backward_factor", "must be positive");
+  c.finiteNonNegative("/cost@direction_switch_cost", lib.cost.direction_switch_cost);
+  checkPrimitives(c, lib, ocp_count.value_or(lib.ocps.size()));
+  checkOcps(c, lib);
+  const Provenance& pv = lib.provenance;
+  const std::pair<const char*, int64_t> counts[] = {{"workers", pv.workers}, {"attempted", pv.attempted},
+                                                    {"solved", pv.solved}, {"failed", pv.failed},
+                                                    {"rejected", pv.rejected}};
+  for (const auto& [name, v] : counts) {
+    if (v < 0) c.fail(std::string("/provenance@") + name, "value " + std::to_string(v) + " is negative");
+  }
+  if (lib.heuristic) checkHeuristic(c, lib, *lib.heuristic);
+}
+
+}  // namespace g2t::schema

@@ -77,7 +77,7 @@ TEST_F(MapErrors, BadValues) {
 }
 TEST_F(MapErrors, ImageProblemsNameTheImage) {
   expectInputError([&] { loadMap(dir.write("a.yaml", withLine("image", "image: absent.pgm"))); },
-                   {"absent.pgm", "not found"});
+                   {"a.yaml", "'image'", "absent.pgm", "not found"});
   dir.write("bad.pgm", "P7\n");
   expectInputError([&] { loadMap(dir.write("b.yaml", withLine("image", "image: bad.pgm"))); }, {"bad.pgm", "P5"});
   dir.write("trunc.pgm", std::string("P5 4 4 255\n") + std::string(10, '\xff'));

@@ -56,6 +56,8 @@ TEST(Pgm, Errors) {
   expectInputError([&] { readPgm(above); }, {"above.pgm", "above maxval"});
   const std::string garbage = dir.write("garbage.pgm", "P2\n2 1\n10\n3 x\n");
   expectInputError([&] { readPgm(garbage); }, {"garbage.pgm", "pixel value"});
+  const std::string glued = dir.write("glued.pgm", "P5 1 1 255#c\n\x01");
+  expectInputError([&] { readPgm(glued); }, {"glued.pgm", "whitespace"});
   const std::string maxval0 = dir.write("maxval0.pgm", "P2\n1 1\n0\n0\n");
   expectInputError([&] { readPgm(maxval0); }, {"maxval0.pgm", "maxval"});
 }

@@ -1,0 +1,41 @@
+#pragma once
+// Independent reference implementations for the runtime tests: a plain Dijkstra over the lattice with
+// the direction-of-last-primitive state, and an exact fine-sampled footprint check. Written separately
+// from the runtime's A* and rasteriser on purpose (std containers, separating-axis tests).
+#include <array>
+#include <functional>
+#include <tuple>
+#include <map>
+#include <vector>
+
+#include "g2t/model/body_poses.hpp"
+#include "g2t/runtime/lattice_state.hpp"
+#include "g2t/runtime/occupancy_grid.hpp"
+#include "g2t/runtime/path.hpp"
+#include "g2t/runtime/primitive_set.hpp"
+
+namespace g2t::runtime::synth {
+
+using EdgeOk = std::function<bool(const LatticeState& from, uint32_t motion)>;
+using Key = std::tuple<int, int, int, int>;  // x, y, heading, alpha
+
+// One-to-all Dijkstra from `start` (no previous direction): cheapest cost to every reachable lattice
+// state, minimised over the arriving direction. Edges failing edge_ok are skipped; states whose |x| or
+// |y| exceeds `bound` are not entered.
+std::map<Key, double> dijkstraAll(const PrimitiveSet& set, const LatticeState& start, const EdgeOk& edge_ok,
+                                  int bound);
+
+// Does the rig, moved along `path` (linear interpolation between samples, sub-sampled so that no body
+// point moves more than step_m), ever overlap an occupied cell's interior or leave the grid?
+bool pathCollides(const OccupancyGrid& grid, const model::VehicleParams& v, const std::vector<PathSample>& path,
+                  double step_m = 0.01);
+
+// Cells whose interior the rig's exact rectangles overlap at pose p (cell indices of `grid`), and
+// whether any corner lies outside the grid.
+std::vector<std::pair<int, int>> exactCells(const OccupancyGrid& grid, const model::VehicleParams& v,
+                                            const model::Pose<double>& p);
+
+// The rectangle (4 corners) overlaps the open square [x0, x0 + s] x [y0, y0 + s] (separating axes).
+bool rectOverlapsSquare(const std::array<model::Point<double>, 4>& rect, double x0, double y0, double s);
+
+}  // namespace g2t::runtime::synth

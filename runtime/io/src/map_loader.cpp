@@ -39,7 +39,12 @@ runtime::OccupancyGrid loadMap(const std::string& yaml_path) {
 
   fs::path image_path(image);
   if (image_path.is_relative()) image_path = fs::path(yaml_path).parent_path() / image_path;
-  const PgmImage img = readPgm(image_path.string());
+  PgmImage img;
+  try {
+    img = readPgm(image_path.string());
+  } catch (const InputError& e) {  // keep the image's own message, say which map file named it
+    throw InputError(yaml_path + ": key 'image': " + e.what());
+  }
 
   std::vector<uint8_t> cells(img.samples.size());
   const double maxval = img.maxval;

@@ -99,6 +99,7 @@ PgmImage readPgm(const std::string& path) {
 
   if (binary) {
     if (r.remaining() == 0) r.fail("truncated: no pixel data after the header");
+    if (!std::isspace(r.byte(r.pos()))) r.fail("a single whitespace byte must follow maxval in a P5 header");
     r.advance(1);  // exactly one whitespace byte ends the header
     const std::size_t bytes_per = img.maxval > 255 ? 2 : 1;
     if (r.remaining() / bytes_per < count) {

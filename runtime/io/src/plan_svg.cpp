@@ -91,7 +91,7 @@ void drawPath(SvgBuilder& svg, const SvgFrame& f, const std::vector<PlanSample>&
   for (std::size_t begin = 0; begin + 1 < path.size();) {
     std::size_t end = begin + 1;
     while (end + 1 < path.size() && path[end + 1].direction == path[begin + 1].direction) ++end;
-    const int dir = path[begin + 1].direction;  // sample i's direction is that of the motion reaching it
+    const int dir = path[begin + 1].direction;  // a segment takes the direction of the sample it leads to
     svg.polyline(Pts(all.begin() + begin, all.begin() + end + 1),
                  "class=\"" + std::string(dir > 0 ? "forward" : "backward") + "\" fill=\"none\" stroke=\"" +
                      dirColour(dir) + "\" stroke-width=\"3\" stroke-linejoin=\"round\" stroke-linecap=\"round\"");

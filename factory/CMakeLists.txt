@@ -12,12 +12,31 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/ocp/CMakeLists.txt)
   add_subdirectory(src/ocp)
 endif()
 
-set(G2T_FACTORY_SOURCES src/config.cpp)
-foreach(src targets.cpp)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${src})
-    list(APPEND G2T_FACTORY_SOURCES src/${src})
-  endif()
-endforeach()
-add_library(g2t_factory STATIC ${G2T_FACTORY_SOURCES})
+# Version of the source tree, recorded in every library's provenance.
+execute_process(COMMAND git describe --always --dirty --tags WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE G2T_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT G2T_GIT_DESCRIBE)
+  set(G2T_GIT_DESCRIBE "${PROJECT_VERSION}")
+endif()
+
+add_library(g2t_factory STATIC
+  src/config.cpp
+  src/targets.cpp
+  src/verify.cpp
+  src/assemble.cpp
+  src/worker_protocol.cpp
+  src/worker_pool.cpp
+  src/provenance.cpp
+  src/build.cpp
+  src/inspect.cpp
+  src/plot.cpp)
 target_include_directories(g2t_factory PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(g2t_factory PUBLIC g2t_model PRIVATE yaml-cpp g2t_warnings)
+target_compile_definitions(g2t_factory PRIVATE G2T_GIT_DESCRIBE="${G2T_GIT_DESCRIBE}")
+target_link_libraries(g2t_factory
+  PUBLIC g2t_model g2t_schema g2t_ocp
+  PRIVATE yaml-cpp TBB::tbb OpenSSL::Crypto PkgConfig::IPOPT ${HDF5_C_LIBRARIES} g2t_warnings)
+target_include_directories(g2t_factory PRIVATE ${HDF5_C_INCLUDE_DIRS})
+
+add_executable(lattice-factory apps/lattice_factory.cpp)
+target_link_libraries(lattice-factory PRIVATE g2t_factory CLI11::CLI11 g2t_warnings)
+install(TARGETS lattice-factory RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

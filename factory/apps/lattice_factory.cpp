@@ -1,0 +1,108 @@
+// lattice-factory: builds, inspects and plots primitive libraries.
+//   lattice-factory build CONFIG -o LIB.h5 [-j N]
+//   lattice-factory inspect LIB.h5
+//   lattice-factory plot LIB.h5 --heading-index I --steering-index J -o prims.svg
+//   lattice-factory worker            (internal: one solver process, driven over stdin/stdout)
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <thread>
+
+#include "g2t/factory/build.hpp"
+#include "g2t/factory/config.hpp"
+#include "g2t/factory/inspect.hpp"
+#include "g2t/factory/worker_protocol.hpp"
+#include "g2t/schema/library_io.hpp"
+
+namespace {
+
+/// A progress bar on a terminal; a plain line every 10 % otherwise.
+class Progress {
+ public:
+  explicit Progress(bool tty) : tty_(tty) {}
+  void operator()(const g2t::factory::BuildProgress& p) {
+    const double frac = p.total ? static_cast<double>(p.done) / p.total : 1.0;
+    const double eta = p.done ? p.elapsed_s * (p.total - p.done) / p.done : 0.0;
+    if (tty_) {
+      const int width = 30, filled = static_cast<int>(frac * width);
+      std::fprintf(stderr, "\r[%.*s%*s] %d/%d OCPs, %d failed, %.1f s, ETA %.0f s ", filled, "##############################",
+                   width - filled, "", p.done, p.total, p.failed, p.elapsed_s, eta);
+      if (p.done == p.total) std::fprintf(stderr, "\n");
+    } else {
+      const int decile = static_cast<int>(frac * 10);
+      if (decile > last_decile_ || p.done == p.total) {
+        last_decile_ = decile;
+        std::fprintf(stderr, "progress: %d/%d OCPs, %d failed, %.1f s elapsed, ETA %.0f s\n", p.done, p.total, p.failed,
+                     p.elapsed_s, eta);
+      }
+    }
+  }
+
+ private:
+  bool tty_;
+  int last_decile_ = -1;
+};
+
+int build(const std::string& config_path, const std::string& out, int jobs) {
+  const g2t::factory::FactoryConfig config = g2t::factory::loadConfig(config_path);
+  g2t::factory::BuildOptions opts;
+  opts.workers = jobs > 0 ? jobs : std::max(1u, std::thread::hardware_concurrency());
+  Progress progress(::isatty(2));
+  opts.on_progress = [&](const g2t::factory::BuildProgress& p) { progress(p); };
+  g2t::factory::BuildReport report;
+  const g2t::schema::Library lib = g2t::factory::buildLibrary(config, opts, &report);
+  g2t::schema::writeLibrary(lib, out);
+  std::printf("wrote %s: %d primitives from %d OCPs (solved %d, infeasible %d, failed %d, timeout %d, crashed %d, rejected %d) "
+              "in %.2f s with %d workers\n",
+              out.c_str(), report.primitives, report.ocps, report.solved, report.infeasible, report.failed, report.timeouts,
+              report.crashed, report.rejected, report.wall_time_s, opts.workers);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"lattice-factory: motion-primitive libraries for a general 2-trailer truck (Ljungqvist et al.)"};
+  app.require_subcommand(1);
+
+  std::string config_path, out_path, lib_path, svg_path;
+  int jobs = 0, heading = 0, steering = 0;
+  auto* b = app.add_subcommand("build", "solve the config's OCPs and write an HDF5 primitive library");
+  b->add_option("config", config_path, "factory config (YAML), e.g. configs/paper.yaml")->required()->check(CLI::ExistingFile);
+  b->add_option("-o,--output", out_path, "library to write (HDF5); written to a temporary name, renamed when complete")->required();
+  b->add_option("-j,--jobs", jobs, "solver processes (default: all cores)")->check(CLI::Range(1, 256));
+
+  auto* in = app.add_subcommand("inspect", "summarise a library: counts per start state and provenance");
+  in->add_option("library", lib_path, "library (HDF5)")->required()->check(CLI::ExistingFile);
+
+  auto* pl = app.add_subcommand("plot", "SVG of the primitives from one start state (paper Fig. 4)");
+  pl->add_option("library", lib_path, "library (HDF5)")->required()->check(CLI::ExistingFile);
+  pl->add_option("--heading-index", heading, "start heading index")->required();
+  pl->add_option("--steering-index", steering, "start alpha_e index into Phi")->required();
+  pl->add_option("-o,--output", svg_path, "SVG to write")->required();
+
+  auto* w = app.add_subcommand("worker", "internal: a solver process reading problems on stdin");
+  w->group("");  // hidden
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*w) return g2t::factory::runWorker(0, 1);
+    if (*b) return build(config_path, out_path, jobs);
+    if (*in) {
+      std::cout << g2t::factory::inspectText(g2t::schema::readLibrary(lib_path));
+      return 0;
+    }
+    if (*pl) {
+      g2t::factory::writePrimitivesSvg(g2t::schema::readLibrary(lib_path, {true, false, false}), heading, steering, svg_path);
+      std::printf("wrote %s\n", svg_path.c_str());
+      return 0;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lattice-factory: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,9 +1,14 @@
-add_library(g2t_runtime_testing STATIC synthetic_library.cpp reference.cpp)
+# Helpers shared by the runtime tests: synthetic library, independent reference search and footprint
+# check, heuristic table built by Dijkstra.
+add_library(g2t_runtime_testing STATIC synthetic_library.cpp reference.cpp heuristic_table.cpp)
 target_link_libraries(g2t_runtime_testing PUBLIC g2t_runtime PRIVATE g2t_warnings)
 target_include_directories(g2t_runtime_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 g2t_add_test(test_runtime_core
   SOURCES test_lattice_state.cpp test_primitive_set.cpp test_collision_checker.cpp
+  LIBS g2t_runtime g2t_runtime_testing)
+g2t_add_test(test_runtime_search
+  SOURCES test_heuristic.cpp test_astar.cpp
   LIBS g2t_runtime g2t_runtime_testing)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)

@@ -9,7 +9,7 @@
 namespace g2t::runtime::synth {
 
 std::map<Key, double> dijkstraAll(const PrimitiveSet& set, const LatticeState& start, const EdgeOk& edge_ok,
-                                  int bound) {
+                                  int bound, double max_cost) {
   using DKey = std::tuple<int, int, int, int, int>;  // + last direction (0 none, 1 fwd, -1 bwd)
   const double sw = set.library().cost.direction_switch_cost;
   std::map<DKey, double> dist;
@@ -29,6 +29,7 @@ std::map<Key, double> dijkstraAll(const PrimitiveSet& set, const LatticeState& s
       const int nx = x + mo.dx, ny = y + mo.dy;
       if (std::abs(nx) > bound || std::abs(ny) > bound) continue;
       const double nd = d + mo.cost + ((dir != 0 && dir != mo.direction) ? sw : 0.0);
+      if (nd > max_cost) continue;
       const DKey nk{nx, ny, mo.end_heading, mo.end_alpha, mo.direction};
       auto it = dist.find(nk);
       if (it != dist.end() && it->second <= nd) continue;

@@ -1,0 +1,195 @@
+// A* (through the Planner) against a plain Dijkstra over the same lattice, independent footprint checks
+// of every returned path, and the failure statuses.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "g2t/runtime/lookup_heuristic.hpp"
+#include "g2t/runtime/planner.hpp"
+#include "heuristic_table.hpp"
+#include "reference.hpp"
+#include "synthetic_library.hpp"
+
+using namespace g2t::runtime;
+
+namespace {
+
+// width x height cells, with `blocks` random axis-aligned obstacles of 1..4 x 1..4 m (deterministic).
+OccupancyGrid randomMap(int width, int height, double res, int blocks, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<uint8_t> cells(static_cast<std::size_t>(width) * height, 0);
+  for (int b = 0; b < blocks; ++b) {
+    const int w = 1 + static_cast<int>(rng() % static_cast<unsigned>(4 / res));
+    const int h = 1 + static_cast<int>(rng() % static_cast<unsigned>(4 / res));
+    const int x0 = static_cast<int>(rng() % static_cast<unsigned>(width - w));
+    const int y0 = static_cast<int>(rng() % static_cast<unsigned>(height - h));
+    for (int y = y0; y < y0 + h; ++y) {
+      for (int x = x0; x < x0 + w; ++x) cells[static_cast<std::size_t>(y) * width + x] = 1;
+    }
+  }
+  return OccupancyGrid(width, height, res, 0.0, 0.0, std::move(cells));
+}
+
+struct Shared {
+  g2t::schema::Library lib = synth::makeSyntheticLibrary();
+  g2t::schema::Library lib_lut = [this] {
+    g2t::schema::Library l = lib;
+    const PrimitiveSet set(l);
+    l.heuristic = synth::buildHeuristicTable(set, 4, 16.0);
+    return l;
+  }();
+};
+Shared& shared() {
+  static Shared s;
+  return s;
+}
+
+LatticeState randomFreeState(std::mt19937& rng, const CollisionChecker& c, int nx, int ny) {
+  for (;;) {
+    const LatticeState s{static_cast<int32_t>(rng() % nx), static_cast<int32_t>(rng() % ny),
+                         static_cast<int16_t>(rng() % 16), static_cast<int16_t>(rng() % 3)};
+    if (c.stateFree(s)) return s;
+  }
+}
+
+// Cost of a plan recomputed from its motions (primitive costs + switch costs).
+double recomputedCost(const g2t::schema::Library& lib, const PlanResult& r) {
+  double c = 0.0;
+  for (std::size_t i = 0; i < r.motions.size(); ++i) {
+    c += lib.primitives[r.motions[i].primitive].cost;
+    if (i > 0 && r.motions[i].direction != r.motions[i - 1].direction) c += lib.cost.direction_switch_cost;
+  }
+  return c;
+}
+
+void checkPlan(const g2t::schema::Library& lib, const OccupancyGrid& grid, const PlanResult& r,
+               const LatticeState& start, const LatticeState& goal) {
+  ASSERT_FALSE(r.path.empty());
+  EXPECT_NEAR(recomputedCost(lib, r), r.cost, 1e-9);
+  ASSERT_FALSE(r.motions.empty());
+  EXPECT_EQ(r.motions.front().from, start);
+  EXPECT_EQ(r.motions.back().to, goal);
+  for (std::size_t i = 1; i < r.motions.size(); ++i) EXPECT_EQ(r.motions[i].from, r.motions[i - 1].to);
+  const double res = lib.lattice.resolution_m;
+  EXPECT_NEAR(r.path.front().x3, start.x * res, 1e-9);
+  EXPECT_NEAR(r.path.back().x3, goal.x * res, 1e-6);
+  EXPECT_NEAR(r.path.back().y3, goal.y * res, 1e-6);
+  EXPECT_NEAR(std::remainder(r.path.back().theta3 - lib.lattice.heading_angles[goal.heading], 2 * M_PI), 0, 1e-6);
+  for (std::size_t i = 1; i < r.path.size(); ++i) {
+    ASSERT_GE(r.path[i].s_m, r.path[i - 1].s_m);
+    ASSERT_LE(std::hypot(r.path[i].x3 - r.path[i - 1].x3, r.path[i].y3 - r.path[i - 1].y3), 0.1 + 1e-9);
+  }
+  EXPECT_FALSE(synth::pathCollides(grid, lib.vehicle, r.path, 0.01)) << "path fails the exact 1 cm check";
+}
+
+void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int starts, int goals) {
+  auto& sh = shared();
+  const OccupancyGrid grid = randomMap(width, width, res, blocks, seed);
+  PlannerOptions eu_opt;
+  eu_opt.use_lookup_table = false;
+  Planner eu(sh.lib, eu_opt);
+  Planner lut(sh.lib_lut);
+  const CollisionChecker checker(eu.footprintsFor(grid), grid);
+  const int n = static_cast<int>(width * res / sh.lib.lattice.resolution_m);
+  std::mt19937 rng(seed + 1);
+  int found = 0, switches = 0, unreachable = 0;
+  for (int si = 0; si < starts; ++si) {
+    const LatticeState start = randomFreeState(rng, checker, n, n);
+    const auto dist = synth::dijkstraAll(
+        eu.primitives(), start, [&](const LatticeState& s, uint32_t m) { return checker.motionFree(s, m); }, 100000);
+    for (int gi = 0; gi < goals; ++gi) {
+      const LatticeState goal = randomFreeState(rng, checker, n, n);
+      const auto it = dist.find({goal.x, goal.y, goal.heading, goal.alpha});
+      for (Planner* p : {&eu, &lut}) {
+        const PlanResult r = p->plan(grid, start, goal);
+        if (it == dist.end()) {
+          EXPECT_EQ(r.status, PlanStatus::kNoPath);
+          ++unreachable;
+          continue;
+        }
+        ASSERT_EQ(r.status, PlanStatus::kFound) << toString(r.status);
+        EXPECT_NEAR(r.cost, it->second, 1e-6) << (p == &eu ? "Euclidean" : "look-up table") << " A* not optimal";
+        checkPlan(sh.lib, grid, r, start, goal);
+        ++found;
+        for (std::size_t i = 1; i < r.motions.size(); ++i) switches += r.motions[i].direction != r.motions[i - 1].direction;
+      }
+    }
+  }
+  EXPECT_GT(found, starts * goals);   // most pairs connected: the test is not vacuous
+  EXPECT_GT(switches, 0);             // direction-switch costs were exercised
+  ::testing::Test::RecordProperty("found", found);
+  ::testing::Test::RecordProperty("unreachable", unreachable);
+}
+
+}  // namespace
+
+TEST(AStar, CostEqualsDijkstraOnRandomMapsSameResolution) { compareWithDijkstra(0.5, 40, 6, 11, 3, 8); }
+
+TEST(AStar, CostEqualsDijkstraOnRandomMapsFinerMap) { compareWithDijkstra(0.25, 64, 5, 23, 1, 8); }
+
+TEST(AStar, EnclosedGoalGivesNoPath) {
+  auto& sh = shared();
+  std::vector<uint8_t> cells(60 * 60, 0);
+  // A closed ring of walls (one cell thick) around a 10 m x 10 m pocket at (15..25, 15..25) m.
+  for (int i = 30; i <= 50; ++i) {
+    cells[30 * 60 + i] = cells[50 * 60 + i] = cells[i * 60 + 30] = cells[i * 60 + 50] = 1;
+  }
+  const OccupancyGrid grid(60, 60, 0.5, 0, 0, cells);
+  Planner planner(sh.lib_lut);
+  const PlanResult r = planner.plan(grid, LatticeState{34, 40, 0, 1}, LatticeState{6, 10, 0, 1});
+  EXPECT_EQ(r.status, PlanStatus::kNoPath);
+  EXPECT_GT(r.stats.expanded, 10u);
+  EXPECT_LT(r.stats.expanded, r.stats.evaluated_edges);
+}
+
+TEST(AStar, InvalidStartAndGoal) {
+  auto& sh = shared();
+  std::vector<uint8_t> cells(40 * 40, 0);
+  cells[20 * 40 + 23] = 1;  // under a rig at (10, 10) m heading 0 (trailer body)
+  const OccupancyGrid grid(40, 40, 0.5, 0, 0, cells);
+  Planner planner(sh.lib);
+  EXPECT_EQ(planner.plan(grid, LatticeState{20, 20, 0, 1}, LatticeState{10, 30, 0, 1}).status,
+            PlanStatus::kInvalidStart);
+  EXPECT_EQ(planner.plan(grid, LatticeState{10, 30, 0, 1}, LatticeState{20, 20, 0, 1}).status,
+            PlanStatus::kInvalidGoal);
+  EXPECT_EQ(planner.plan(grid, LatticeState{1, 30, 0, 1}, LatticeState{10, 30, 0, 1}).status,
+            PlanStatus::kInvalidStart) << "start partly outside the map";
+  EXPECT_THROW(planner.plan(grid, LatticeState{10, 30, 16, 1}, LatticeState{10, 30, 0, 1}), std::invalid_argument);
+}
+
+TEST(AStar, LimitsGiveLimitReached) {
+  auto& sh = shared();
+  const OccupancyGrid grid = randomMap(60, 60, 0.5, 0, 1);
+  PlannerOptions opt;
+  opt.use_lookup_table = false;
+  opt.limits.max_expansions = 50;
+  Planner planner(sh.lib, opt);
+  const PlanResult r = planner.plan(grid, LatticeState{15, 15, 0, 1}, LatticeState{45, 45, 8, 1});
+  EXPECT_EQ(r.status, PlanStatus::kLimitReached);
+  EXPECT_EQ(r.stats.expanded, 50u);
+  opt.limits.max_expansions = 1'000'000;
+  opt.limits.max_states = 200;
+  Planner small(sh.lib, opt);
+  const PlanResult m = small.plan(grid, LatticeState{15, 15, 0, 1}, LatticeState{45, 45, 8, 1});
+  EXPECT_EQ(m.status, PlanStatus::kLimitReached);
+  EXPECT_LE(m.stats.generated, 200u);
+  opt.limits.max_states = 8'000'000;
+  Planner unlimited(sh.lib, opt);
+  EXPECT_EQ(unlimited.plan(grid, LatticeState{15, 15, 0, 1}, LatticeState{45, 45, 8, 1}).status, PlanStatus::kFound);
+}
+
+TEST(AStar, StartEqualsGoalAndSnapping) {
+  auto& sh = shared();
+  const OccupancyGrid grid = randomMap(60, 60, 0.5, 0, 1);
+  Planner planner(sh.lib);
+  const PlanResult same = planner.plan(grid, LatticeState{20, 20, 0, 1}, LatticeState{20, 20, 0, 1});
+  EXPECT_EQ(same.status, PlanStatus::kFound);
+  EXPECT_EQ(same.cost, 0.0);
+  EXPECT_EQ(same.path.size(), 1u);
+  const PlanResult r = planner.plan(grid, ContinuousState{10.1, 9.9, 0.05, 0.0}, ContinuousState{14.0, 10.0, 0.0, 0.0});
+  ASSERT_EQ(r.status, PlanStatus::kFound);
+  EXPECT_EQ(r.start.state, (LatticeState{20, 20, 0, 1}));
+  EXPECT_NEAR(r.start.offsets.position_m, std::hypot(0.1, 0.1), 1e-9);
+  EXPECT_NEAR(r.start.offsets.heading_rad, -0.05, 1e-12);
+  EXPECT_NEAR(r.cost, 4.0, 1e-9);  // two 2-step straights forward
+}

@@ -1,6 +1,7 @@
 // Internal: see h5_reader.hpp.
 #include "h5_reader.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <sstream>
 
@@ -183,12 +184,15 @@ Data Reader::open(const Node& g, const std::string& name, int rank, const Expect
   checkType(t.get(), d.path, e);
   Plist dcpl(H5Dget_create_plist(d.ds.get()));
   if (!dcpl.valid()) fail(d.path, "cannot get creation properties");
+  // Refuse before allocating: uncompressed data must fit in the file, compressed data in its stored
+  // chunks times the largest ratio deflate can reach.
   const bool filtered = H5Pget_nfilters(dcpl.get()) > 0;
   const hsize_t bytes = d.count * e.size;
-  const hsize_t limit = filtered ? file_size_ * kMaxDeflateRatio : file_size_;
-  if (bytes > limit) {
-    fail(d.path, "claims " + std::to_string(d.count) + " elements (" + std::to_string(bytes) +
-                     " bytes), more than a file of " + std::to_string(file_size_) + " bytes can hold");
+  const hsize_t stored = filtered ? std::min<hsize_t>(H5Dget_storage_size(d.ds.get()), file_size_) : file_size_;
+  if (bytes > (filtered ? stored * kMaxDeflateRatio : file_size_)) {
+    fail(d.path, "claims " + std::to_string(d.count) + " elements (" + std::to_string(bytes) + " bytes), more than " +
+                     (filtered ? std::to_string(stored) + " stored compressed bytes" : "a file of " +
+                     std::to_string(file_size_) + " bytes") + " can hold");
   }
   return d;
 }

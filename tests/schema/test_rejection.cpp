@@ -202,27 +202,28 @@ TEST_F(SchemaRejection, NonFiniteAndInvalidValues) {
 }
 
 TEST_F(SchemaRejection, ImplausibleSizeIsNotAllocated) {
-  // A dataspace claiming far more data than the file can hold must be refused before allocating.
-  const std::string p = copy("huge.h5");
-  const hsize_t S = 12 * lib_.primitives.size();
-  replaceDataset(p, "/primitives/traj_u", H5T_IEEE_F64LE, {S});
-  {
-    // Make traj_u's extent huge without storing data: an extendible chunked dataset, never written.
+  // A dataspace claiming far more data than the file (or, compressed, its stored chunks) can hold must be
+  // refused before allocating: an extendible chunked /primitives/traj_t of 2^36 samples, never written.
+  for (bool compressed : {false, true}) {
+    const std::string p = copy(compressed ? "huge_deflate.h5" : "huge.h5");
     const hid_t f = H5Fopen(p.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(f, 0);
-    H5Ldelete(f, "/primitives/traj_t", H5P_DEFAULT);
+    ASSERT_GE(H5Ldelete(f, "/primitives/traj_t", H5P_DEFAULT), 0);
     const hsize_t dims = hsize_t{1} << 36, chunk = 1024;
     const hid_t s = H5Screate_simple(1, &dims, nullptr);
     const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
     H5Pset_chunk(dcpl, 1, &chunk);
+    if (compressed) H5Pset_deflate(dcpl, 4);
     const hid_t d = H5Dcreate2(f, "/primitives/traj_t", H5T_IEEE_F64LE, s, H5P_DEFAULT, dcpl, H5P_DEFAULT);
     ASSERT_GE(d, 0);
     H5Dclose(d);
     H5Pclose(dcpl);
     H5Sclose(s);
     H5Fclose(f);
+    const std::string msg = rejection(p);
+    EXPECT_CONTAINS(msg, "/primitives/traj_t: claims 68719476736 elements");
+    EXPECT_CONTAINS(msg, compressed ? "stored compressed bytes" : "bytes can hold");
   }
-  EXPECT_CONTAINS(rejection(p), "more than a file of");
 }
 
 }  // namespace

@@ -39,8 +39,9 @@ struct SweptFootprintOptions {
   /// delta above, as a fraction of the map cell size. Smaller: less over-approximation (delta / 2 per
   /// side) but more steps, i.e. slower precomputation (the table itself barely grows, cells are
   /// deduplicated). 0.25 grows the rectangles by 1/8 cell - small against the up-to-one-cell
-  /// quantisation of conservative rasterisation - and precomputes a 3000-primitive library in about a
-  /// second.
+  /// quantisation of conservative rasterisation. Measured: 576 motions of a 6 m test rig on a 0.25 m
+  /// map in ~0.1 s (bench_runtime); cost grows with swept area / delta, so a full-size library of
+  /// ~3300 primitives should take seconds - once per map resolution, not per plan.
   double max_point_step_cells = 0.25;
 };
 

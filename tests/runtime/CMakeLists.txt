@@ -14,3 +14,7 @@ g2t_add_test(test_runtime_search
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
   add_subdirectory(io)
 endif()
+
+if(TARGET g2t_schema)
+  g2t_add_test(test_runtime_loader SOURCES test_library_loader.cpp LIBS g2t_runtime g2t_runtime_testing)
+endif()

@@ -33,3 +33,7 @@ install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
   add_subdirectory(io)
 endif()
+
+if(TARGET g2t_runtime_io AND TARGET g2t_schema)
+  add_subdirectory(apps)
+endif()

@@ -2,3 +2,7 @@ g2t_add_test(test_factory_config SOURCES test_config.cpp test_targets.cpp LIBS g
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ocp/CMakeLists.txt)
   add_subdirectory(ocp)
 endif()
+
+g2t_add_test(test_factory_build SOURCES test_build.cpp LIBS g2t_factory g2t_ocp g2t_schema)
+target_compile_definitions(test_factory_build PRIVATE G2T_FACTORY_EXE="$<TARGET_FILE:lattice-factory>")
+add_dependencies(test_factory_build lattice-factory)

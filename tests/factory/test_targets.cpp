@@ -58,9 +58,14 @@ TEST(Targets, RuleEndsStraightMotionsOnTheHeadingLine) {
 TEST(Targets, TighterLevelsEndCloser) {
   const FactoryConfig c = paper();
   const auto lat = makeLattice(c);
-  std::map<std::pair<int, int>, std::vector<double>> dist;  // (dk, end alpha) -> distance per level
-  for (const auto& t : posedTransitions(c, lat, {0, 1})) dist[{t.dk, t.end_alpha}].push_back(std::hypot(t.dx, t.dy));
-  for (const auto& [k, d] : dist) {
-    for (std::size_t i = 1; i < d.size(); ++i) EXPECT_LT(d[i], d[i - 1]);
+  std::map<std::pair<int, int>, std::map<int, double>> dist;  // (dk, end alpha) -> level -> distance
+  for (const auto& t : posedTransitions(c, lat, {0, 1})) dist[{t.dk, t.end_alpha}][t.level] = std::hypot(t.dx, t.dy);
+  for (const auto& [k, by_level] : dist) {
+    EXPECT_EQ(by_level.size(), c.primitives.levels.size()) << "levels collapsed for dk " << k.first;
+    double prev = 1e9;
+    for (const auto& [level, d] : by_level) {
+      EXPECT_LT(d, prev) << "dk " << k.first << " level " << level;
+      prev = d;
+    }
   }
 }

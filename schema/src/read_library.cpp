@@ -295,7 +295,13 @@ Library readLibrary(const std::string& path, const ReadOptions& options) {
     const std::string detail = h5::lastError();
     throw FormatError(path, "/", "not an HDF5 file (no HDF5 signature)" + (detail.empty() ? "" : " (HDF5: " + detail + ")"));
   }
-  h5::File f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
+  // STRONG: closing the file also closes anything HDF5 left open internally on an error path (seen with
+  // corrupt object headers), so no identifier outlives the call.
+  h5::Plist fapl(H5Pcreate(H5P_FILE_ACCESS));
+  if (!fapl.valid() || H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG) < 0) {
+    Reader(path, 0).fail("/", "cannot create a file access property list");
+  }
+  h5::File f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()));
   if (!f.valid()) Reader(path, 0).fail("/", "cannot open as HDF5: corrupt or truncated");
   try {
     return readOpen(path, f.get(), options);

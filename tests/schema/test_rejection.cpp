@@ -226,5 +226,42 @@ TEST_F(SchemaRejection, ImplausibleSizeIsNotAllocated) {
   }
 }
 
+// Random byte damage anywhere in the file: every read either succeeds with a valid Library (the damage
+// hit bytes that are still plausible, e.g. inside a description string) or throws FormatError, silently.
+// Known HDF5 1.10.8 behaviour: a few damaged object headers make HDF5 print "infinite loop closing
+// library" when the process exits (h5dump does the same on those files); nothing is printed during the call.
+// Damage is not always detectable: the file format has no checksums over these (v1) headers or raw data.
+TEST_F(SchemaRejection, RandomByteDamageGivesFormatErrorOrValidLibrary) {
+#if defined(__SANITIZE_ADDRESS__)
+  // Damaged headers make HDF5 itself attempt terabyte mallocs (which ASan aborts on instead of returning
+  // null) and leak on its error paths; neither is ours to fix, so this test runs in normal builds only.
+  GTEST_SKIP() << "HDF5's error paths are not sanitizer-clean";
+#endif
+  for (int level : {0, 4}) {
+    WriteOptions opt;
+    opt.deflate_level = level;
+    writeLibrary(syntheticLibrary(1, 6, true), valid_, opt);
+    const auto bytes = fileBytes(valid_);
+    uint64_t state = 12345 + level;
+    auto next = [&state] { return (state = state * 6364136223846793005ULL + 1442695040888963407ULL) >> 33; };
+    int rejected = 0;
+    for (int i = 0; i < 150; ++i) {
+      auto damaged = bytes;
+      for (int k = 0; k < 1 + i % 8; ++k) damaged[next() % damaged.size()] = static_cast<char>(next() & 0xff);
+      const std::string p = dir_ + "/damaged.h5";
+      writeBytes(p, damaged);
+      ::testing::internal::CaptureStderr();
+      try {
+        readLibrary(p);
+      } catch (const FormatError& e) {
+        ++rejected;
+        EXPECT_NE(std::string(e.what()).find(p), std::string::npos);
+      }
+      EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << "damage round " << i;
+    }
+    EXPECT_GT(rejected, 10) << "deflate " << level;
+  }
+}
+
 }  // namespace
 }  // namespace g2t::schema::test

@@ -66,6 +66,10 @@ struct Primitive {
   double verify_pos_err_m = 0.0;    ///< end error after independent re-integration, m
   double verify_ang_err_rad = 0.0;  ///< largest end angle error after re-integration, rad
   bool reduced_away = false;   ///< removed by the reduction of Section IV-B (kept for traceability)
+  /// Only for reduced_away primitives (else empty): indices into Library::primitives of the sequence of
+  /// kept primitives that makes the same transition (chained from this start to this end, first and last
+  /// of this direction) at a cost <= m * cost. Empty for a reduced primitive = no record (older files).
+  std::vector<int32_t> replaced_by;
 
   std::size_t samples() const { return t.size(); }
   double state(std::size_t i, int k) const { return states[i * 7 + static_cast<std::size_t>(k)]; }
@@ -122,10 +126,13 @@ struct Provenance {
 /// Free-space cost-to-go table (HLUT, filled by the factory's reduction step; optional).
 struct HeuristicTable {
   int32_t radius_cells = 0;   ///< table covers |dx|, |dy| <= radius_cells
+  /// Cost cut-off C of the Dijkstra that filled the table, m: entries hold min(true cost, C). 0 = unknown.
+  double cost_cap_m = 0.0;
   /// Canonical start states the table is stored for (heading index, alpha index), one slab each.
   std::vector<int32_t> start_heading, start_alpha;
   /// cost[slab][(dy + R) * W + (dx + R)][end_heading * A + end_alpha], W = 2R + 1, A = alpha count;
-  /// infinity where unreachable within the radius. float to halve the size.
+  /// infinity where unreachable within the radius (the factory stores min(true cost, cost_cap_m), never
+  /// infinity). float to halve the size.
   std::vector<float> cost;
 };
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "g2t/factory/build.hpp"
 #include "g2t/factory/config.hpp"
 #include "g2t/factory/inspect.hpp"
+#include "g2t/factory/sweep.hpp"
 #include "g2t/factory/worker_protocol.hpp"
 #include "g2t/schema/library_io.hpp"
 
@@ -84,6 +86,12 @@ int main(int argc, char** argv) {
   pl->add_option("--steering-index", steering, "start alpha_e index into Phi")->required();
   pl->add_option("-o,--output", svg_path, "SVG to write")->required();
 
+  std::string sweep_path, sweep_out;
+  auto* sw = app.add_subcommand("sweep", "build one library per point of a sweep (fleets, benchmark grids) with an index");
+  sw->add_option("sweep", sweep_path, "sweep file (YAML), e.g. configs/sweeps/fleet.yaml")->required()->check(CLI::ExistingFile);
+  sw->add_option("-o,--output", sweep_out, "output folder: libraries, index.csv, index.json")->required();
+  sw->add_option("-j,--jobs", jobs, "solver processes shared by all points (default: all cores)")->check(CLI::Range(1, 256));
+
   auto* w = app.add_subcommand("worker", "internal: a solver process reading problems on stdin");
   w->group("");  // hidden
 
@@ -91,6 +99,17 @@ int main(int argc, char** argv) {
   try {
     if (*w) return g2t::factory::runWorker(0, 1);
     if (*b) return build(config_path, out_path, jobs);
+    if (*sw) {
+      g2t::factory::SweepOptions so;
+      so.workers = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto entries = g2t::factory::runSweep(g2t::factory::loadSweep(sweep_path), sweep_out, so);
+      int failed = 0;
+      for (const auto& e : entries) failed += e.status == "failed";
+      std::printf("sweep: %zu points, %d failed, %.1f s with %d workers; index in %s/index.csv\n", entries.size(), failed,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), so.workers, sweep_out.c_str());
+      return failed ? 3 : 0;
+    }
     if (*in) {
       std::cout << g2t::factory::inspectText(g2t::schema::readLibrary(lib_path));
       return 0;

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <tuple>
@@ -95,7 +96,12 @@ schema::Library buildLibrary(const FactoryConfig& config, const BuildOptions& op
   const ForwardPlan plan = planForward(config, lat);
   const int n = static_cast<int>(plan.ocps.size());
   std::vector<Solved> solved(n);
-  WorkerPool pool(options.worker_executable.empty() ? WorkerPool::selfExecutable() : options.worker_executable, options.workers);
+  std::unique_ptr<WorkerPool> own_pool;
+  if (!options.pool) {
+    own_pool = std::make_unique<WorkerPool>(
+        options.worker_executable.empty() ? WorkerPool::selfExecutable() : options.worker_executable, options.workers);
+  }
+  WorkerPool& pool = options.pool ? *options.pool : *own_pool;
   const ocp::OcpOptions opts = ocpOptions(config);
   const double hard_timeout = 2.0 * config.solver.time_limit_s + 1.0;
 

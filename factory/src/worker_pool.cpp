@@ -95,20 +95,35 @@ void WorkerPool::reap(Process& p, bool kill_first, std::string* detail) {
 }
 
 WorkerPool::Process WorkerPool::acquire() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!idle_.empty()) {
-      Process p = idle_.back();
-      idle_.pop_back();
-      return p;
-    }
+  std::unique_lock<std::mutex> lock(mutex_);
+  released_.wait(lock, [&] { return !idle_.empty() || live_ < workers_; });
+  if (!idle_.empty()) {
+    Process p = idle_.back();
+    idle_.pop_back();
+    return p;
   }
-  return spawn();
+  ++live_;
+  lock.unlock();
+  try {
+    return spawn();
+  } catch (...) {
+    lock.lock();
+    --live_;
+    released_.notify_one();
+    throw;
+  }
 }
 
 void WorkerPool::release(Process p) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  idle_.push_back(p);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (p.pid >= 0) {
+      idle_.push_back(p);
+    } else {
+      --live_;  // the process died or was killed; a new one may be started
+    }
+  }
+  released_.notify_one();
 }
 
 SolveOutcome WorkerPool::solve(const SolveRequest& request, double hard_timeout_s) {
@@ -120,6 +135,7 @@ SolveOutcome WorkerPool::solve(const SolveRequest& request, double hard_timeout_
     out.kind = kind;
     std::string detail;
     reap(p, kill, &detail);
+    release(p);  // p is now empty: frees the slot
     if (out.detail.empty()) out.detail = detail;
     out.wall_time_s = std::chrono::duration<double>(Clock::now() - start).count();
     return out;

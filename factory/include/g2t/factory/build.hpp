@@ -25,9 +25,13 @@ struct BuildProgress {
   double elapsed_s = 0.0;
 };
 
+class WorkerPool;
+
 struct BuildOptions {
   int workers = 1;                 ///< solver processes (and TBB arena size)
   std::string worker_executable;   ///< started as `<exe> worker`; empty = this executable
+  /// A pool shared with other builds (a sweep); null = the build starts its own pool of `workers`.
+  WorkerPool* pool = nullptr;
   /// Called from worker threads (serialise inside if needed) after every finished OCP.
   std::function<void(const BuildProgress&)> on_progress;
 };

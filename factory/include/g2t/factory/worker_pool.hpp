@@ -5,9 +5,10 @@
 /// `<exe> worker`, solving one problem at a time from its stdin. A solve that crashes the worker or
 /// exceeds the hard time limit kills only that process; the next solve starts a fresh one.
 ///
-/// solve() is thread-safe; call it from at most `workers` threads at once (e.g. from TBB tasks in an arena
-/// of that size) - each call holds one process for its duration.
+/// solve() is thread-safe. At most `workers` processes exist; a call beyond that waits for a free one, so
+/// several builds (e.g. the points of a sweep) can share one pool.
 
+#include <condition_variable>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -55,7 +56,9 @@ class WorkerPool {
   std::string exe_;
   int workers_;
   std::mutex mutex_;
+  std::condition_variable released_;
   std::vector<Process> idle_;
+  int live_ = 0;  ///< processes idle or in use; never more than workers_
 };
 
 }  // namespace g2t::factory

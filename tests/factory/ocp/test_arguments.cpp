@@ -4,10 +4,27 @@
 #include <limits>
 #include <string>
 
-#include "test_support.hpp"
+#include "g2t/factory/ocp/end_states.hpp"
+#include "g2t/factory/ocp/ocp.hpp"
 
 using namespace g2t;
 using namespace g2t::factory::ocp;
+
+namespace {
+
+model::State<double> eqState(double x3, double y3, double theta3, double alpha_e) {
+  return equilibriumState(model::Geometry{}, x3, y3, theta3, alpha_e);
+}
+
+/// 90-degree left turn from the straight equilibrium at the origin to (20, 20, pi/2), straight.
+OcpSpec leftTurn90() {
+  OcpSpec s;
+  s.x0 = eqState(0, 0, 0, 0);
+  s.xf = eqState(20, 20, M_PI / 2, 0);
+  return s;
+}
+
+}  // namespace
 
 namespace {
 
@@ -26,11 +43,11 @@ void expectRejected(const OcpSpec& spec, const OcpOptions& o, const std::string&
 TEST(OcpArguments, TooFewIntervals) {
   OcpOptions o;
   o.intervals = 1;
-  expectRejected(testing::leftTurn90(), o, "intervals = 1");
+  expectRejected(leftTurn90(), o, "intervals = 1");
 }
 
 TEST(OcpArguments, NaNInStartState) {
-  OcpSpec s = testing::leftTurn90();
+  OcpSpec s = leftTurn90();
   s.x0(model::kBeta2) = std::numeric_limits<double>::quiet_NaN();
   expectRejected(s, OcpOptions{}, "x0.beta2");
 }
@@ -39,23 +56,23 @@ TEST(OcpArguments, TimeBoundsOutOfOrder) {
   OcpOptions o;
   o.T_min = 50.0;
   o.T_max = 50.0;
-  expectRejected(testing::leftTurn90(), o, "T_max = 50");
+  expectRejected(leftTurn90(), o, "T_max = 50");
 }
 
 TEST(OcpArguments, NonZeroEndSteeringRate) {
-  OcpSpec s = testing::leftTurn90();
+  OcpSpec s = leftTurn90();
   s.xf(model::kOmega) = 0.1;
   expectRejected(s, OcpOptions{}, "xf.omega");
 }
 
 TEST(OcpArguments, EndStateOutsidePathBound) {
-  OcpSpec s = testing::leftTurn90();
+  OcpSpec s = leftTurn90();
   s.x0(model::kAlpha) = 0.7;  // above 0.8 * pi/4
   expectRejected(s, OcpOptions{}, "x0.alpha");
 }
 
 TEST(OcpArguments, BadRigIsRejected) {
-  OcpSpec s = testing::leftTurn90();
+  OcpSpec s = leftTurn90();
   s.geometry.L3 = -1.0;
   expectRejected(s, OcpOptions{}, "geometry.L3");
 }

@@ -8,10 +8,27 @@
 #include "g2t/factory/ocp/initial_guess.hpp"
 #include "g2t/factory/ocp/ipopt_problem.hpp"
 #include "g2t/factory/ocp/transcription.hpp"
-#include "test_support.hpp"
+#include "g2t/factory/ocp/end_states.hpp"
+#include "g2t/factory/ocp/ocp.hpp"
 
 using namespace g2t;
 using namespace g2t::factory::ocp;
+
+namespace {
+
+model::State<double> eqState(double x3, double y3, double theta3, double alpha_e) {
+  return equilibriumState(model::Geometry{}, x3, y3, theta3, alpha_e);
+}
+
+/// 90-degree left turn from the straight equilibrium at the origin to (20, 20, pi/2), straight.
+OcpSpec leftTurn90() {
+  OcpSpec s;
+  s.x0 = eqState(0, 0, 0, 0);
+  s.xf = eqState(20, 20, M_PI / 2, 0);
+  return s;
+}
+
+}  // namespace
 
 namespace {
 
@@ -20,8 +37,8 @@ constexpr int kN = 6;  // small: dense finite differences over all variables
 /// A non-trivial point: the curvature guess of a transition to a turning equilibrium, randomly perturbed.
 std::vector<double> testPoint(const HermiteSimpson& nlp) {
   OcpSpec spec;
-  spec.x0 = testing::equilibriumState(0, 0, 0, 0);
-  spec.xf = testing::equilibriumState(18, 4, M_PI / 8, 0.2115);
+  spec.x0 = eqState(0, 0, 0, 0);
+  spec.xf = eqState(18, 4, M_PI / 8, 0.2115);
   std::vector<double> z = initialGuess(nlp, spec, OcpOptions{}, GuessSettings{});
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> d(-0.1, 0.1);
@@ -115,10 +132,11 @@ TEST(OcpDerivatives, LagrangianHessianMatchesCentralDifferencesOfGradients) {
 
 TEST(OcpDerivatives, IpoptSecondOrderCheckerFindsNoErrors) {
   OcpOptions o;
+  o.intervals = kN;  // Ipopt checks each constraint's Hessian separately: cost ~ n m Jacobian evaluations
   o.derivative_test = true;
   o.derivative_test_tol = 1e-5;
   o.max_iter = 3;  // the checker runs before the first iteration
-  const OcpResult r = solve(testing::leftTurn90(), o);
+  const OcpResult r = solve(leftTurn90(), o);
   EXPECT_EQ(r.derivative_errors, 0) << "largest relative error " << r.max_derivative_error;
   EXPECT_LT(r.max_derivative_error, 1e-5);
 }

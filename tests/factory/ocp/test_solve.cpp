@@ -3,15 +3,32 @@
 #include <gtest/gtest.h>
 
 #include "g2t/model/integrate.hpp"
-#include "test_support.hpp"
+#include "g2t/factory/ocp/end_states.hpp"
+#include "g2t/factory/ocp/ocp.hpp"
 
 using namespace g2t;
 using namespace g2t::factory::ocp;
 
 namespace {
 
+model::State<double> eqState(double x3, double y3, double theta3, double alpha_e) {
+  return equilibriumState(model::Geometry{}, x3, y3, theta3, alpha_e);
+}
+
+/// 90-degree left turn from the straight equilibrium at the origin to (20, 20, pi/2), straight.
+OcpSpec leftTurn90() {
+  OcpSpec s;
+  s.x0 = eqState(0, 0, 0, 0);
+  s.xf = eqState(20, 20, M_PI / 2, 0);
+  return s;
+}
+
+}  // namespace
+
+namespace {
+
 const OcpResult& turnResult() {
-  static const OcpResult r = solve(testing::leftTurn90(), OcpOptions{});
+  static const OcpResult r = solve(leftTurn90(), OcpOptions{});
   return r;
 }
 
@@ -35,7 +52,7 @@ TEST(OcpSolve, LeftTurn90Converges) {
 
 TEST(OcpSolve, LeftTurn90MeetsBoundaryConditions) {
   const OcpResult& r = turnResult();
-  const OcpSpec spec = testing::leftTurn90();
+  const OcpSpec spec = leftTurn90();
   ASSERT_TRUE(r.converged);
   for (int i = 0; i < model::kStateDim; ++i) {
     EXPECT_NEAR(r.state(0)(i), spec.x0(i), 1e-6) << "x0 component " << i;
@@ -61,7 +78,7 @@ TEST(OcpSolve, LeftTurn90RespectsEveryBoundAtEverySample) {
 
 TEST(OcpSolve, ReintegratedControlReachesTarget) {
   const OcpResult& r = turnResult();
-  const OcpSpec spec = testing::leftTurn90();
+  const OcpSpec spec = leftTurn90();
   ASSERT_TRUE(r.converged);
   const model::State<double> x =
       model::integrate(spec.geometry, spec.x0, r.T, 1.0, [&](double t) { return controlAt(r, t); }, 1e-3);
@@ -79,8 +96,8 @@ TEST(OcpSolve, ControlAtInterpolatesTheSamples) {
 
 TEST(OcpSolve, StraightTargetNeedsNoSteering) {
   OcpSpec spec;
-  spec.x0 = testing::equilibriumState(0, 0, 0, 0);
-  spec.xf = testing::equilibriumState(8, 0, 0, 0);
+  spec.x0 = eqState(0, 0, 0, 0);
+  spec.xf = eqState(8, 0, 0, 0);
   const OcpResult r = solve(spec);
   ASSERT_TRUE(r.converged);
   EXPECT_NEAR(r.T, 8.0, 1e-6);
@@ -89,7 +106,7 @@ TEST(OcpSolve, StraightTargetNeedsNoSteering) {
 
 TEST(OcpSolve, UnwrappedTargetHeadingIsKept) {
   // Heading 2 pi + pi/2 is a different problem than pi/2 (a full extra turn): the solver must not wrap it.
-  OcpSpec spec = testing::leftTurn90();
+  OcpSpec spec = leftTurn90();
   spec.x0(model::kTheta3) += 2 * M_PI;
   spec.xf(model::kTheta3) += 2 * M_PI;
   const OcpResult r = solve(spec);
@@ -101,8 +118,8 @@ TEST(OcpSolve, UnwrappedTargetHeadingIsKept) {
 
 TEST(OcpSolve, InfeasibleLaneChangeFailsQuicklyWithoutThrowing) {
   OcpSpec spec;  // 2 m lateral within 20 m: more than the rig can do between straight equilibria
-  spec.x0 = testing::equilibriumState(0, 0, 0, 0);
-  spec.xf = testing::equilibriumState(20, 2, 0, 0);
+  spec.x0 = eqState(0, 0, 0, 0);
+  spec.xf = eqState(20, 2, 0, 0);
   OcpResult r;
   ASSERT_NO_THROW(r = solve(spec));
   EXPECT_FALSE(r.converged);

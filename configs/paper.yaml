@@ -13,9 +13,9 @@ lattice:
 primitives:
   heading_changes: [0, 1, -1, 2, -2, 4, -4]   # heading steps of 22.5 degrees
   levels:                            # three complexity levels (Fig. 3), roomiest first
-    - {turn_radius_m: 24.0, straight_length_m: 8.0}
-    - {turn_radius_m: 18.0, straight_length_m: 4.0}
-    - {turn_radius_m: 13.0, straight_length_m: 2.0}
+    - {turn_radius_m: 24.0, curvature_ramp_L3: 2.0, straight_length_m: 8.0}
+    - {turn_radius_m: 18.0, curvature_ramp_L3: 1.5, straight_length_m: 4.0}
+    - {turn_radius_m: 13.0, curvature_ramp_L3: 1.0, straight_length_m: 2.0}
 
 cost:
   backward_factor: 1.5               # backward metres cost 1.5 forward metres
@@ -24,9 +24,9 @@ cost:
 solver:
   intervals: 40                      # Hermite-Simpson intervals
   time_weight: 0.0                   # the paper's objective: integral of 10 omega^2 + u^2 only
-  max_iterations: 200
+  max_iterations: 80
   tolerance: 1.0e-8
-  time_limit_s: 5.0
+  time_limit_s: 1.0
 
 verification:
   position_tol_m: 1.0e-3
@@ -35,4 +35,4 @@ verification:
 
 reduction:
   m: 1.2
-  heuristic_radius_m: 40.0
+  heuristic_radius_m: 10.0   # m; build time ~ radius^2 (5 s budget on 2 cores), see factory/include/g2t/factory/config.hpp

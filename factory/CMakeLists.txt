@@ -6,6 +6,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_package(nlohmann_json REQUIRED)
 
 # The optimal-control problem of eq. (4) (Ipopt, Hermite-Simpson): target g2t_ocp.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/ocp/CMakeLists.txt)
@@ -29,12 +30,15 @@ add_library(g2t_factory STATIC
   src/provenance.cpp
   src/build.cpp
   src/inspect.cpp
-  src/plot.cpp)
+  src/plot.cpp
+  src/reduction.cpp
+  src/heuristic_table.cpp
+  src/sweep.cpp)
 target_include_directories(g2t_factory PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(g2t_factory PRIVATE G2T_GIT_DESCRIBE="${G2T_GIT_DESCRIBE}")
 target_link_libraries(g2t_factory
   PUBLIC g2t_model g2t_schema g2t_ocp
-  PRIVATE yaml-cpp TBB::tbb OpenSSL::Crypto PkgConfig::IPOPT ${HDF5_C_LIBRARIES} g2t_warnings)
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json TBB::tbb OpenSSL::Crypto PkgConfig::IPOPT ${HDF5_C_LIBRARIES} g2t_warnings)
 target_include_directories(g2t_factory PRIVATE ${HDF5_C_INCLUDE_DIRS})
 
 add_executable(lattice-factory apps/lattice_factory.cpp)

@@ -5,6 +5,8 @@
 #include <oneapi/tbb/task_arena.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <atomic>
 #include <chrono>
 #include <memory>
@@ -43,7 +45,15 @@ model::State<double> latticeState(const schema::LatticeInfo& lat, double x, doub
 ocp::OcpSpec specOf(const FactoryConfig& c, const schema::LatticeInfo& lat, const Transition& t) {
   ocp::OcpSpec s;
   s.geometry = c.vehicle.geometry;
+  // The solver works inside the bounds by solver.bound_margin (see SolverConfig); verification uses the
+  // true ones.
+  const double keep = 1.0 - c.solver.bound_margin;
   s.limits = c.vehicle.limits;
+  s.limits.beta3_max *= keep;
+  s.limits.beta2_max *= keep;
+  s.limits.alpha_max *= keep;
+  s.limits.omega_max *= keep;
+  s.limits.u_max *= keep;
   const double th = lat.heading_angles[t.start_heading];
   s.x0 = latticeState(lat, 0.0, 0.0, th, t.start_alpha);
   s.xf = latticeState(lat, t.dx * lat.resolution_m, t.dy * lat.resolution_m, th + headingChange(lat, t.start_heading, t.dk),
@@ -76,6 +86,8 @@ std::string solverOptionsText(const FactoryConfig& c) {
      << "acceptable_tol " << o.acceptable_tol << "\nacceptable_constr_viol_tol " << o.acceptable_constr_viol_tol << "\n"
      << "acceptable_iter " << o.acceptable_iter << "\nmax_iter " << o.max_iter << "\n"
      << "max_cpu_time " << o.max_cpu_time_s << "\n"
+     << "bound_margin " << c.solver.bound_margin << "\n"
+     << "retry_intervals " << c.solver.retry_intervals << "\n"
      << "hessian_approximation exact\nlinear_solver mumps\n"
      << "verify_step_m " << c.verify.step_m << "\nverify_position_tol_m " << c.verify.position_tol_m << "\n"
      << "verify_angle_tol_rad " << c.verify.angle_tol_rad << "\n";
@@ -120,8 +132,21 @@ schema::Library buildLibrary(const FactoryConfig& config, const BuildOptions& op
       s.record.dy = t.dy;
       s.record.level = static_cast<int8_t>(t.level);
       const ocp::OcpSpec spec = specOf(config, lat, t);
-      const SolveOutcome out = pool.solve({spec, opts}, hard_timeout);
-      s.record.solve_time_s = out.wall_time_s;
+      ocp::OcpSpec truth = spec;
+      truth.limits = config.vehicle.limits;
+      SolveOutcome out = pool.solve({spec, opts}, hard_timeout);
+      double solve_time = out.wall_time_s;
+      if (out.kind == SolveOutcome::Kind::kReturned && out.result.converged) {
+        s.verification = verify(truth, out.result, config.verify);
+        if (!s.verification.accepted && config.solver.retry_intervals > 0) {
+          ocp::OcpOptions finer = opts;
+          finer.intervals = config.solver.retry_intervals;
+          out = pool.solve({spec, finer}, hard_timeout);
+          solve_time += out.wall_time_s;
+          if (out.kind == SolveOutcome::Kind::kReturned && out.result.converged) s.verification = verify(truth, out.result, config.verify);
+        }
+      }
+      s.record.solve_time_s = solve_time;
       using K = SolveOutcome::Kind;
       if (out.kind == K::kCrashed) {
         s.record.status = schema::OcpStatus::kCrashed;
@@ -133,8 +158,12 @@ schema::Library buildLibrary(const FactoryConfig& config, const BuildOptions& op
         s.record.iterations = out.result.iterations;
         s.record.objective = out.result.objective;
         if (out.result.converged) {
-          s.verification = verify(spec, out.result, config.verify);
           s.record.status = s.verification.accepted ? schema::OcpStatus::kSolved : schema::OcpStatus::kRejected;
+          if (!s.verification.accepted && std::getenv("G2T_DEBUG_REJECTIONS")) {
+            std::fprintf(stderr, "rejected OCP %d: position error %.3g m, angle error %.3g rad, worst bound %s by %.3g\n", i,
+                         s.verification.position_error_m, s.verification.angle_error_rad, s.verification.worst_bound.c_str(),
+                         s.verification.worst_bound_excess);
+          }
         } else if (out.result.infeasible) {
           s.record.status = schema::OcpStatus::kInfeasible;
         } else if (out.result.ipopt_status == kIpoptMaxCpuTimeExceeded) {

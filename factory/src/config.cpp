@@ -257,8 +257,9 @@ FactoryConfig parseConfig(const std::string& text, const std::string& file) {
       c.primitives.levels.clear();
       for (std::size_t i = 0; i < lv.size(); ++i) {
         const std::string k = "primitives.levels[" + std::to_string(i) + "]";
-        r.checkKeys(lv[i], k, {"turn_radius_m", "straight_length_m"});
-        c.primitives.levels.push_back({r.number(lv[i], k, "turn_radius_m", 0, true), r.number(lv[i], k, "straight_length_m", 0, true)});
+        r.checkKeys(lv[i], k, {"turn_radius_m", "curvature_ramp_L3", "straight_length_m"});
+        c.primitives.levels.push_back({r.number(lv[i], k, "turn_radius_m", 0, true), r.number(lv[i], k, "curvature_ramp_L3", 0, true),
+                                       r.number(lv[i], k, "straight_length_m", 0, true)});
       }
     }
   }
@@ -268,13 +269,16 @@ FactoryConfig parseConfig(const std::string& text, const std::string& file) {
     c.cost.direction_switch_cost = r.number(n, "cost", "direction_switch_cost", c.cost.direction_switch_cost);
   }
   if (const YAML::Node n = root["solver"]) {
-    r.checkKeys(n, "solver", {"intervals", "time_weight", "max_iterations", "tolerance", "time_limit_s"});
+    r.checkKeys(n, "solver", {"intervals", "time_weight", "max_iterations", "tolerance", "time_limit_s", "bound_margin",
+                              "retry_intervals"});
     auto& s = c.solver;
     s.intervals = r.integer(n, "solver", "intervals", s.intervals);
     s.time_weight = r.number(n, "solver", "time_weight", s.time_weight);
     s.max_iterations = r.integer(n, "solver", "max_iterations", s.max_iterations);
     s.tolerance = r.number(n, "solver", "tolerance", s.tolerance);
     s.time_limit_s = r.number(n, "solver", "time_limit_s", s.time_limit_s);
+    s.bound_margin = r.number(n, "solver", "bound_margin", s.bound_margin);
+    s.retry_intervals = r.integer(n, "solver", "retry_intervals", s.retry_intervals);
   }
   if (const YAML::Node n = root["verification"]) {
     r.checkKeys(n, "verification", {"position_tol_m", "angle_tol_rad", "step_m"});
@@ -348,6 +352,9 @@ void validate(const FactoryConfig& c) {
     const auto& l = c.primitives.levels[i];
     const std::string k = "primitives.levels[" + std::to_string(i) + "]";
     if (!(l.turn_radius_m > 0.0)) r.fail(k + ".turn_radius_m", "must be positive, got " + fmt(l.turn_radius_m));
+    if (!(l.curvature_ramp_L3 > 0.0 && l.curvature_ramp_L3 <= 20.0)) {
+      r.fail(k + ".curvature_ramp_L3", "must be in (0, 20] trailer lengths, got " + fmt(l.curvature_ramp_L3));
+    }
     if (!(l.straight_length_m > 0.0)) r.fail(k + ".straight_length_m", "must be positive, got " + fmt(l.straight_length_m));
   }
   if (!(c.cost.backward_factor >= 1.0)) {
@@ -360,6 +367,10 @@ void validate(const FactoryConfig& c) {
   if (s.max_iterations < 1) r.fail("solver.max_iterations", "must be positive, got " + std::to_string(s.max_iterations));
   if (!(s.tolerance > 0.0 && s.tolerance < 1.0)) r.fail("solver.tolerance", "must be in (0, 1), got " + fmt(s.tolerance));
   if (!(s.time_limit_s > 0.0)) r.fail("solver.time_limit_s", "must be positive, got " + fmt(s.time_limit_s));
+  if (s.retry_intervals != 0 && (s.retry_intervals <= s.intervals || s.retry_intervals > 1000)) {
+    r.fail("solver.retry_intervals", "must be 0 (no retry) or in (intervals, 1000], got " + std::to_string(s.retry_intervals));
+  }
+  if (!(s.bound_margin >= 0.0 && s.bound_margin < 0.5)) r.fail("solver.bound_margin", "must be in [0, 0.5), got " + fmt(s.bound_margin));
   const auto& v = c.verify;
   if (!(v.position_tol_m > 0.0)) r.fail("verification.position_tol_m", "must be positive, got " + fmt(v.position_tol_m));
   if (!(v.angle_tol_rad > 0.0)) r.fail("verification.angle_tol_rad", "must be positive, got " + fmt(v.angle_tol_rad));
@@ -400,7 +411,7 @@ std::string resolvedYaml(const FactoryConfig& c) {
       << c.primitives.heading_changes << YAML::Key << "levels" << YAML::Value << YAML::BeginSeq;
   for (const auto& lv : c.primitives.levels) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "turn_radius_m" << YAML::Value << lv.turn_radius_m << YAML::Key
-        << "straight_length_m" << YAML::Value << lv.straight_length_m << YAML::EndMap;
+        << "curvature_ramp_L3" << YAML::Value << lv.curvature_ramp_L3 << YAML::Key << "straight_length_m" << YAML::Value << lv.straight_length_m << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
   out << YAML::Key << "cost" << YAML::Value << YAML::BeginMap << YAML::Key << "backward_factor" << YAML::Value << c.cost.backward_factor
@@ -409,7 +420,8 @@ std::string resolvedYaml(const FactoryConfig& c) {
   out << YAML::Key << "solver" << YAML::Value << YAML::BeginMap << YAML::Key << "intervals" << YAML::Value << s.intervals << YAML::Key
       << "time_weight" << YAML::Value << s.time_weight << YAML::Key << "max_iterations" << YAML::Value << s.max_iterations
       << YAML::Key << "tolerance" << YAML::Value << s.tolerance << YAML::Key << "time_limit_s" << YAML::Value << s.time_limit_s
-      << YAML::EndMap;
+      << YAML::Key << "bound_margin" << YAML::Value << s.bound_margin << YAML::Key << "retry_intervals" << YAML::Value
+      << s.retry_intervals << YAML::EndMap;
   out << YAML::Key << "verification" << YAML::Value << YAML::BeginMap << YAML::Key << "position_tol_m" << YAML::Value
       << c.verify.position_tol_m << YAML::Key << "angle_tol_rad" << YAML::Value << c.verify.angle_tol_rad << YAML::Key << "step_m"
       << YAML::Value << c.verify.step_m << YAML::EndMap;

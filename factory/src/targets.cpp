@@ -21,6 +21,63 @@ model::HeadingSet headingSet(const schema::LatticeInfo& lat) {
 
 }  // namespace
 
+double trailerCurvature(const model::Geometry& g, double alpha_e) {
+  if (alpha_e == 0.0) return 0.0;
+  const model::Equilibrium e = model::equilibrium(g, alpha_e);
+  return (alpha_e > 0 ? 1.0 : -1.0) / e.R3;
+}
+
+CurvatureProfile referenceProfile(double kappa_i, double kappa_f, double dtheta, double kappa_max, double ramp_m) {
+  // Heading change of ramp(kappa_i -> k_m), hold h, ramp(k_m -> kappa_f):
+  //   dtheta = ramp (kappa_i + k_m) / 2 + k_m h + ramp (k_m + kappa_f) / 2.
+  CurvatureProfile p;
+  p.ramp_m = ramp_m;
+  p.kappa_i = kappa_i;
+  p.kappa_f = kappa_f;
+  const double ends = 0.5 * ramp_m * (kappa_i + kappa_f);
+  const double k_needed = (dtheta - ends) / ramp_m;  // the peak with no hold
+  if (std::abs(k_needed) <= kappa_max) {
+    p.kappa_m = k_needed;
+    p.hold_m = 0.0;
+  } else {
+    p.kappa_m = std::copysign(kappa_max, k_needed);
+    p.hold_m = (dtheta - ends - ramp_m * p.kappa_m) / p.kappa_m;
+  }
+  return p;
+}
+
+std::array<double, 3> integrateProfile(const CurvatureProfile& p, double theta_i) {
+  // Exact heading, position by the midpoint rule on a fine step (0.01 m): the target is rounded to the
+  // grid afterwards, so millimetres do not matter.
+  double x = 0.0, y = 0.0, th = theta_i;
+  const double total = 2.0 * p.ramp_m + p.hold_m;
+  const int n = std::max(1, static_cast<int>(std::ceil(total / 0.01)));
+  const double ds = total / n;
+  auto kappa = [&](double s) {
+    if (s < p.ramp_m) return p.kappa_i + (p.kappa_m - p.kappa_i) * s / p.ramp_m;
+    if (s < p.ramp_m + p.hold_m) return p.kappa_m;
+    return p.kappa_m + (p.kappa_f - p.kappa_m) * (s - p.ramp_m - p.hold_m) / p.ramp_m;
+  };
+  for (int i = 0; i < n; ++i) {
+    const double s = (i + 0.5) * ds;
+    const double th_mid = th + 0.5 * ds * kappa(s);
+    x += ds * std::cos(th_mid);
+    y += ds * std::sin(th_mid);
+    th += ds * kappa(s);
+  }
+  return {x, y, th};
+}
+
+model::GridVec referenceDisplacement(const FactoryConfig& c, const schema::LatticeInfo& lat, StartClass sc, int dk, int end_alpha,
+                                     const LevelConfig& level) {
+  const model::Geometry& g = c.vehicle.geometry;
+  const CurvatureProfile p = referenceProfile(trailerCurvature(g, lat.alpha_e[sc.alpha]), trailerCurvature(g, lat.alpha_e[end_alpha]),
+                                              headingChange(lat, sc.heading, dk), 1.0 / level.turn_radius_m,
+                                              level.curvature_ramp_L3 * g.L3);
+  const auto end = integrateProfile(p, lat.heading_angles[sc.heading]);
+  return {static_cast<int>(std::lround(end[0] / lat.resolution_m)), static_cast<int>(std::lround(end[1] / lat.resolution_m))};
+}
+
 double headingChange(const schema::LatticeInfo& lat, int k, int dk) {
   const int H = lat.headingCount();
   const int e = ((k + dk) % H + H) % H;
@@ -85,23 +142,20 @@ std::vector<Transition> posedTransitions(const FactoryConfig& c, const schema::L
   std::map<std::array<int, 6>, Transition> by_target;  // target without level -> lowest level
   const double r = lat.resolution_m;
   const model::GridVec v = lat.heading_vectors[sc.heading];
-  const double theta_i = lat.heading_angles[sc.heading];
   for (int dk : c.primitives.heading_changes) {
-    const double dtheta = headingChange(lat, sc.heading, dk);
     for (int ea = 0; ea < lat.alphaCount(); ++ea) {
       for (int level = 0; level < static_cast<int>(c.primitives.levels.size()); ++level) {
         const LevelConfig& lv = c.primitives.levels[level];
         Transition t{sc.heading, sc.alpha, dk, ea, 0, 0, level};
-        if (dk == 0) {
+        if (dk == 0 && lat.alpha_e[sc.alpha] == 0.0 && lat.alpha_e[ea] == 0.0) {
           const double step = std::hypot(v.x, v.y) * r;
           const int n = std::max(1, static_cast<int>(std::lround(lv.straight_length_m / step)));
           t.dx = n * v.x;
           t.dy = n * v.y;
         } else {
-          const double chord = 2.0 * lv.turn_radius_m * std::sin(0.5 * std::abs(dtheta));
-          const double dir = theta_i + 0.5 * dtheta;
-          t.dx = static_cast<int>(std::lround(chord * std::cos(dir) / r));
-          t.dy = static_cast<int>(std::lround(chord * std::sin(dir) / r));
+          const model::GridVec d = referenceDisplacement(c, lat, sc, dk, ea, lv);
+          t.dx = d.x;
+          t.dy = d.y;
         }
         if (t.dx == 0 && t.dy == 0) continue;
         const std::array<int, 6> target{t.start_heading, t.start_alpha, t.dk, t.end_alpha, t.dx, t.dy};

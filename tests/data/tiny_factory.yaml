@@ -9,7 +9,7 @@ lattice:
 primitives:
   heading_changes: [0, 1, -1]
   levels:
-    - {turn_radius_m: 24.0, straight_length_m: 6.0}
+    - {turn_radius_m: 24.0, curvature_ramp_L3: 2.0, straight_length_m: 6.0}
 cost:
   backward_factor: 2.0
   direction_switch_cost: 5.0

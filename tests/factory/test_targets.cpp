@@ -48,7 +48,7 @@ TEST(Targets, RuleEndsStraightMotionsOnTheHeadingLine) {
   const FactoryConfig c = paper();
   const auto lat = makeLattice(c);
   for (const auto& t : posedTransitions(c, lat, {1, 1})) {  // heading (2,1), alpha_e = 0
-    if (t.dk == 0) {
+    if (t.dk == 0 && t.end_alpha == 1) {  // straight to straight
       EXPECT_EQ(t.dx * 1, t.dy * 2) << "straight target off the (2,1) line";
       EXPECT_GT(t.dx, 0);
     }

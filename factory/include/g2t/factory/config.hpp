@@ -39,13 +39,16 @@ struct LatticeConfig {
 
 /// One complexity level of Section IV-A (Fig. 3): how much room a transition gets.
 ///
-/// Final positions are picked by a documented rule (factory/README.md): a turn by delta_theta from heading
-/// theta_i ends near the end of a circular trailer arc of radius `turn_radius_m` (chord
-/// 2 R sin(delta_theta / 2) in direction theta_i + delta_theta / 2), snapped to the nearest grid point; a
-/// transition without heading change ends on the start heading's grid line after about
-/// `straight_length_m`. Smaller values are tighter manoeuvres that need more steering effort.
+/// Final positions come from a reference trailer path (the rule is in targets.hpp and factory/README.md):
+/// the trailer's path curvature kappa3 = tan(beta3) / L3 cannot jump, so the reference ramps it linearly
+/// from the start equilibrium's curvature to a peak of at most 1 / `turn_radius_m`, holds it, and ramps it
+/// to the final equilibrium's curvature, each ramp `curvature_ramp_L3` trailer lengths (L3) long, so that
+/// the heading change comes out exactly. Its end, rounded to the grid, is the target. Straight moves
+/// between straight equilibria end on the heading's grid line after about `straight_length_m`.
+/// Smaller values give tighter manoeuvres that need more steering effort (and fail more often).
 struct LevelConfig {
   double turn_radius_m = 20.0;
+  double curvature_ramp_L3 = 1.5;
   double straight_length_m = 4.0;
 };
 
@@ -54,7 +57,7 @@ struct PrimitiveConfig {
   /// Final heading minus start heading, in heading steps (e.g. {0, +-1, +-2, +-4}).
   std::vector<int> heading_changes{0, 1, -1, 2, -2, 4, -4};
   /// Roomiest first. The paper uses three.
-  std::vector<LevelConfig> levels{{24.0, 8.0}, {18.0, 4.0}, {13.0, 2.0}};
+  std::vector<LevelConfig> levels{{24.0, 2.0, 8.0}, {18.0, 1.5, 4.0}, {13.0, 1.0, 2.0}};
 };
 
 /// Costs g(p) (Section III).
@@ -73,6 +76,15 @@ struct SolverConfig {
   int max_iterations = 200;      ///< Ipopt max_iter: hopeless problems stop here
   double tolerance = 1e-8;       ///< Ipopt tol
   double time_limit_s = 5.0;     ///< per OCP: Ipopt max_cpu_time; the worker is killed at 2x + 1 s
+  /// The solver sees every bound of eq. (4) shrunk by this fraction. Collocation enforces bounds at its
+  /// samples only; a solution riding the steering bound overshoots it between samples by up to ~1.5e-3 rad
+  /// (measured, N = 40), which verification would reject. 1 % (6e-3 rad on alpha) removes that with margin
+  /// and costs a negligible amount of manoeuvrability; 0 gives the exact bounds and more rejections.
+  double bound_margin = 0.01;
+  /// A converged solution that fails verification is solved once more with this many intervals (0 = no
+  /// retry). High-effort primitives need a finer grid to re-integrate within 1e-3; solving all problems
+  /// at the finer grid would cost ~1.5x everywhere for the few that need it.
+  int retry_intervals = 60;
 };
 
 /// Acceptance test of every stored primitive (independent RK4 re-integration of the stored control).
@@ -85,7 +97,11 @@ struct VerifyConfig {
 /// Section IV-B and the heuristic table.
 struct ReductionConfig {
   double m = 1.2;                ///< remove p if other primitives make its transition at cost <= m c(p)
-  double heuristic_radius_m = 40.0;
+  /// Half-width of the heuristic table's square window, m. The build time grows with the square of its
+  /// cost cut-off (2 sqrt(2) x radius, see factory/heuristic_table.hpp): 10 m keeps reduction + table of a
+  /// paper library within ~5 s on 2 cores (40 m would take ~16x longer and store 35 MB instead of 2.3 MB);
+  /// beyond it A* falls back to the Euclidean estimate.
+  double heuristic_radius_m = 10.0;
 };
 
 /// One complete factory config.

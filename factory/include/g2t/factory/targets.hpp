@@ -8,12 +8,14 @@
 /// unwrapped), final alpha index, final position (dx, dy) in grid cells, complexity level.
 ///
 /// The posing rule (documented in factory/README.md): from every canonical start class, for each
-/// configured heading change, each final alpha_e in Phi and each level:
-///  - dk != 0: end near the end of a circular trailer arc of radius R = level.turn_radius_m turning by
-///    delta_theta (the difference of the two grid-aligned heading angles): chord 2 R sin(|delta_theta| / 2)
-///    in direction theta_i + delta_theta / 2, rounded to the nearest grid point;
-///  - dk == 0: end on the start heading's grid line, n = max(1, round(straight_length_m / (|v| r))) steps
-///    of the heading vector v.
+/// configured heading change dk, each final alpha_e in Phi and each level:
+///  - between two straight equilibria with dk == 0: end on the start heading's grid line,
+///    n = max(1, round(straight_length_m / (|v| r))) steps of the heading vector v;
+///  - otherwise: a reference trailer path whose curvature ramps linearly (over curvature_ramp_L3 * L3
+///    metres) from the start equilibrium's curvature +-1/R3 to a peak of at most 1/turn_radius_m, is held,
+///    and ramps to the final equilibrium's curvature, with the exact heading change (the difference of the
+///    two grid-aligned angles). The end of that path, rounded to the nearest grid point, is the target.
+///    (The trailer's path curvature is tan(beta3) / L3 and beta3 cannot jump, hence ramps, not arcs.)
 /// Transitions that round to the same target keep the lowest level. Every other start class gets the
 /// images of its canonical class's transitions under the symmetries that map one onto the other, so the
 /// whole set is exactly symmetric.
@@ -51,6 +53,22 @@ schema::LatticeInfo makeLattice(const FactoryConfig& config);
 /// Heading change from heading k to k + dk, rad, unwrapped with the sign of dk (the difference of the two
 /// grid-aligned angles, not dk * 2 pi / |Theta|).
 double headingChange(const schema::LatticeInfo& lattice, int k, int dk);
+
+/// Signed trailer path curvature of the equilibrium of alpha_e, 1/m (0 for alpha_e = 0).
+double trailerCurvature(const model::Geometry& g, double alpha_e);
+
+/// A reference curvature profile: ramp kappa_i -> kappa_m, hold kappa_m, ramp kappa_m -> kappa_f.
+struct CurvatureProfile {
+  double kappa_i = 0, kappa_m = 0, kappa_f = 0;  ///< 1/m
+  double ramp_m = 0, hold_m = 0;                ///< m of trailer path
+};
+/// The profile turning by exactly dtheta with |kappa_m| <= kappa_max when a hold is needed.
+CurvatureProfile referenceProfile(double kappa_i, double kappa_f, double dtheta, double kappa_max, double ramp_m);
+/// End (x, y, theta) of the profile's path from the origin at heading theta_i.
+std::array<double, 3> integrateProfile(const CurvatureProfile& p, double theta_i);
+/// The posing rule's target displacement (grid cells) for one transition and level.
+model::GridVec referenceDisplacement(const FactoryConfig& c, const schema::LatticeInfo& lattice, StartClass sc, int dk,
+                                     int end_alpha, const LevelConfig& level);
 
 /// The image of a transition under grid symmetry s (positions, headings, alpha mirrored by reflections).
 Transition transform(const Transition& t, const model::GridSymmetry& s, const schema::LatticeInfo& lattice);

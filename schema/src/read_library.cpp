@@ -112,6 +112,26 @@ void readPrimitives(const Reader& r, const Node& root, std::vector<Primitive>& o
   const auto pos_err = column<double>(r, n, "verify_pos_err_m", P, why);
   const auto ang_err = column<double>(r, n, "verify_ang_err_rad", P, why);
   const auto reduced = column<uint8_t>(r, n, "reduced_away", P, why);
+  // Optional (files written before replacements were recorded have neither dataset).
+  std::vector<uint64_t> rb_offset;
+  std::vector<int32_t> rb;
+  if (r.has(n, "replaced_by_offset") || r.has(n, "replaced_by")) {
+    rb_offset = column<uint64_t>(r, n, "replaced_by_offset", P + 1, "P + 1 offsets into /primitives/replaced_by");
+    Data rd = r.open<int32_t>(n, "replaced_by", 1);
+    const hsize_t Q = rd.dims[0];
+    if (rb_offset[0] != 0) r.fail("/primitives/replaced_by_offset[0]", "is " + std::to_string(rb_offset[0]) + ", must be 0");
+    for (hsize_t i = 1; i <= P; ++i) {
+      if (rb_offset[i] < rb_offset[i - 1]) {
+        r.fail("/primitives/replaced_by_offset[" + std::to_string(i) + "]", "offsets must not decrease");
+      }
+    }
+    if (rb_offset[P] != Q) {
+      r.fail("/primitives/replaced_by_offset[" + std::to_string(P) + "]",
+             "last offset " + std::to_string(rb_offset[P]) + " does not equal the " + std::to_string(Q) +
+                 " entries of /primitives/replaced_by");
+    }
+    rb = r.read<int32_t>(rd);
+  }
 
   const auto offset = column<uint64_t>(r, n, "traj_offset", P + 1, "P + 1 offsets into the trajectory rows");
   Data td = r.open<double>(n, "traj_t", 1);
@@ -159,6 +179,10 @@ void readPrimitives(const Reader& r, const Node& root, std::vector<Primitive>& o
     p.verify_ang_err_rad = ang_err[i];
     if (reduced[i] > 1) r.fail("/primitives/reduced_away[" + std::to_string(i) + "]", "value " + std::to_string(reduced[i]) + " is not 0 or 1");
     p.reduced_away = reduced[i] == 1;
+    if (!rb_offset.empty()) {
+      p.replaced_by.assign(rb.begin() + static_cast<std::ptrdiff_t>(rb_offset[i]),
+                           rb.begin() + static_cast<std::ptrdiff_t>(rb_offset[i + 1]));
+    }
     if (load_traj) {
       const auto b = static_cast<std::ptrdiff_t>(offset[i]), e = static_cast<std::ptrdiff_t>(offset[i + 1]);
       p.t.assign(t.begin() + b, t.begin() + e);
@@ -235,6 +259,7 @@ std::optional<HeuristicTable> readHeuristic(const Reader& r, const Node& root, c
   const Node n{g.get(), "/heuristic"};
   HeuristicTable h;
   h.radius_cells = r.attr<int32_t>(n, "radius_cells");
+  if (r.hasAttr(n, "cost_cap_m")) h.cost_cap_m = r.attr<double>(n, "cost_cap_m");  // optional: older files
   if (h.radius_cells < 0 || h.radius_cells > 4096) {
     r.fail("/heuristic@radius_cells", "value " + std::to_string(h.radius_cells) + " is out of range [0, 4096]");
   }

@@ -114,6 +114,38 @@ void checkTrajectory(const Checker& c, const Library& lib, const Primitive& p, s
   }
 }
 
+// replaced_by (Section IV-B traceability): only on reduced primitives; a chain of kept primitives from
+// p's start to p's end, first and last of p's direction. (Its cost bound m is not stored, so not checked.)
+void checkReplacement(const Checker& c, const Library& lib, const Primitive& p, std::size_t i) {
+  if (p.replaced_by.empty()) return;
+  const std::string obj = "/primitives/replaced_by (primitive " + std::to_string(i) + ")";
+  if (!p.reduced_away) c.fail(obj, "a primitive that is not reduced_away has a replacement");
+  const int64_t P = static_cast<int64_t>(lib.primitives.size());
+  int64_t x = 0, y = 0;
+  int32_t h = p.start_heading, a = p.start_alpha;
+  for (std::size_t k = 0; k < p.replaced_by.size(); ++k) {
+    const int32_t j = p.replaced_by[k];
+    c.index(obj, j, 0, P, "number of primitives");
+    const Primitive& q = lib.primitives[static_cast<std::size_t>(j)];
+    if (q.reduced_away) c.fail(obj, "entry " + std::to_string(k) + " is primitive " + std::to_string(j) + ", which is reduced away");
+    if (q.start_heading != h || q.start_alpha != a) {
+      c.fail(obj, "entry " + std::to_string(k) + " (primitive " + std::to_string(j) +
+                      ") does not start where the chain so far ends");
+    }
+    x += q.dx;
+    y += q.dy;
+    h = q.end_heading;
+    a = q.end_alpha;
+  }
+  if (x != p.dx || y != p.dy || h != p.end_heading || a != p.end_alpha) {
+    c.fail(obj, "the chain does not end at the primitive's end state");
+  }
+  if (lib.primitives[static_cast<std::size_t>(p.replaced_by.front())].direction != p.direction ||
+      lib.primitives[static_cast<std::size_t>(p.replaced_by.back())].direction != p.direction) {
+    c.fail(obj, "the chain must start and end with the primitive's direction");
+  }
+}
+
 void checkPrimitives(const Checker& c, const Library& lib, std::size_t ocp_count) {
   const int64_t H = lib.lattice.headingCount(), A = lib.lattice.alphaCount();
   const std::string hw = "number of headings", aw = "number of alpha_e";
@@ -137,6 +169,7 @@ void checkPrimitives(const Checker& c, const Library& lib, std::size_t ocp_count
     c.finiteNonNegative(at("verify_ang_err_rad"), p.verify_ang_err_rad);
     checkTrajectory(c, lib, p, i, base);
     base += p.t.size();
+    checkReplacement(c, lib, p, i);
   }
 }
 
@@ -172,6 +205,7 @@ void checkHeuristic(const Checker& c, const Library& lib, const HeuristicTable& 
     c.index(Checker::at("/heuristic/start_heading", k), h.start_heading[k], 0, lib.lattice.headingCount(), "number of headings");
     c.index(Checker::at("/heuristic/start_alpha", k), h.start_alpha[k], 0, lib.lattice.alphaCount(), "number of alpha_e");
   }
+  c.finiteNonNegative("/heuristic@cost_cap_m", h.cost_cap_m);
   const std::size_t W = 2 * static_cast<std::size_t>(h.radius_cells) + 1;
   const std::size_t want = h.start_heading.size() * W * W * static_cast<std::size_t>(lib.lattice.headingCount()) *
                            static_cast<std::size_t>(lib.lattice.alphaCount());

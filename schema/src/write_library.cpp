@@ -117,6 +117,16 @@ void writePrimitives(const h5::Writer& w, const Node& root, const std::vector<Pr
             "largest end angle error after independent re-integration");
   w.dataset(n, "reduced_away", column<uint8_t>(ps, [](auto& p) { return p.reduced_away ? 1 : 0; }), {P}, "1",
             "1 = removed by the reduction of Section IV-B (kept for traceability; planners skip it)");
+  std::vector<uint64_t> rb_offset{0};
+  std::vector<int32_t> rb;
+  for (const Primitive& p : ps) {
+    rb.insert(rb.end(), p.replaced_by.begin(), p.replaced_by.end());
+    rb_offset.push_back(rb.size());
+  }
+  w.dataset(n, "replaced_by_offset", rb_offset, {P + 1}, "1",
+            "replacement of primitive i is replaced_by[replaced_by_offset[i] .. replaced_by_offset[i+1]-1]");
+  w.dataset(n, "replaced_by", rb, {rb.size()}, "1",
+            "rows of /primitives: the kept primitives chaining a reduced primitive's transition (Section IV-B)");
 
   std::vector<uint64_t> offset{0};
   std::vector<double> t, states, u;
@@ -193,6 +203,7 @@ void writeHeuristic(const h5::Writer& w, const Node& root, const HeuristicTable&
   h5::Group g = w.group(root, "heuristic", "free-space cost-to-go table (HLUT) for A*");
   const Node n{g.get(), "/heuristic"};
   w.attr(n, "radius_cells", h.radius_cells, "cells", "table covers |dx|, |dy| <= R; W = 2R + 1");
+  w.attr(n, "cost_cap_m", h.cost_cap_m, "m", "entries hold min(true free-space cost, cost_cap_m); 0 = unknown");
   const hsize_t K = h.start_heading.size(), W = 2 * static_cast<hsize_t>(h.radius_cells) + 1;
   const hsize_t HA = static_cast<hsize_t>(l.headingCount()) * static_cast<hsize_t>(l.alphaCount());
   w.dataset(n, "start_heading", h.start_heading, {K}, "1", "start heading index of slab k");

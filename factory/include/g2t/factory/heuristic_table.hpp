@@ -1,0 +1,43 @@
+#pragma once
+/// @file heuristic_table.hpp
+/// Builds the free-space heuristic look-up table (HLUT, the paper's ref. [15]) stored in
+/// schema::Library::heuristic and read by g2t::runtime::LookupTableHeuristic.
+///
+/// For every canonical start class - the D4 orbit (model::gridSymmetries(), alpha mirrored a -> A-1-a by
+/// reflections) of a start (heading, alpha), represented by its lowest heading * A + alpha, one slab in
+/// that ascending order - the table holds the exact obstacle-free cost-to-go from (0, 0, heading, alpha)
+/// to every lattice state (dx, dy, end heading, end alpha) with |dx|, |dy| <= R cells, over the
+/// primitives not reduced_away, with the planner's costs (primitive costs + direction_switch_cost between
+/// opposite directions; the start has no previous direction; minimum over the arriving direction).
+///
+/// The Dijkstra behind each slab is NOT confined to the window: an optimal path may leave it and come
+/// back. It is cut off at cost C instead, and every entry is min(true cost, C) - still a lower bound, so
+/// admissible. States are only pruned when even a straight line back into the window would exceed C
+/// (cost >= min(1, backward_factor) * straight-line distance), which keeps entries exact.
+///
+/// Units: radius in metres (converted to floor(radius_m / resolution_m) cells), costs in metres of
+/// weighted trailer path. Output is deterministic: identical for every thread count.
+
+#include "g2t/schema/library.hpp"
+
+namespace g2t::factory {
+
+/// C = kHeuristicCapFactor * sqrt(2) * R * resolution_m, i.e. this many times the straight-line distance
+/// to the window's corners. Trade-off: entries whose true cost exceeds C are clipped to C (less
+/// informative, never wrong); the search area, hence the build time, grows with C^2. 2 keeps clipping
+/// to the corners' awkward headings while a window-sized C would clip most of the table.
+constexpr double kHeuristicCapFactor = 2.0;
+
+/// Builds the table with C = kHeuristicCapFactor * sqrt(2) * R * r. `threads` >= 1 workers over the start
+/// classes (0 = TBB's default). Throws std::invalid_argument for a negative or non-finite radius, an
+/// alpha set not symmetric about zero, or a primitive set (not reduced_away) that is not D4-closed with
+/// equal costs (the runtime's symmetric look-up would then be wrong).
+schema::HeuristicTable buildHeuristicTable(const schema::Library& lib, double radius_m, int threads);
+
+/// Same with an explicit cost cut-off `cap_m` (> 0, metres).
+schema::HeuristicTable buildHeuristicTable(const schema::Library& lib, double radius_m, int threads, double cap_m);
+
+/// Size of the table's cost array in bytes (what dominates the file and memory).
+std::size_t heuristicTableBytes(const schema::HeuristicTable& t);
+
+}  // namespace g2t::factory

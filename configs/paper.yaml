@@ -15,7 +15,7 @@ primitives:
   levels:                            # three complexity levels (Fig. 3), roomiest first
     - {turn_radius_m: 24.0, curvature_ramp_L3: 2.0, straight_length_m: 8.0}
     - {turn_radius_m: 18.0, curvature_ramp_L3: 1.5, straight_length_m: 4.0}
-    - {turn_radius_m: 13.0, curvature_ramp_L3: 1.0, straight_length_m: 2.0}
+    - {turn_radius_m: 14.0, curvature_ramp_L3: 1.2, straight_length_m: 2.0}
 
 cost:
   backward_factor: 1.5               # backward metres cost 1.5 forward metres
@@ -24,7 +24,7 @@ cost:
 solver:
   intervals: 40                      # Hermite-Simpson intervals
   time_weight: 0.0                   # the paper's objective: integral of 10 omega^2 + u^2 only
-  max_iterations: 80
+  max_iterations: 50
   tolerance: 1.0e-8
   time_limit_s: 1.0
 

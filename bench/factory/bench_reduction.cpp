@@ -89,7 +89,7 @@ BENCHMARK(BM_HeuristicTable)
     ->Args({0, 1, 0, 0})->Args({0, 2, 0, 0})->Args({1, 1, 0, 0})->Args({1, 2, 0, 0})
     // cap / radius trade-off (run with --benchmark_filter=HeuristicTable/./2/):
     ->Args({0, 2, 40, 12})->Args({0, 2, 40, 20})->Args({0, 2, 40, 30})->Args({0, 2, 100, 40})
-    ->Args({0, 2, 150, 0})
+    ->Args({0, 2, 150, 0})->Args({1, 2, 100, 120})->Args({1, 2, 400, 0})
     ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 BENCHMARK_MAIN();

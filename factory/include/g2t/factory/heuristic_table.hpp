@@ -24,8 +24,10 @@ namespace g2t::factory {
 
 /// C = kHeuristicCapFactor * sqrt(2) * R * resolution_m, i.e. this many times the straight-line distance
 /// to the window's corners. Trade-off: entries whose true cost exceeds C are clipped to C (less
-/// informative, never wrong); the search area, hence the build time, grows with C^2. 2 keeps clipping
-/// to the corners' awkward headings while a window-sized C would clip most of the table.
+/// informative, never wrong); the search area, hence the build time, grows with C^2. Measured: for the
+/// small synthetic test rig (3 m turn radius) R = 10 m, C = 28 m clips 0.6 % of the entries; for the paper
+/// rig (/tmp/paper3.h5, 5056 primitives, long primitives) the same C clips 99.99 % and C = 120 m is
+/// needed to clip only 9 % (6 s on 2 loaded cores). Pass an explicit cap_m for such libraries.
 constexpr double kHeuristicCapFactor = 2.0;
 
 /// Builds the table with C = kHeuristicCapFactor * sqrt(2) * R * r. `threads` >= 1 workers over the start

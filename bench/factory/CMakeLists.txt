@@ -5,3 +5,10 @@ if(TARGET g2t_runtime_testing)
 else()
   message(STATUS "bench_reduction needs the test helpers (G2T_BUILD_TESTS=ON); skipped")
 endif()
+
+# End-to-end factory speed-up with 1 and N workers beside a pure compute loop's (the machine's ceiling).
+add_executable(factory_speedup factory_speedup.cpp)
+target_link_libraries(factory_speedup PRIVATE g2t_factory g2t_warnings)
+target_compile_definitions(factory_speedup PRIVATE G2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  G2T_FACTORY_EXE="$<TARGET_FILE:lattice-factory>")
+add_dependencies(factory_speedup lattice-factory)

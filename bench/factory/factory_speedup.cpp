@@ -1,0 +1,119 @@
+// End-to-end factory benchmark: builds a config's library with 1 worker and with N workers, alternating,
+// several times, and beside it measures the machine's own ceiling: the speed-up of a pure compute loop
+// (RK4 integration of the model) run in 1 process and in N processes at once. Prints a Markdown table
+// (medians, ratios, the per-OCP solve-time distribution) and writes a CSV.
+//
+//   factory_speedup [--config configs/paper.yaml] [--workers 2] [--repeats 3] [--csv results/factory.csv]
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "g2t/factory/build.hpp"
+#include "g2t/model/integrate.hpp"
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+}
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  if (v.empty()) return 0.0;
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1) + 0.5))];
+}
+
+/// A fixed amount of floating-point work like the factory's: integrate the model for a while.
+double computeLoop() {
+  const g2t::model::Geometry g;
+  g2t::model::State<double> x;
+  x << 0, 0, 0, 0, 0, 0.1, 0;
+  double acc = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    x = g2t::model::integrate(g, x, 20.0, 1.0, [](double t) { return 0.05 * std::sin(t); }, 1e-3);
+    acc += x(0);
+    x(0) = x(1) = 0.0;
+  }
+  return acc;
+}
+
+/// Wall time of `procs` processes each running computeLoop() at once.
+double computeWall(int procs) {
+  const auto t0 = Clock::now();
+  std::vector<pid_t> kids;
+  for (int i = 0; i < procs; ++i) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      volatile double r = computeLoop();
+      (void)r;
+      _exit(0);
+    }
+    kids.push_back(pid);
+  }
+  for (pid_t p : kids) waitpid(p, nullptr, 0);
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string config = std::string(G2T_SOURCE_DIR) + "/configs/paper.yaml";
+  std::string csv = "results/factory_speedup.csv";
+  int workers = 2, repeats = 3;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--config") config = argv[i + 1];
+    else if (a == "--workers") workers = std::atoi(argv[i + 1]);
+    else if (a == "--repeats") repeats = std::atoi(argv[i + 1]);
+    else if (a == "--csv") csv = argv[i + 1];
+    else {
+      std::fprintf(stderr, "unknown option %s\n", a.c_str());
+      return 1;
+    }
+  }
+  const g2t::factory::FactoryConfig cfg = g2t::factory::loadConfig(config);
+  std::vector<double> t1, tn, c1, cn, solve_times;
+  g2t::factory::BuildReport last;
+  for (int r = 0; r < repeats; ++r) {
+    for (int w : {1, workers}) {
+      g2t::factory::BuildOptions o;
+      o.workers = w;
+      o.worker_executable = G2T_FACTORY_EXE;
+      g2t::factory::BuildReport rep;
+      (void)g2t::factory::buildLibrary(cfg, o, &rep);
+      (w == 1 ? t1 : tn).push_back(rep.wall_time_s);
+      if (w == 1) solve_times.insert(solve_times.end(), rep.solve_times_s.begin(), rep.solve_times_s.end());
+      last = rep;
+      std::fprintf(stderr, "run %d, %d worker(s): %.2f s\n", r + 1, w, rep.wall_time_s);
+    }
+    c1.push_back(computeWall(1));
+    cn.push_back(computeWall(workers));
+  }
+  const double b1 = median(t1), bn = median(tn);
+  const double s_build = b1 / bn, s_compute = workers * median(c1) / median(cn);
+  std::printf("## Factory: %s (%d OCPs, %d primitives; solved %d, failed %d, rejected %d)\n\n", config.c_str(), last.ocps,
+              last.primitives, last.solved, last.ocps - last.solved - last.rejected, last.rejected);
+  std::printf("| measure | 1 worker | %d workers | speed-up |\n| --- | --- | --- | --- |\n", workers);
+  std::printf("| library build, median of %d (s) | %.2f | %.2f | %.2fx |\n", repeats, b1, bn, s_build);
+  std::printf("| pure compute loop, same machine (s per loop) | %.2f | %.2f | %.2fx |\n", median(c1), median(cn) / workers, s_compute);
+  std::printf("| primitives per second | %.0f | %.0f | |\n", last.primitives / b1, last.primitives / bn);
+  std::printf("| OCPs per second | %.1f | %.1f | |\n\n", last.ocps / b1, last.ocps / bn);
+  std::printf("Solve time per OCP (1 worker, all runs): median %.1f ms, 90th percentile %.1f ms, max %.1f ms\n",
+              1e3 * median(solve_times), 1e3 * percentile(solve_times, 0.9), 1e3 * percentile(solve_times, 1.0));
+  std::filesystem::create_directories(std::filesystem::path(csv).parent_path().empty() ? "." : std::filesystem::path(csv).parent_path());
+  std::ofstream out(csv);
+  out << "measure,workers,median_s,speedup\n"
+      << "build,1," << b1 << ",1\nbuild," << workers << "," << bn << "," << s_build << "\n"
+      << "compute,1," << median(c1) << ",1\ncompute," << workers << "," << median(cn) << "," << s_compute << "\n";
+  return 0;
+}

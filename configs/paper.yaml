@@ -36,3 +36,4 @@ verification:
 reduction:
   m: 1.2
   heuristic_radius_m: 10.0   # m; build time ~ radius^2 (5 s budget on 2 cores), see factory/include/g2t/factory/config.hpp
+  heuristic_cost_cap_m: 120.0  # m; informative for the long paper primitives (0 = 2 sqrt(2) x radius)

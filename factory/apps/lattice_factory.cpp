@@ -57,10 +57,13 @@ int build(const std::string& config_path, const std::string& out, int jobs) {
   g2t::factory::BuildReport report;
   const g2t::schema::Library lib = g2t::factory::buildLibrary(config, opts, &report);
   g2t::schema::writeLibrary(lib, out);
-  std::printf("wrote %s: %d primitives from %d OCPs (solved %d, infeasible %d, failed %d, timeout %d, crashed %d, rejected %d) "
-              "in %.2f s with %d workers\n",
-              out.c_str(), report.primitives, report.ocps, report.solved, report.infeasible, report.failed, report.timeouts,
-              report.crashed, report.rejected, report.wall_time_s, opts.workers);
+  std::printf("wrote %s: %d primitives (%d after reduction) from %d OCPs (solved %d, infeasible %d, failed %d, timeout %d, "
+              "crashed %d, rejected %d) in %.2f s with %d workers (solve %.2f s, reduction %.2f s, heuristic table %.2f s, "
+              "%.1f MB)\n",
+              out.c_str(), report.primitives, report.primitives_kept, report.ocps, report.solved, report.infeasible, report.failed,
+              report.timeouts, report.crashed, report.rejected, report.wall_time_s, opts.workers, report.solve_wall_s,
+              report.reduction_s, report.heuristic_s, report.heuristic_bytes / 1e6);
+  std::printf("%s", report.reduction_summary.c_str());
   return 0;
 }
 

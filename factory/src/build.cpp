@@ -15,6 +15,8 @@
 #include <tuple>
 
 #include "g2t/factory/assemble.hpp"
+#include "g2t/factory/heuristic_table.hpp"
+#include "g2t/factory/reduction.hpp"
 #include "g2t/factory/provenance.hpp"
 #include "g2t/factory/targets.hpp"
 #include "g2t/factory/verify.hpp"
@@ -200,6 +202,20 @@ schema::Library buildLibrary(const FactoryConfig& config, const BuildOptions& op
             [](const schema::Primitive& a, const schema::Primitive& b) { return primitiveOrder(a) < primitiveOrder(b); });
 
   BuildReport r;
+  r.solve_wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+  const auto t_red = Clock::now();
+  const ReductionReport red = reducePrimitives(lib, config.reduction.m);
+  r.reduction_summary = toString(red);
+  r.reduction_s = std::chrono::duration<double>(Clock::now() - t_red).count();
+  const auto t_h = Clock::now();
+  if (config.reduction.heuristic_radius_m > 0.0 && !lib.primitives.empty()) {
+    lib.heuristic = config.reduction.heuristic_cost_cap_m > 0.0
+                        ? buildHeuristicTable(lib, config.reduction.heuristic_radius_m, options.workers,
+                                              config.reduction.heuristic_cost_cap_m)
+                        : buildHeuristicTable(lib, config.reduction.heuristic_radius_m, options.workers);
+    r.heuristic_bytes = heuristicTableBytes(*lib.heuristic);
+  }
+  r.heuristic_s = std::chrono::duration<double>(Clock::now() - t_h).count();
   r.ocps = n;
   for (const Solved& s : solved) {
     r.solve_times_s.push_back(s.record.solve_time_s);
@@ -213,6 +229,7 @@ schema::Library buildLibrary(const FactoryConfig& config, const BuildOptions& op
     }
   }
   r.primitives = static_cast<int>(lib.primitives.size());
+  for (const auto& p : lib.primitives) r.primitives_kept += p.reduced_away ? 0 : 1;
   r.wall_time_s = std::chrono::duration<double>(Clock::now() - t_start).count();
 
   schema::Provenance& pv = lib.provenance;

@@ -288,9 +288,10 @@ FactoryConfig parseConfig(const std::string& text, const std::string& file) {
     s.step_m = r.number(n, "verification", "step_m", s.step_m);
   }
   if (const YAML::Node n = root["reduction"]) {
-    r.checkKeys(n, "reduction", {"m", "heuristic_radius_m"});
+    r.checkKeys(n, "reduction", {"m", "heuristic_radius_m", "heuristic_cost_cap_m"});
     c.reduction.m = r.number(n, "reduction", "m", c.reduction.m);
     c.reduction.heuristic_radius_m = r.number(n, "reduction", "heuristic_radius_m", c.reduction.heuristic_radius_m);
+    c.reduction.heuristic_cost_cap_m = r.number(n, "reduction", "heuristic_cost_cap_m", c.reduction.heuristic_cost_cap_m);
   }
   validate(c);
   return c;
@@ -376,6 +377,9 @@ void validate(const FactoryConfig& c) {
   if (!(v.angle_tol_rad > 0.0)) r.fail("verification.angle_tol_rad", "must be positive, got " + fmt(v.angle_tol_rad));
   if (!(v.step_m > 0.0 && v.step_m <= 0.1)) r.fail("verification.step_m", "must be in (0, 0.1] m, got " + fmt(v.step_m));
   if (!(c.reduction.m >= 1.0)) r.fail("reduction.m", "must be >= 1, got " + fmt(c.reduction.m));
+  if (!(c.reduction.heuristic_cost_cap_m >= 0.0)) {
+    r.fail("reduction.heuristic_cost_cap_m", "must be >= 0 (0 = derived from the radius), got " + fmt(c.reduction.heuristic_cost_cap_m));
+  }
   if (!(c.reduction.heuristic_radius_m >= 0.0)) r.fail("reduction.heuristic_radius_m", "must be >= 0, got " + fmt(c.reduction.heuristic_radius_m));
 }
 
@@ -426,7 +430,8 @@ std::string resolvedYaml(const FactoryConfig& c) {
       << c.verify.position_tol_m << YAML::Key << "angle_tol_rad" << YAML::Value << c.verify.angle_tol_rad << YAML::Key << "step_m"
       << YAML::Value << c.verify.step_m << YAML::EndMap;
   out << YAML::Key << "reduction" << YAML::Value << YAML::BeginMap << YAML::Key << "m" << YAML::Value << c.reduction.m << YAML::Key
-      << "heuristic_radius_m" << YAML::Value << c.reduction.heuristic_radius_m << YAML::EndMap;
+      << "heuristic_radius_m" << YAML::Value << c.reduction.heuristic_radius_m << YAML::Key << "heuristic_cost_cap_m" << YAML::Value
+      << c.reduction.heuristic_cost_cap_m << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -3,7 +3,8 @@
 /// The factory pipeline for one config: pose the transitions (targets.hpp), solve the unique canonical
 /// OCPs concurrently in worker processes (worker_pool.hpp) under a TBB arena, verify each solution
 /// (verify.hpp), map solutions onto every start class and make backward primitives by Theorem 1
-/// (assemble.hpp), and return the complete Library (schema/library.hpp) with provenance.
+/// (assemble.hpp), reduce the set (reduction.hpp, Section IV-B), compute the free-space heuristic table
+/// (heuristic_table.hpp), and return the complete Library (schema/library.hpp) with provenance.
 ///
 /// Reproducibility: problems are solved independently from a problem-local initial guess and results are
 /// stored by problem index, so the library is the same for every worker count; only /provenance (times,
@@ -40,6 +41,12 @@ struct BuildOptions {
 struct BuildReport {
   int ocps = 0, solved = 0, infeasible = 0, failed = 0, timeouts = 0, crashed = 0, rejected = 0;
   int primitives = 0;              ///< forward + backward stored
+  int primitives_kept = 0;         ///< after the reduction (|P'|)
+  double solve_wall_s = 0.0;       ///< posing + solving + assembly
+  double reduction_s = 0.0;        ///< primitive reduction
+  double heuristic_s = 0.0;        ///< heuristic table
+  std::size_t heuristic_bytes = 0;
+  std::string reduction_summary;   ///< |P|, |P'|, per-start ranges
   double wall_time_s = 0.0;
   std::vector<double> solve_times_s;  ///< per OCP, in OCP order
 };

@@ -102,6 +102,11 @@ struct ReductionConfig {
   /// paper library within ~5 s on 2 cores (40 m would take ~16x longer and store 35 MB instead of 2.3 MB);
   /// beyond it A* falls back to the Euclidean estimate.
   double heuristic_radius_m = 10.0;
+  /// Cost cut-off C of the table's Dijkstra, m: entries store min(true cost, C), which stays admissible.
+  /// 0 = derived from the radius (2 sqrt(2) x radius). Long primitives (a paper 90-degree turn is ~50 m)
+  /// make nearby states expensive to reach, so a radius-derived C clips almost every entry; a larger C
+  /// is informative but costs build time (~C^2).
+  double heuristic_cost_cap_m = 0.0;
 };
 
 /// One complete factory config.

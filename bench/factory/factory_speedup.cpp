@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     }
   }
   const g2t::factory::FactoryConfig cfg = g2t::factory::loadConfig(config);
-  std::vector<double> t1, tn, c1, cn, solve_times;
+  std::vector<double> t1, tn, s1, sn, c1, cn, solve_times;
   g2t::factory::BuildReport last;
   for (int r = 0; r < repeats; ++r) {
     for (int w : {1, workers}) {
@@ -92,27 +92,31 @@ int main(int argc, char** argv) {
       g2t::factory::BuildReport rep;
       (void)g2t::factory::buildLibrary(cfg, o, &rep);
       (w == 1 ? t1 : tn).push_back(rep.wall_time_s);
+      (w == 1 ? s1 : sn).push_back(rep.solve_wall_s);
       if (w == 1) solve_times.insert(solve_times.end(), rep.solve_times_s.begin(), rep.solve_times_s.end());
       last = rep;
-      std::fprintf(stderr, "run %d, %d worker(s): %.2f s\n", r + 1, w, rep.wall_time_s);
+      std::fprintf(stderr, "run %d, %d worker(s): %.2f s (solve %.2f s, reduction %.2f s, table %.2f s)\n", r + 1, w,
+                   rep.wall_time_s, rep.solve_wall_s, rep.reduction_s, rep.heuristic_s);
     }
     c1.push_back(computeWall(1));
     cn.push_back(computeWall(workers));
   }
-  const double b1 = median(t1), bn = median(tn);
-  const double s_build = b1 / bn, s_compute = workers * median(c1) / median(cn);
+  const double b1 = median(t1), bn = median(tn), p1 = median(s1), pn = median(sn);
+  const double s_build = b1 / bn, s_solve = p1 / pn, s_compute = workers * median(c1) / median(cn);
   std::printf("## Factory: %s (%d OCPs, %d primitives; solved %d, failed %d, rejected %d)\n\n", config.c_str(), last.ocps,
               last.primitives, last.solved, last.ocps - last.solved - last.rejected, last.rejected);
   std::printf("| measure | 1 worker | %d workers | speed-up |\n| --- | --- | --- | --- |\n", workers);
-  std::printf("| library build, median of %d (s) | %.2f | %.2f | %.2fx |\n", repeats, b1, bn, s_build);
+  std::printf("| primitives: pose + solve + verify + assemble, median of %d (s) | %.2f | %.2f | %.2fx |\n", repeats, p1, pn, s_solve);
+  std::printf("| whole build incl. reduction and heuristic table, median of %d (s) | %.2f | %.2f | %.2fx |\n", repeats, b1, bn, s_build);
   std::printf("| pure compute loop, same machine (s per loop) | %.2f | %.2f | %.2fx |\n", median(c1), median(cn) / workers, s_compute);
-  std::printf("| primitives per second | %.0f | %.0f | |\n", last.primitives / b1, last.primitives / bn);
-  std::printf("| OCPs per second | %.1f | %.1f | |\n\n", last.ocps / b1, last.ocps / bn);
+  std::printf("| primitives per second (solve phase) | %.0f | %.0f | |\n", last.primitives / p1, last.primitives / pn);
+  std::printf("| OCPs per second (solve phase) | %.1f | %.1f | |\n\n", last.ocps / p1, last.ocps / pn);
   std::printf("Solve time per OCP (1 worker, all runs): median %.1f ms, 90th percentile %.1f ms, max %.1f ms\n",
               1e3 * median(solve_times), 1e3 * percentile(solve_times, 0.9), 1e3 * percentile(solve_times, 1.0));
   std::filesystem::create_directories(std::filesystem::path(csv).parent_path().empty() ? "." : std::filesystem::path(csv).parent_path());
   std::ofstream out(csv);
   out << "measure,workers,median_s,speedup\n"
+      << "solve,1," << p1 << ",1\nsolve," << workers << "," << pn << "," << s_solve << "\n"
       << "build,1," << b1 << ",1\nbuild," << workers << "," << bn << "," << s_build << "\n"
       << "compute,1," << median(c1) << ",1\ncompute," << workers << "," << median(cn) << "," << s_compute << "\n";
   return 0;

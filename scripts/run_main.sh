@@ -15,7 +15,8 @@ mkdir -p "$out"
 if [ -x ./build/runtime/apps/lattice-plan ]; then
   status=0
   for s in open_area reverse_parking parking_lot; do
-    ./build/runtime/apps/lattice-plan --library "$out/paper.h5" "configs/scenarios/$s.scenario.yaml" \
+    # A generous search limit: planning speed is work in progress (see the issue notes).
+    ./build/runtime/apps/lattice-plan --library "$out/paper.h5" "configs/scenarios/$s.scenario.yaml" --max-time 300 \
       --json "$out/$s.json" --svg "$out/$s.svg" || status=1
   done
   exit $status

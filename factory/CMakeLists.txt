@@ -33,7 +33,8 @@ add_library(g2t_factory STATIC
   src/plot.cpp
   src/reduction.cpp
   src/heuristic_table.cpp
-  src/sweep.cpp)
+  src/sweep.cpp
+  src/text_file.cpp)
 target_include_directories(g2t_factory PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(g2t_factory PRIVATE G2T_GIT_DESCRIBE="${G2T_GIT_DESCRIBE}")
 target_link_libraries(g2t_factory

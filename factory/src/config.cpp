@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "g2t/model/equilibrium.hpp"
+#include "g2t/factory/text_file.hpp"
 #include "g2t/model/lattice.hpp"
 
 namespace g2t::factory {
@@ -125,14 +126,6 @@ YAML::Node parseYaml(const std::string& text, const std::string& file) {
   }
 }
 
-std::string readFile(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, "", "cannot open " + what + " file");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
-
 model::BodyRect readRect(const Reader& r, const YAML::Node& n, const std::string& key, const model::BodyRect& d) {
   if (!n) return d;
   r.checkKeys(n, key, {"x_min", "x_max", "width"});
@@ -212,7 +205,7 @@ std::vector<double> readAlphaSet(const Reader& r, const YAML::Node& e, const std
 
 model::VehicleParams loadVehicle(const std::string& path) {
   const Reader r(path);
-  return readVehicle(r, parseYaml(readFile(path, "vehicle"), path), "");
+  return readVehicle(r, parseYaml(readTextFile(path, "vehicle"), path), "");
 }
 
 FactoryConfig parseConfig(const std::string& text, const std::string& file) {
@@ -297,7 +290,7 @@ FactoryConfig parseConfig(const std::string& text, const std::string& file) {
   return c;
 }
 
-FactoryConfig loadConfig(const std::string& path) { return parseConfig(readFile(path, "config"), path); }
+FactoryConfig loadConfig(const std::string& path) { return parseConfig(readTextFile(path, "config"), path); }
 
 void validate(const FactoryConfig& c) {
   const Reader r(c.source_path.empty() ? "<config>" : c.source_path);

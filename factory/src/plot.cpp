@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "g2t/factory/inspect.hpp"
+#include "g2t/factory/text_file.hpp"
 
 namespace g2t::factory {
 
@@ -64,19 +65,7 @@ void writePrimitivesSvg(const schema::Library& lib, int heading, int alpha, cons
      << " backward (red); grid 5 m</text>\n";
   os << "<text x=\"8\" y=\"32\" font-family=\"sans-serif\" font-size=\"11\" fill=\"#555\">trailer rear-axle paths (x3, y3)</text>\n";
   os << "</svg>\n";
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << os.str();
-    if (!out.flush()) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error("cannot write " + path);
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename " + tmp + " to " + path);
-  }
+  writeTextFileAtomically(path, os.str());
 }
 
 }  // namespace g2t::factory

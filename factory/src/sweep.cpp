@@ -17,20 +17,13 @@
 
 #include "g2t/factory/build.hpp"
 #include "g2t/factory/provenance.hpp"
+#include "g2t/factory/text_file.hpp"
 #include "g2t/factory/worker_pool.hpp"
 #include "g2t/schema/library_io.hpp"
 
 namespace g2t::factory {
 namespace {
 namespace fs = std::filesystem;
-
-std::string readText(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, "", "cannot open " + what + " file");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
 
 std::string flow(const YAML::Node& n) {
   YAML::Emitter e;
@@ -45,27 +38,11 @@ std::string absolute(const std::string& rel, const std::string& relative_to_file
   return fs::weakly_canonical(p).string();
 }
 
-void writeAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out.flush()) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error("cannot write " + path);
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename " + tmp + " to " + path);
-  }
-}
-
 /// The config of one point: the base file's YAML with the point's overrides, parsed and validated.
 FactoryConfig pointConfig(const SweepSpec& spec, const SweepPoint& p) {
   YAML::Node root;
   try {
-    root = YAML::Load(readText(spec.base_path, "base config"));
+    root = YAML::Load(readTextFile(spec.base_path, "base config"));
   } catch (const YAML::Exception& e) {
     throw ConfigError(spec.base_path, "", std::string("not valid YAML: ") + e.what());
   }
@@ -105,8 +82,8 @@ void writeIndex(const std::vector<SweepEntry>& entries, const std::string& dir) 
                   {"alpha_e", e.alpha_e}, {"ocps", e.ocps}, {"solved", e.solved}, {"failed", e.failed},
                   {"primitives", e.primitives}, {"primitives_reduced", e.primitives_reduced}, {"build_time_s", e.build_time_s}});
   }
-  writeAtomically((fs::path(dir) / "index.csv").string(), csv.str());
-  writeAtomically((fs::path(dir) / "index.json").string(), js.dump(2) + "\n");
+  writeTextFileAtomically((fs::path(dir) / "index.csv").string(), csv.str());
+  writeTextFileAtomically((fs::path(dir) / "index.json").string(), js.dump(2) + "\n");
 }
 
 void fillCounts(SweepEntry& e, const schema::Library& lib) {
@@ -121,7 +98,7 @@ void fillCounts(SweepEntry& e, const schema::Library& lib) {
 }  // namespace
 
 SweepSpec loadSweep(const std::string& path) {
-  const std::string text = readText(path, "sweep");
+  const std::string text = readTextFile(path, "sweep");
   YAML::Node root;
   try {
     root = YAML::Load(text);

@@ -1,10 +1,7 @@
 // The `plot` picture: trailer-axle paths of the primitives from one start state. See inspect.hpp.
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 

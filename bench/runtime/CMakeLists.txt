@@ -5,3 +5,10 @@ if(TARGET g2t_runtime_testing)
 else()
   message(STATUS "bench_runtime needs the test helpers (G2T_BUILD_TESTS=ON); skipped")
 endif()
+
+# The paper's scenarios with the real library (G2T_LIBRARY or /work/libs/paper.h5; skips when absent).
+if(TARGET g2t_runtime_io AND TARGET g2t_schema)
+  add_executable(bench_paper_scenarios bench_paper_scenarios.cpp)
+  target_link_libraries(bench_paper_scenarios PRIVATE g2t_runtime g2t_runtime_io g2t_warnings benchmark::benchmark)
+  target_compile_definitions(bench_paper_scenarios PRIVATE G2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

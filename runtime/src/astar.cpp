@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -83,6 +84,7 @@ SearchResult AStarSearch::search(const CollisionChecker& checker, const LatticeS
 
   const std::vector<Motion>& motions = set_->motions();
   const double h0 = heuristic_->estimate(start, goal);
+  if (!std::isfinite(h0)) return finish(PlanStatus::kNoPath);  // a lower bound of +inf: unreachable
   nodes_.push_back({start, 0.0, h0, StateMap::kNone, 0, 0, false});
   map_.insert(packSearchState(start, 0), 0);
   heap_.push_back({h0, 0.0, 0});
@@ -127,6 +129,7 @@ SearchResult AStarSearch::search(const CollisionChecker& checker, const LatticeS
       if (j == StateMap::kNone) {
         if (nodes_.size() >= limits_.max_states) return finish(PlanStatus::kLimitReached);
         const double h = heuristic_->estimate(ns, goal);
+        if (!std::isfinite(h)) continue;  // provably cannot reach the goal (e.g. obstacle-distance bound)
         const uint32_t id = static_cast<uint32_t>(nodes_.size());
         nodes_.push_back({ns, g2, h, top.node, m, nd, false});
         map_.insert(key, id);

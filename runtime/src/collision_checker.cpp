@@ -1,9 +1,44 @@
 #include "g2t/runtime/collision_checker.hpp"
 
+#include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 namespace g2t::runtime {
+
+namespace {
+// 1-D squared distance transform (Felzenszwalb & Huttenlocher 2012): d[q] = min_p (q - p)^2 + f[p].
+// "Infinite" inputs are a large finite value (2^40), so the textbook lower-envelope code applies as is;
+// results >= 2^40 mean "no occupied cell in this line" and are clamped by the caller.
+void edt1d(const int64_t* f, int n, int64_t* d, int* v, double* z) {
+  int k = 0;
+  v[0] = 0;
+  z[0] = -1e300;
+  z[1] = 1e300;
+  for (int q = 1; q < n; ++q) {
+    auto inter = [&](int p) {
+      return (static_cast<double>(f[q] + int64_t{q} * q) - static_cast<double>(f[p] + int64_t{p} * p)) /
+             (2.0 * (q - p));
+    };
+    double s = inter(v[k]);
+    while (s <= z[k]) {
+      --k;
+      s = inter(v[k]);
+    }
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = 1e300;
+  }
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    const int64_t dq = q - v[k];
+    d[q] = dq * dq + f[v[k]];
+  }
+}
+}  // namespace
 
 CollisionChecker::CollisionChecker(const SweptFootprints& footprints, const OccupancyGrid& grid)
     : fp_(&footprints), grid_(&grid), cells_(grid.cells().data()), width_(grid.width()), height_(grid.height()) {
@@ -20,35 +55,69 @@ CollisionChecker::CollisionChecker(const SweptFootprints& footprints, const Occu
   const std::size_t n = footprints.totalCells();
   linear_.resize(n);
   for (std::size_t i = 0; i < n; ++i) linear_[i] = static_cast<int32_t>(first[i].dy) * width_ + first[i].dx;
+  const auto& blocks = footprints.blocks();
+  block_centre_.resize(blocks.size());
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    block_centre_[i] = static_cast<int32_t>(blocks[i].cy) * width_ + blocks[i].cx;
+  }
+  // Exact squared EDT over the grid framed by one ring of occupied cells (off-map counts as occupied).
+  const int W = width_ + 2, H = height_ + 2;
+  constexpr int64_t kBig = int64_t{1} << 40;
+  std::vector<int64_t> g(static_cast<std::size_t>(W) * H), f(std::max(W, H)), d(std::max(W, H));
+  std::vector<int> v(std::max(W, H) + 1);
+  std::vector<double> z(std::max(W, H) + 2);
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      const bool occ = x == 0 || y == 0 || x == W - 1 || y == H - 1 ||
+                       cells_[static_cast<std::size_t>(y - 1) * width_ + (x - 1)] != 0;
+      f[x] = occ ? 0 : kBig;
+    }
+    edt1d(f.data(), W, d.data(), v.data(), z.data());
+    for (int x = 0; x < W; ++x) g[static_cast<std::size_t>(y) * W + x] = d[x];
+  }
+  clear2_.assign(static_cast<std::size_t>(width_) * height_, 0);
+  for (int x = 1; x < W - 1; ++x) {
+    for (int y = 0; y < H; ++y) f[y] = g[static_cast<std::size_t>(y) * W + x];
+    edt1d(f.data(), H, d.data(), v.data(), z.data());
+    for (int y = 1; y < H - 1; ++y) {
+      clear2_[static_cast<std::size_t>(y - 1) * width_ + (x - 1)] =
+          static_cast<int32_t>(std::min<int64_t>(d[y], std::numeric_limits<int32_t>::max()));
+    }
+  }
 }
 
-bool CollisionChecker::free(int32_t cx, int32_t cy, const CellOffset* b, const CellOffset* e, const int32_t* lin,
+bool CollisionChecker::free(int32_t cx, int32_t cy, const FootprintBlock* bb, const FootprintBlock* be,
                             const CellBox& box) const {
+  const CellOffset* cell0 = fp_->motionBegin(0);
   if (cx + box.min_dx >= 0 && cx + box.max_dx < width_ && cy + box.min_dy >= 0 && cy + box.max_dy < height_) {
-    const uint8_t* base = cells_ + static_cast<std::ptrdiff_t>(cy) * width_ + cx;
-    const int32_t* lend = lin + (e - b);
-    for (const int32_t* o = lin; o != lend; ++o) {
-      if (base[*o]) return false;
+    const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(cy) * width_ + cx;
+    const uint8_t* base = cells_ + at;
+    const int32_t* clear = clear2_.data() + at;
+    const int32_t* centre = block_centre_.data() + (bb - fp_->blocks().data());
+    for (const FootprintBlock* b = bb; b != be; ++b, ++centre) {
+      if (clear[*centre] > b->r2) continue;  // every occupied cell is farther than all of the block's cells
+      const int32_t* o = linear_.data() + b->begin;
+      const int32_t* oe = linear_.data() + b[1].begin;
+      for (; o != oe; ++o) {
+        if (base[*o]) return false;
+      }
     }
     return true;
   }
-  for (const CellOffset* o = b; o != e; ++o) {
+  const CellOffset* e = cell0 + be->begin;
+  for (const CellOffset* o = cell0 + bb->begin; o != e; ++o) {
     if (grid_->occupied(cx + o->dx, cy + o->dy)) return false;
   }
   return true;
 }
 
 bool CollisionChecker::stateFree(const LatticeState& s) const {
-  const CellOffset* b = fp_->stateBegin(s.heading, s.alpha);
-  const CellOffset* e = fp_->stateEnd(s.heading, s.alpha);
-  return free(s.x * k_ + base_x_, s.y * k_ + base_y_, b, e, linear_.data() + (b - fp_->motionBegin(0)),
-              fp_->stateBox(s.heading, s.alpha));
+  return free(s.x * k_ + base_x_, s.y * k_ + base_y_, fp_->stateBlocksBegin(s.heading, s.alpha),
+              fp_->stateBlocksEnd(s.heading, s.alpha), fp_->stateBox(s.heading, s.alpha));
 }
 
 bool CollisionChecker::motionFree(const LatticeState& s, uint32_t m) const {
-  const CellOffset* b = fp_->motionBegin(m);
-  const CellOffset* e = fp_->motionEnd(m);
-  return free(s.x * k_ + base_x_, s.y * k_ + base_y_, b, e, linear_.data() + (b - fp_->motionBegin(0)),
+  return free(s.x * k_ + base_x_, s.y * k_ + base_y_, fp_->motionBlocksBegin(m), fp_->motionBlocksEnd(m),
               fp_->motionBox(m));
 }
 

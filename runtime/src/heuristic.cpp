@@ -1,7 +1,13 @@
 #include "g2t/runtime/heuristic.hpp"
 
+#include "g2t/runtime/informed_heuristic.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <queue>
+#include <utility>
 #include <stdexcept>
 #include <string>
 
@@ -25,6 +31,175 @@ EuclideanHeuristic::EuclideanHeuristic(const schema::Library& lib)
 double EuclideanHeuristic::estimate(const LatticeState& from, const LatticeState& goal) const {
   const double dx = static_cast<double>(goal.x) - from.x, dy = static_cast<double>(goal.y) - from.y;
   return scale_ * std::sqrt(dx * dx + dy * dy);
+}
+
+}  // namespace g2t::runtime
+
+// ---- InformedHeuristic (informed_heuristic.hpp) ----
+
+
+namespace g2t::runtime {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// 1 / max(octile / Euclidean) = 1 / sqrt(4 - 2 sqrt 2), shrunk a little against float rounding of D.
+const double kOctileInv = (1.0 / std::sqrt(4.0 - 2.0 * std::sqrt(2.0))) * (1.0 - 1e-6);
+}  // namespace
+
+double maxHeadingRate(const schema::Library& lib) {
+  double kappa = 0.0;
+  for (const schema::Primitive& p : lib.primitives) {
+    if (p.reduced_away || p.samples() < 2) continue;
+    double turn = 0.0;
+    for (std::size_t i = 1; i < p.samples(); ++i) {
+      turn += std::remainder(p.state(i, 2) - p.state(i - 1, 2), 2 * M_PI);  // theta3 is state column 2
+    }
+    // Snap to the lattice: the change between the lattice headings plus the winding the samples show,
+    // so that the bound holds for the lattice heading differences exactly (samples match to ~1e-3 rad).
+    const double dlat = lib.lattice.heading_angles.at(p.end_heading) - lib.lattice.heading_angles.at(p.start_heading);
+    turn = std::abs(dlat + 2 * M_PI * std::round((turn - dlat) / (2 * M_PI)));
+    if (turn <= 1e-12) continue;
+    if (!(p.length_m > 1e-9)) return kInf;
+    kappa = std::max(kappa, turn / p.length_m);
+  }
+  return kappa;
+}
+
+uint64_t gridHash(const OccupancyGrid& grid) {
+  uint64_t h = 1469598103934665603ULL;
+  auto mix = [&h](uint64_t v) {
+    h ^= v;
+    h *= 0x100000001b3ULL;
+    h ^= h >> 29;
+  };
+  mix(static_cast<uint64_t>(grid.width()));
+  mix(static_cast<uint64_t>(grid.height()));
+  for (double d : {grid.resolution(), grid.originX(), grid.originY()}) {
+    uint64_t b;
+    std::memcpy(&b, &d, 8);
+    mix(b);
+  }
+  const std::vector<uint8_t>& c = grid.cells();
+  std::size_t i = 0;
+  for (; i + 8 <= c.size(); i += 8) {
+    uint64_t w;
+    std::memcpy(&w, c.data() + i, 8);
+    mix(w);
+  }
+  for (; i < c.size(); ++i) mix(c[i]);
+  return h;
+}
+
+bool ObstacleDistanceField::compute(const OccupancyGrid& grid, double goal_x_m, double goal_y_m) {
+  dist_.clear();
+  const int w = grid.width(), h = grid.height();
+  res_ = grid.resolution();
+  ox_ = grid.originX();
+  oy_ = grid.originY();
+  const double gx = (goal_x_m - ox_) / res_, gy = (goal_y_m - oy_) / res_;
+  if (!(gx >= 0.0 && gy >= 0.0 && gx <= w && gy <= h)) return false;
+  vw_ = w + 1;
+  vh_ = h + 1;
+  const int vx = static_cast<int>(std::lround(gx)), vy = static_cast<int>(std::lround(gy));
+  goal_snap_cells_ = std::hypot(gx - vx, gy - vy);
+  dist_.assign(static_cast<std::size_t>(vw_) * vh_, std::numeric_limits<float>::infinity());
+  const uint8_t* cells = grid.cells().data();
+  auto freeCell = [&](int cx, int cy) {
+    return cx >= 0 && cy >= 0 && cx < w && cy < h && cells[static_cast<std::size_t>(cy) * w + cx] == 0;
+  };
+  // Edge passability as bit masks per vertex, computed once: bit k for neighbour k below.
+  // Neighbours: 0 (+1,0) 1 (-1,0) 2 (0,+1) 3 (0,-1) 4 (+1,+1) 5 (-1,+1) 6 (+1,-1) 7 (-1,-1).
+  static constexpr int kDx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
+  static constexpr int kDy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
+  const double kCost[8] = {1, 1, 1, 1, M_SQRT2, M_SQRT2, M_SQRT2, M_SQRT2};
+  auto passable = [&](int x, int y, int k) -> bool {
+    switch (k) {
+      case 0: return freeCell(x, y) || freeCell(x, y - 1);          // edge (x,y)-(x+1,y)
+      case 1: return freeCell(x - 1, y) || freeCell(x - 1, y - 1);  // edge (x-1,y)-(x,y)
+      case 2: return freeCell(x, y) || freeCell(x - 1, y);          // edge (x,y)-(x,y+1)
+      case 3: return freeCell(x, y - 1) || freeCell(x - 1, y - 1);  // edge (x,y-1)-(x,y)
+      case 4: return freeCell(x, y);                                 // crosses cell (x, y)
+      case 5: return freeCell(x - 1, y);
+      case 6: return freeCell(x, y - 1);
+      default: return freeCell(x - 1, y - 1);
+    }
+  };
+  using Item = std::pair<double, int32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  std::vector<double> d(dist_.size(), kInf);
+  const int32_t g = vy * vw_ + vx;
+  d[g] = 0.0;
+  open.push({0.0, g});
+  while (!open.empty()) {
+    const auto [dv, v] = open.top();
+    open.pop();
+    if (dv != d[v]) continue;
+    const int x = v % vw_, y = v / vw_;
+    for (int k = 0; k < 8; ++k) {
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      if (nx < 0 || ny < 0 || nx >= vw_ || ny >= vh_) continue;
+      const int32_t n = ny * vw_ + nx;
+      const double nd = dv + kCost[k];
+      if (nd >= d[n] || !passable(x, y, k)) continue;
+      d[n] = nd;
+      open.push({nd, n});
+    }
+  }
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    // Round down to float so that the stored value never exceeds the exact one.
+    float f = static_cast<float>(d[i]);
+    if (std::isfinite(d[i]) && static_cast<double>(f) > d[i]) f = std::nextafter(f, 0.0f);
+    dist_[i] = f;
+  }
+  return true;
+}
+
+double ObstacleDistanceField::lowerBound(double x_m, double y_m) const {
+  if (dist_.empty()) return 0.0;
+  const double px = (x_m - ox_) / res_, py = (y_m - oy_) / res_;
+  if (!(px >= 0.0 && py >= 0.0 && px <= vw_ - 1 && py <= vh_ - 1)) return 0.0;
+  // Nearest corner of the cell containing p (rounding to the nearest vertex picks one of its corners).
+  const int vx = static_cast<int>(std::lround(px)), vy = static_cast<int>(std::lround(py));
+  const double dv = dist_[static_cast<std::size_t>(vy) * vw_ + vx];
+  if (!std::isfinite(dv)) return kInf;
+  const double cells = dv * kOctileInv - std::hypot(px - vx, py - vy) - goal_snap_cells_;
+  return cells > 0.0 ? cells * res_ : 0.0;
+}
+
+InformedHeuristic::InformedHeuristic(const schema::Library& lib, const Heuristic& base,
+                                     const InformedHeuristicOptions& options)
+    : base_(&base), options_(options), scale_(std::min(1.0, lib.cost.backward_factor)),
+      resolution_(lib.lattice.resolution_m), heading_angles_(lib.lattice.heading_angles) {
+  kappa_ = maxHeadingRate(lib);
+  heading_factor_ = (std::isfinite(kappa_) && kappa_ > 0.0) ? scale_ / kappa_ * (1.0 - 1e-9) : 0.0;
+  const model::BodyRect& t = lib.vehicle.footprint.trailer;
+  axle_inside_trailer_ = t.x_min <= 0.0 && t.x_max >= 0.0 && t.width > 0.0;
+}
+
+bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& goal) {
+  if (!options_.obstacle_distance || !axle_inside_trailer_) {
+    field_for_goal_ = false;
+    return false;
+  }
+  const uint64_t hash = gridHash(grid);
+  if (field_for_goal_ && hash == field_grid_hash_ && goal.x == field_gx_ && goal.y == field_gy_) return false;
+  field_for_goal_ = field_.compute(grid, goal.x * resolution_, goal.y * resolution_);
+  field_grid_hash_ = hash;
+  field_gx_ = goal.x;
+  field_gy_ = goal.y;
+  return true;
+}
+
+double InformedHeuristic::estimate(const LatticeState& from, const LatticeState& goal) const {
+  double e = base_->estimate(from, goal);
+  if (options_.heading_bound && heading_factor_ > 0.0) {
+    const double dth = std::remainder(heading_angles_[goal.heading] - heading_angles_[from.heading], 2 * M_PI);
+    e = std::max(e, heading_factor_ * std::abs(dth));
+  }
+  if (field_for_goal_ && goal.x == field_gx_ && goal.y == field_gy_) {
+    e = std::max(e, scale_ * field_.lowerBound(from.x * resolution_, from.y * resolution_));
+  }
+  return e;
 }
 
 }  // namespace g2t::runtime

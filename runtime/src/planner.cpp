@@ -20,7 +20,8 @@ Planner::Planner(const schema::Library& lib, const PlannerOptions& options)
     : lib_(&lib),
       options_(options),
       set_(lib, options.validation),
-      heuristic_(makeHeuristic(lib, options.use_lookup_table)),
+      base_heuristic_(makeHeuristic(lib, options.use_lookup_table)),
+      heuristic_(std::make_unique<InformedHeuristic>(lib, *base_heuristic_, options.informed)),
       search_(set_, *heuristic_, options.limits) {
   if (!(std::isfinite(options.path_spacing_m) && options.path_spacing_m > 0.0)) {
     throw std::invalid_argument("planner: path_spacing_m = " + std::to_string(options.path_spacing_m) +
@@ -32,11 +33,28 @@ const SweptFootprints& Planner::footprintsFor(const OccupancyGrid& grid) {
   last_build_s_ = 0.0;
   if (!footprints_ || !footprints_->compatibleWith(grid)) {
     const auto t0 = std::chrono::steady_clock::now();
+    checker_.reset();
     footprints_.reset();
     footprints_ = std::make_unique<SweptFootprints>(set_, grid, options_.footprint);
     last_build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   return *footprints_;
+}
+
+const CollisionChecker& Planner::checkerFor(const OccupancyGrid& grid) {
+  const SweptFootprints& fp = footprintsFor(grid);
+  last_map_s_ = 0.0;
+  const uint64_t hash = gridHash(grid);
+  if (!checker_ || checker_grid_ != &grid || checker_cells_ != grid.cells().data() || checker_hash_ != hash) {
+    const auto t0 = std::chrono::steady_clock::now();
+    checker_.reset();
+    checker_ = std::make_unique<CollisionChecker>(fp, grid);
+    checker_grid_ = &grid;
+    checker_cells_ = grid.cells().data();
+    checker_hash_ = hash;
+    last_map_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return *checker_;
 }
 
 PlanResult Planner::plan(const OccupancyGrid& grid, const ContinuousState& start, const ContinuousState& goal) {
@@ -52,9 +70,12 @@ PlanResult Planner::plan(const OccupancyGrid& grid, const LatticeState& start, c
   PlanResult r;
   r.start.state = start;
   r.goal.state = goal;
-  const SweptFootprints& fp = footprintsFor(grid);
+  const CollisionChecker& checker = checkerFor(grid);
   r.footprint_build_s = last_build_s_;
-  const CollisionChecker checker(fp, grid);
+  r.map_prepare_s = last_map_s_;
+  const auto t0 = std::chrono::steady_clock::now();
+  heuristic_->prepare(grid, goal);
+  r.heuristic_prepare_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   SearchResult sr = search_.search(checker, start, goal);
   r.status = sr.status;
   r.stats = sr.stats;

@@ -58,7 +58,8 @@ struct Polygon {
 };
 
 /// Rasterises polygons (cell units) into a deduplicated, (dy, dx)-sorted offset list.
-void rasterizeAll(const std::vector<Polygon>& polys, std::vector<CellOffset>& out, CellBox& box) {
+void rasterizeAll(const std::vector<Polygon>& polys, int B, std::vector<CellOffset>& out, std::vector<FootprintBlock>& blocks,
+                  CellBox& box) {
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
   for (const Polygon& q : polys) {
     for (int k = 0; k < 4; ++k) {
@@ -80,15 +81,40 @@ void rasterizeAll(const std::vector<Polygon>& polys, std::vector<CellOffset>& ou
     });
   }
   box = {32767, -32768, 32767, -32768};
-  for (int r = 0; r < h; ++r) {
-    for (int c = 0; c < w; ++c) {
-      if (!bitmap[static_cast<std::size_t>(r) * w + c]) continue;
-      const int dx = c + x0, dy = r + y0;
-      out.push_back({static_cast<int16_t>(dx), static_cast<int16_t>(dy)});
-      box.min_dx = std::min(box.min_dx, dx);
-      box.max_dx = std::max(box.max_dx, dx);
-      box.min_dy = std::min(box.min_dy, dy);
-      box.max_dy = std::max(box.max_dy, dy);
+  // Emit block by block (blocks in (by, bx) order), each block's cells in (dy, dx) order.
+  auto fdiv = [B](int a) { return a >= 0 ? a / B : -((-a + B - 1) / B); };
+  const int bx0 = fdiv(x0), bx1 = fdiv(x0 + w - 1), by0 = fdiv(y0), by1 = fdiv(y0 + h - 1);
+  for (int by = by0; by <= by1; ++by) {
+    for (int bx = bx0; bx <= bx1; ++bx) {
+      const std::size_t first = out.size();
+      int cmin_x = 1 << 30, cmax_x = -(1 << 30), cmin_y = 1 << 30, cmax_y = -(1 << 30);
+      const int ry0 = std::max(by * B, y0), ry1 = std::min(by * B + B, y0 + h);
+      const int rx0 = std::max(bx * B, x0), rx1 = std::min(bx * B + B, x0 + w);
+      for (int dy = ry0; dy < ry1; ++dy) {
+        const uint8_t* row = bitmap.data() + static_cast<std::size_t>(dy - y0) * w - x0;
+        for (int dx = rx0; dx < rx1; ++dx) {
+          if (!row[dx]) continue;
+          out.push_back({static_cast<int16_t>(dx), static_cast<int16_t>(dy)});
+          cmin_x = std::min(cmin_x, dx);
+          cmax_x = std::max(cmax_x, dx);
+          cmin_y = std::min(cmin_y, dy);
+          cmax_y = std::max(cmax_y, dy);
+        }
+      }
+      if (out.size() == first) continue;
+      box.min_dx = std::min(box.min_dx, cmin_x);
+      box.max_dx = std::max(box.max_dx, cmax_x);
+      box.min_dy = std::min(box.min_dy, cmin_y);
+      box.max_dy = std::max(box.max_dy, cmax_y);
+      FootprintBlock b;
+      b.cx = static_cast<int16_t>((cmin_x + cmax_x) >> 1);
+      b.cy = static_cast<int16_t>((cmin_y + cmax_y) >> 1);
+      b.begin = static_cast<uint32_t>(first);
+      for (std::size_t i = first; i < out.size(); ++i) {
+        const int32_t ex = out[i].dx - b.cx, ey = out[i].dy - b.cy;
+        b.r2 = std::max(b.r2, ex * ex + ey * ey);
+      }
+      blocks.push_back(b);
     }
   }
 }
@@ -116,6 +142,10 @@ SweptFootprints::SweptFootprints(const PrimitiveSet& set, double map_resolution_
         options.max_point_step_cells <= 1.0)) {
     throw std::invalid_argument("swept footprint: max_point_step_cells = " +
                                 std::to_string(options.max_point_step_cells) + " must be in (0, 1]");
+  }
+  if (options.block_cells < 1 || options.block_cells > 64) {
+    throw std::invalid_argument("swept footprint: block_cells = " + std::to_string(options.block_cells) +
+                                " must be in [1, 64]");
   }
   const double ratio = set.lattice().resolution_m / map_resolution_m;
   const double k = std::round(ratio);
@@ -164,16 +194,21 @@ void SweptFootprints::build(const SweptFootprintOptions& options) {
   const auto& motions = set_->motions();
   motion_begin_.assign(motions.size() + 1, 0);
   motion_box_.resize(motions.size());
+  motion_blocks_.assign(motions.size() + 1, 0);
+  block_cells_ = options.block_cells;
   for (std::size_t m = 0; m < motions.size(); ++m) {
     polys.clear();
     const schema::Primitive& p = lib.primitives[motions[m].primitive];
     forEachStepPose(p, v.geometry, rho, delta_m, [&](const Pose& q) { addPose(grown, q); });
-    rasterizeAll(polys, cells_, motion_box_[m]);
+    motion_blocks_[m] = static_cast<uint32_t>(blocks_.size());
+    rasterizeAll(polys, block_cells_, cells_, blocks_, motion_box_[m]);
     motion_begin_[m + 1] = static_cast<uint32_t>(cells_.size());
   }
   const int starts = set_->headingCount() * set_->alphaCount();
   state_begin_.assign(static_cast<std::size_t>(starts) + 1, static_cast<uint32_t>(cells_.size()));
   state_box_.resize(starts);
+  state_blocks_.assign(static_cast<std::size_t>(starts) + 1, 0);
+  motion_blocks_[motions.size()] = static_cast<uint32_t>(blocks_.size());
   for (int hd = 0; hd < set_->headingCount(); ++hd) {
     for (int a = 0; a < set_->alphaCount(); ++a) {
       polys.clear();
@@ -182,10 +217,15 @@ void SweptFootprints::build(const SweptFootprintOptions& options) {
       addPose(v, q);  // standing still: the exact rectangles, rasterised conservatively
       const int s = set_->startIndex(hd, a);
       state_begin_[s] = static_cast<uint32_t>(cells_.size());
-      rasterizeAll(polys, cells_, state_box_[s]);
+      state_blocks_[s] = static_cast<uint32_t>(blocks_.size());
+      rasterizeAll(polys, block_cells_, cells_, blocks_, state_box_[s]);
       state_begin_[s + 1] = static_cast<uint32_t>(cells_.size());
+      state_blocks_[s + 1] = static_cast<uint32_t>(blocks_.size());
     }
   }
+  FootprintBlock sentinel;
+  sentinel.begin = static_cast<uint32_t>(cells_.size());
+  blocks_.push_back(sentinel);
 }
 
 bool SweptFootprints::compatibleWith(const OccupancyGrid& grid) const {
@@ -206,6 +246,12 @@ const CellOffset* SweptFootprints::stateBegin(int heading, int alpha) const {
 }
 const CellOffset* SweptFootprints::stateEnd(int heading, int alpha) const {
   return cells_.data() + state_begin_.at(set_->startIndex(heading, alpha) + 1);
+}
+const FootprintBlock* SweptFootprints::stateBlocksBegin(int heading, int alpha) const {
+  return blocks_.data() + state_blocks_.at(set_->startIndex(heading, alpha));
+}
+const FootprintBlock* SweptFootprints::stateBlocksEnd(int heading, int alpha) const {
+  return blocks_.data() + state_blocks_.at(set_->startIndex(heading, alpha) + 1);
 }
 const CellBox& SweptFootprints::stateBox(int heading, int alpha) const {
   return state_box_.at(set_->startIndex(heading, alpha));

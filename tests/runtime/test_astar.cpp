@@ -135,11 +135,19 @@ TEST(AStar, EnclosedGoalGivesNoPath) {
     cells[30 * 60 + i] = cells[50 * 60 + i] = cells[i * 60 + 30] = cells[i * 60 + 50] = 1;
   }
   const OccupancyGrid grid(60, 60, 0.5, 0, 0, cells);
-  Planner planner(sh.lib_lut);
+  PlannerOptions blind;
+  blind.informed.obstacle_distance = false;  // the search has to exhaust the reachable lattice
+  Planner planner(sh.lib_lut, blind);
   const PlanResult r = planner.plan(grid, LatticeState{34, 40, 0, 1}, LatticeState{6, 10, 0, 1});
   EXPECT_EQ(r.status, PlanStatus::kNoPath);
   EXPECT_GT(r.stats.expanded, 10u);
   EXPECT_LT(r.stats.expanded, r.stats.evaluated_edges);
+  // The obstacle-distance bound proves it up front: the goal's vertex is cut off from the start's.
+  Planner informed(sh.lib_lut);
+  const PlanResult q = informed.plan(grid, LatticeState{34, 40, 0, 1}, LatticeState{6, 10, 0, 1});
+  EXPECT_EQ(q.status, PlanStatus::kNoPath);
+  EXPECT_EQ(q.stats.expanded, 0u);
+  EXPECT_TRUE(std::isinf(informed.heuristic().estimate(LatticeState{34, 40, 0, 1}, LatticeState{6, 10, 0, 1})));
 }
 
 TEST(AStar, InvalidStartAndGoal) {

@@ -12,6 +12,10 @@
 /// heuristic such as the look-up table is still exact). Edges are collision-checked lazily: only when
 /// they would improve their end state ("evaluated edges" counts these checks).
 ///
+/// A heuristic value of +infinity is a proof that the goal is unreachable from that state (e.g. the
+/// obstacle-distance bound in a closed-off region): such states are not stored, and a start with +inf
+/// gives kNoPath at once.
+///
 /// Data layout: nodes in one vector (no per-node allocation), StateMap from the packed 64-bit key to
 /// the node, binary heap of (f, g, node) with lazy deletion (stale entries skipped on pop). Buffers are
 /// kept between calls to search(); one AStarSearch is therefore not thread-safe - use one per thread.

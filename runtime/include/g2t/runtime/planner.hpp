@@ -2,15 +2,18 @@
 /// @file planner.hpp
 /// The whole runtime pipeline in one object: snap start/goal onto the lattice, check them, run A*, and
 /// return the plan as library primitives and a dense world-frame path. Owns the PrimitiveSet, the
-/// heuristic (the library's look-up table if it has one, else the Euclidean one) and the A* buffers, and
-/// caches the swept-footprint table for the last map resolution / origin phase it saw (rebuilt only
-/// when that changes). The Library must outlive the Planner. Not thread-safe: one Planner per thread.
+/// heuristic (InformedHeuristic: max of the library's look-up table - or the Euclidean bound if it has
+/// none -, the heading-rate bound and the obstacle distance) and the A* buffers. Caches, so that repeated
+/// plans pay only for the search: the swept-footprint table for the last map resolution / origin phase
+/// (rebuilt only when that changes), the collision checker for the last map (keyed by the grid's address,
+/// cell buffer and a hash of its contents) and the obstacle-distance field for the last (map, goal). The Library must outlive the Planner. Not thread-safe: one Planner per thread.
 
 #include <memory>
 #include <vector>
 
 #include "g2t/runtime/astar.hpp"
 #include "g2t/runtime/heuristic.hpp"
+#include "g2t/runtime/informed_heuristic.hpp"
 #include "g2t/runtime/lattice_state.hpp"
 #include "g2t/runtime/occupancy_grid.hpp"
 #include "g2t/runtime/path.hpp"
@@ -27,6 +30,8 @@ struct PlannerOptions {
   /// than the Euclidean bound, typically cutting expansions by one to two orders of magnitude; off
   /// only for comparisons.
   bool use_lookup_table = true;
+  /// Extra admissible bounds on top of the table (informed_heuristic.hpp); on by default.
+  InformedHeuristicOptions informed;
   /// Densest spacing of the output path's samples, m of trailer travel. 0.1 m: finer than any
   /// controller's look-ahead needs, and a 100 m plan is still only ~1000 samples.
   double path_spacing_m = 0.1;
@@ -40,6 +45,8 @@ struct PlanResult {
   SearchStats stats;
   SnapResult start, goal;              ///< the lattice states planned between and how far snapping moved
   double footprint_build_s = 0.0;      ///< time spent (re)building the swept-footprint table, s
+  double map_prepare_s = 0.0;          ///< time spent preparing the collision checker for a new map, s
+  double heuristic_prepare_s = 0.0;    ///< time spent on the obstacle-distance field for a new (map, goal), s
 };
 
 class Planner {
@@ -54,17 +61,26 @@ class Planner {
 
   const PrimitiveSet& primitives() const { return set_; }
   const Heuristic& heuristic() const { return *heuristic_; }
+  /// Forgets the per-goal cache (obstacle field) so that the next plan pays for it again; benchmarks.
+  void forgetGoalCache() { heuristic_->forget(); }
   /// The swept-footprint table for `grid` (built on first use for its resolution and phase).
   const SweptFootprints& footprintsFor(const OccupancyGrid& grid);
+  /// The collision checker for `grid` (footprint table and checker built on first use / map change).
+  const CollisionChecker& checkerFor(const OccupancyGrid& grid);
 
  private:
   const schema::Library* lib_;
   PlannerOptions options_;
   PrimitiveSet set_;
-  std::unique_ptr<Heuristic> heuristic_;
+  std::unique_ptr<Heuristic> base_heuristic_;
+  std::unique_ptr<InformedHeuristic> heuristic_;
   std::unique_ptr<SweptFootprints> footprints_;
+  std::unique_ptr<CollisionChecker> checker_;
+  const OccupancyGrid* checker_grid_ = nullptr;
+  const uint8_t* checker_cells_ = nullptr;
+  uint64_t checker_hash_ = 0;
   AStarSearch search_;
-  double last_build_s_ = 0.0;
+  double last_build_s_ = 0.0, last_map_s_ = 0.0;
 };
 
 }  // namespace g2t::runtime

@@ -5,7 +5,10 @@
 /// it, as integer (dx, dy) offsets from the map cell of the motion's start lattice point; and for every
 /// (heading, alpha) the cells of the rig standing still. Primitives are position invariant, so one table
 /// serves every start position; checking an edge is then a loop over a small integer array.
-/// Offsets are deduplicated and sorted by (dy, dx), i.e. in memory order of a row-major grid.
+/// Offsets are deduplicated and grouped into blocks of block_cells x block_cells offsets (block
+/// (floor(dx / B), floor(dy / B))); each block stores a centre offset and the largest squared distance
+/// r2 from it to its cells, so that a checker can prove a whole block free with one clearance look-up
+/// (collision_checker.hpp). Within a block the cells are sorted by (dy, dx), i.e. memory order.
 ///
 /// Built once per map resolution and origin phase. Requirements (std::invalid_argument otherwise):
 /// lattice resolution / map resolution must be a positive integer k (e.g. 0.5 m lattice on a 0.25 m map:
@@ -43,6 +46,20 @@ struct SweptFootprintOptions {
   /// map in ~0.1 s (bench_runtime); cost grows with swept area / delta, so a full-size library of
   /// ~3300 primitives should take seconds - once per map resolution, not per plan.
   double max_point_step_cells = 0.25;
+  /// Side of the offset blocks, cells (1..64). A block costs one clearance look-up when the map is clear
+  /// within its radius (~0.7 B cells) and a scan of its cells otherwise: larger blocks need fewer
+  /// look-ups in open space but fall back to scanning more often near obstacles. 8 (2 m on a 0.25 m
+  /// map): a full-size swept footprint (~20 m x 4 m) is ~30 blocks instead of ~2000 cells, and most
+  /// parking-lot aisles are wider than a block's radius. Does not change which cells are checked.
+  int block_cells = 8;
+};
+
+/// A group of a footprint's offsets: cells [begin, next block's begin) of the table, all within
+/// squared distance r2 (cells^2) of the centre offset.
+struct FootprintBlock {
+  int16_t cx = 0, cy = 0;
+  int32_t r2 = 0;
+  uint32_t begin = 0;
 };
 
 /// A map-cell offset, cells.
@@ -83,6 +100,15 @@ class SweptFootprints {
   const CellOffset* stateEnd(int heading, int alpha) const;
   const CellBox& stateBox(int heading, int alpha) const;
 
+  /// Blocks of motion m / of the standing rig; a block's cells end where the next block's begin
+  /// (blocks of one footprint are contiguous, and the last one ends at motionEnd / stateEnd).
+  const FootprintBlock* motionBlocksBegin(uint32_t m) const { return blocks_.data() + motion_blocks_[m]; }
+  const FootprintBlock* motionBlocksEnd(uint32_t m) const { return blocks_.data() + motion_blocks_[m + 1]; }
+  const FootprintBlock* stateBlocksBegin(int heading, int alpha) const;
+  const FootprintBlock* stateBlocksEnd(int heading, int alpha) const;
+  const std::vector<FootprintBlock>& blocks() const { return blocks_; }
+  int blockCells() const { return block_cells_; }
+
   std::size_t motionCount() const { return motion_box_.size(); }
   std::size_t totalCells() const { return cells_.size(); }
   const PrimitiveSet& primitiveSet() const { return *set_; }
@@ -97,6 +123,9 @@ class SweptFootprints {
   std::vector<CellOffset> cells_;
   std::vector<uint32_t> motion_begin_, state_begin_;  // sizes motions + 1, starts + 1
   std::vector<CellBox> motion_box_, state_box_;
+  int block_cells_ = 8;
+  std::vector<FootprintBlock> blocks_;               // one sentinel at the end (begin = cells_.size())
+  std::vector<uint32_t> motion_blocks_, state_blocks_;  // sizes motions + 1, starts + 1
 };
 
 }  // namespace g2t::runtime

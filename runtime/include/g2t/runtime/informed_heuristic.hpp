@@ -1,0 +1,107 @@
+#pragma once
+/// @file informed_heuristic.hpp
+/// Cheap admissible bounds that add information the free-space look-up table lacks, combined with it
+/// by max() (a max of lower bounds is a lower bound). Units: metres of weighted trailer path, the unit
+/// of primitive costs. Both bounds below use scale = min(1, backward_factor): a primitive costs at
+/// least scale x its trailer path length, and switch costs are >= 0.
+///
+/// 1. Heading bound (HeadingRateBound). kappa_max = max over the primitives of |total trailer heading
+///    change| / length_m (rad/m; the total change is the sum of the wrapped sample-to-sample changes).
+///    Along any lattice path the heading changes sum to theta_goal - theta_from + 2 pi k, so
+///    sum_i |dtheta_i| >= |wrap(theta_goal - theta_from)|, while |dtheta_i| <= kappa_max length_i.
+///    Hence cost >= scale |wrap(dtheta)| / kappa_max. Helps wherever the table is blind (outside its
+///    window): turning the trailer around costs at least pi / kappa_max.
+///
+/// 2. Obstacle distance (ObstacleDistanceField), the Nav2 idea made exact. The trailer rear axle lies
+///    inside the trailer rectangle, so every cell it passes is in the swept footprint, i.e. free: its
+///    path is a curve inside U = union of the free closed map cells, and cost >= scale x length of the
+///    shortest curve in U. U's boundary vertices are grid vertices, so a shortest curve between two grid
+///    vertices is a polyline with grid-vertex corners, each segment inside U. A Dijkstra on grid
+///    vertices, 8-connected (axis step 1 cell, diagonal sqrt 2) where an axis edge is allowed when one of
+///    its two cells is free and a diagonal when the cell it crosses is free, follows every such segment
+///    (a,b) with a digital line of length octile(a,b) <= sqrt(4 - 2 sqrt 2) |(a,b)| = 1.0824 |(a,b)|
+///    (each step lies in the free cell the segment crosses in that column). With p and q snapped to the
+///    nearest corner of their (free) cells, off by e_p and e_q cells:
+///        length >= D(v_p) / 1.0824 - e_p - e_q   (cells),
+///    D the vertex distance from q's corner. Unreachable vertices give +infinity (no path exists).
+///    Computed once per (map, goal) in O(V log V); the planner caches it.
+
+#include <cstdint>
+#include <vector>
+
+#include "g2t/runtime/heuristic.hpp"
+#include "g2t/runtime/lattice_state.hpp"
+#include "g2t/runtime/occupancy_grid.hpp"
+#include "g2t/schema/library.hpp"
+
+namespace g2t::runtime {
+
+/// kappa_max of the library's (non-reduced) primitives, rad per metre of trailer path; 0 when no
+/// primitive turns; +infinity if a primitive turns with zero length (the bound is then useless).
+double maxHeadingRate(const schema::Library& lib);
+
+/// Admissible lower bound on the trailer path length from one world point to a fixed goal point
+/// through the free cells of a grid (see file comment, item 2).
+class ObstacleDistanceField {
+ public:
+  ObstacleDistanceField() = default;
+  /// Runs the vertex Dijkstra from the goal point (world frame, m). Returns false (field empty) if
+  /// the goal lies outside the grid.
+  bool compute(const OccupancyGrid& grid, double goal_x_m, double goal_y_m);
+  bool valid() const { return !dist_.empty(); }
+  /// Lower bound (m, unweighted trailer path length) from world point (x, y) to the goal; +infinity if
+  /// no free path exists, 0 if the point is outside the grid (no information). Only meaningful for
+  /// points whose containing cells are free (true for every state the search reaches).
+  double lowerBound(double x_m, double y_m) const;
+
+ private:
+  int vw_ = 0, vh_ = 0;  // vertices per row / column: width + 1, height + 1
+  double res_ = 1.0, ox_ = 0.0, oy_ = 0.0, goal_snap_cells_ = 0.0;
+  std::vector<float> dist_;  // cells, per vertex (float: >= 7 significant digits, rounded down below)
+};
+
+/// Tunables of InformedHeuristic. Both bounds are admissible, so the defaults turn them on; turning one
+/// off only serves comparisons (it can only increase expansions).
+struct InformedHeuristicOptions {
+  bool heading_bound = true;
+  bool obstacle_distance = true;
+};
+
+/// max(base estimate, heading bound, obstacle distance) - the planner's heuristic. `base` is the look-up
+/// table or the Euclidean bound and must outlive this object. prepare() computes the obstacle field for
+/// one (map, goal); estimate() for any other goal ignores the field. Not thread-safe across prepare().
+class InformedHeuristic final : public Heuristic {
+ public:
+  InformedHeuristic(const schema::Library& lib, const Heuristic& base, const InformedHeuristicOptions& options = {});
+
+  /// (Re)computes the obstacle field for `goal` on `grid` unless it is already the cached one (same grid
+  /// contents, geometry and goal position). Returns true if it was recomputed.
+  bool prepare(const OccupancyGrid& grid, const LatticeState& goal);
+
+  double estimate(const LatticeState& from, const LatticeState& goal) const override;
+
+  /// Drops the cached obstacle field (the next prepare() recomputes it); for benchmarks.
+  void forget() { field_for_goal_ = false; }
+
+  double headingRate() const { return kappa_; }
+  const ObstacleDistanceField& field() const { return field_; }
+
+ private:
+  const Heuristic* base_;
+  InformedHeuristicOptions options_;
+  double scale_;             // min(1, backward_factor)
+  double resolution_;        // lattice resolution, m
+  double heading_factor_;    // scale / kappa_max, m per rad (0 if unusable)
+  double kappa_;
+  bool axle_inside_trailer_;  // precondition of the obstacle bound
+  std::vector<double> heading_angles_;
+  ObstacleDistanceField field_;
+  bool field_for_goal_ = false;
+  int32_t field_gx_ = 0, field_gy_ = 0;
+  uint64_t field_grid_hash_ = 0;
+};
+
+/// 64-bit FNV-1a-style hash of a grid's size, resolution, origin and cells (cache keys).
+uint64_t gridHash(const OccupancyGrid& grid);
+
+}  // namespace g2t::runtime

@@ -63,7 +63,7 @@ int build(const std::string& config_path, const std::string& out, int jobs) {
               out.c_str(), report.primitives, report.primitives_kept, report.ocps, report.solved, report.infeasible, report.failed,
               report.timeouts, report.crashed, report.rejected, report.wall_time_s, opts.workers, report.solve_wall_s,
               report.reduction_s, report.heuristic_s, report.heuristic_bytes / 1e6);
-  std::printf("%s", report.reduction_summary.c_str());
+  std::printf("%s\n", report.reduction_summary.c_str());
   return 0;
 }
 

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   std::size_t max_expansions = 2'000'000;
   app.add_option("--library", library, "primitive library (HDF5) from lattice-factory")->required()->check(CLI::ExistingFile);
   app.add_option("scenario", scenario_path, "scenario file (configs/scenarios/*.scenario.yaml)")->required()->check(CLI::ExistingFile);
-  app.add_option("--json", json_path, "write the plan as JSON (format: runtime/io/PLAN_FORMAT.md)");
+  app.add_option("--json", json_path, "write the plan as JSON (format: schema/plan_format.md)");
   app.add_option("--svg", svg_path, "write a picture of the plan (SVG)");
   app.add_option("--max-time", max_time_s, "search time limit, s")->check(CLI::PositiveNumber);
   app.add_option("--max-expansions", max_expansions, "search expansion limit")->check(CLI::PositiveNumber);

@@ -1,5 +1,5 @@
 /// @file plan_json.cpp
-/// PlanReport -> JSON (runtime/io/PLAN_FORMAT.md).
+/// PlanReport -> JSON (schema/plan_format.md).
 #include <cmath>
 #include <nlohmann/json.hpp>
 

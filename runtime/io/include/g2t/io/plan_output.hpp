@@ -1,7 +1,7 @@
 #pragma once
 /// @file plan_output.hpp
 /// A planned path as handed to users and controllers (PlanReport), and its two file writers: JSON for
-/// programs (format: runtime/io/PLAN_FORMAT.md) and an SVG picture like the paper's Figs. 5-7.
+/// programs (format: schema/plan_format.md) and an SVG picture like the paper's Figs. 5-7.
 /// PlanReport is plain data, independent of the planner's types; the command-line app fills it.
 ///
 /// Units: metres and radians, world frame of the map; headings counter-clockwise from +x.
@@ -58,7 +58,7 @@ struct PlanReport {
   std::string library;           ///< primitive library file name
 };
 
-/// Writes the report as JSON (PLAN_FORMAT.md) to a temporary file beside `path`, then renames it, so a
+/// Writes the report as JSON (schema/plan_format.md) to a temporary file beside `path`, then renames it, so a
 /// reader never sees a half-written file. Throws std::invalid_argument for a direction other than +-1,
 /// OutputError when the file cannot be written.
 void writePlanJson(const PlanReport& report, const std::string& path);

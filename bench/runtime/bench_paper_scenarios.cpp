@@ -8,12 +8,16 @@
 //                              collision checker (linear offsets + distance transform) for that map
 //   BM_Plan/<name>             one plan with everything per-map cached, 20 repetitions (use the median);
 //                              includes the per-goal obstacle-distance field, which is forgotten before
-//                              every iteration. Counters: expanded, edges, cost, heuristic_prepare_ms.
+//                              every iteration. Counters: expanded, edges, cost, heuristic_prepare_ms,
+//                              h_start (the heuristic at the start; its ratio to cost shows how informed
+//                              the search is).
 //   peak_rss_mb                getrusage peak resident set size of the process after the run.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -112,6 +116,7 @@ void BM_Plan(benchmark::State& st, const std::string& name) {
   st.counters["edges"] = static_cast<double>(r.stats.evaluated_edges);
   st.counters["cost"] = r.cost;
   st.counters["heuristic_prepare_ms"] = r.heuristic_prepare_s * 1e3;
+  st.counters["h_start"] = p.heuristic().estimate(r.start.state, r.goal.state);  // vs cost: heuristic quality
   st.counters["peak_rss_mb"] = peakRssMb();
 }
 }  // namespace
@@ -128,9 +133,17 @@ int main(int argc, char** argv) {
     benchmark::RegisterBenchmark((std::string("BM_MapPrecompute/") + name).c_str(), BM_MapPrecompute, std::string(name))
         ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(1);
   }
+  // Repetitions: 20 by default (the median is the figure to quote); G2T_BENCH_REPS overrides for quick runs.
+  const char* reps_env = std::getenv("G2T_BENCH_REPS");
+  const int reps = reps_env ? std::max(1, std::atoi(reps_env)) : 20;
   for (const char* name : {"open_area", "reverse_parking", "parking_lot"}) {
     benchmark::RegisterBenchmark((std::string("BM_Plan/") + name).c_str(), BM_Plan, std::string(name))
-        ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(20)->ReportAggregatesOnly(true);
+        ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(reps)->ReportAggregatesOnly(true);
+  }
+  if (std::getenv("G2T_BENCH_VERBOSE")) {
+    const EuclideanHeuristic eu(library());
+    const InformedHeuristic h(library(), eu);
+    std::printf("kappa_max %.4f rad/m (turning around costs >= %.1f m)\n", h.headingRate(), M_PI / h.headingRate());
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

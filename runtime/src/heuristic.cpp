@@ -176,6 +176,93 @@ InformedHeuristic::InformedHeuristic(const schema::Library& lib, const Heuristic
   axle_inside_trailer_ = t.x_min <= 0.0 && t.x_max >= 0.0 && t.width > 0.0;
 }
 
+InformedHeuristic::InformedHeuristic(const PrimitiveSet& set, const Heuristic& base,
+                                     const InformedHeuristicOptions& options)
+    : InformedHeuristic(set.library(), base, options) {
+  if (options.directions > 0) {
+    std::vector<uint32_t> offsets;
+    for (int h = 0; h < set.headingCount(); ++h) {
+      for (int a = 0; a < set.alphaCount(); ++a) offsets.push_back(set.motionsBegin(h, a));
+    }
+    offsets.push_back(static_cast<uint32_t>(set.size()));
+    directional_ = std::make_unique<DirectionalBound>(set.library(), set.motions(), offsets, options.directions);
+  }
+}
+
+DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector<Motion>& motions,
+                                   const std::vector<uint32_t>& start_offsets, int directions)
+    : k_(directions) {
+  if (directions < 1 || directions > 1024) {
+    throw std::invalid_argument("directional bound: directions = " + std::to_string(directions) +
+                                " must be in [1, 1024]");
+  }
+  alphas_ = lib.lattice.alphaCount();
+  starts_ = static_cast<int>(start_offsets.size()) - 1;
+  const double scale = std::min(1.0, lib.cost.backward_factor);
+  scale_res_ = scale * lib.lattice.resolution_m;
+  const double sw = lib.cost.direction_switch_cost;
+  ux_.resize(k_);
+  uy_.resize(k_);
+  d_.assign(static_cast<std::size_t>(k_) * starts_ * starts_, kInf);
+  // Nodes: (start index, last direction 1 forward / 2 backward) = 2 * starts_, plus the source (none).
+  const int nodes = 2 * starts_;
+  std::vector<double> dist(nodes);
+  std::vector<double> w(motions.size());
+  std::vector<int> end_start(motions.size());
+  std::vector<int> motion_from(motions.size());
+  for (int s = 0; s < starts_; ++s) {
+    for (uint32_t m = start_offsets[s]; m < start_offsets[s + 1]; ++m) motion_from[m] = s;
+  }
+  for (std::size_t m = 0; m < motions.size(); ++m) end_start[m] = motions[m].end_heading * alphas_ + motions[m].end_alpha;
+  using Item = std::pair<double, int>;
+  for (int k = 0; k < k_; ++k) {
+    const double ang = 2 * M_PI * k / k_;
+    ux_[k] = std::cos(ang);
+    uy_[k] = std::sin(ang);
+    for (std::size_t m = 0; m < motions.size(); ++m) {
+      // >= 0 up to round-off (cost >= scale length >= scale |d|); clamped, see estimate() for the margin.
+      w[m] = std::max(0.0, motions[m].cost - scale_res_ * (motions[m].dx * ux_[k] + motions[m].dy * uy_[k]));
+    }
+    for (int src = 0; src < starts_; ++src) {
+      double* row = d_.data() + (static_cast<std::size_t>(k) * starts_ + src) * starts_;
+      row[src] = 0.0;
+      std::fill(dist.begin(), dist.end(), kInf);
+      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+      auto relaxFrom = [&](int s, int dir, double base) {
+        for (uint32_t m = start_offsets[s]; m < start_offsets[s + 1]; ++m) {
+          const int nd = motions[m].direction > 0 ? 1 : 2;
+          const double c = base + w[m] + ((dir != 0 && dir != nd) ? sw : 0.0);
+          const int n = 2 * end_start[m] + (nd - 1);
+          if (c < dist[n]) {
+            dist[n] = c;
+            open.push({c, n});
+          }
+        }
+      };
+      relaxFrom(src, 0, 0.0);
+      while (!open.empty()) {
+        const auto [c, n] = open.top();
+        open.pop();
+        if (c != dist[n]) continue;
+        row[n / 2] = std::min(row[n / 2], c);
+        relaxFrom(n / 2, n % 2 + 1, c);
+      }
+    }
+  }
+}
+
+double DirectionalBound::estimate(const LatticeState& from, const LatticeState& goal) const {
+  const int s = from.heading * alphas_ + from.alpha, g = goal.heading * alphas_ + goal.alpha;
+  const double dx = static_cast<double>(goal.x) - from.x, dy = static_cast<double>(goal.y) - from.y;
+  const double* d = d_.data() + static_cast<std::size_t>(s) * starts_ + g;
+  const std::size_t stride = static_cast<std::size_t>(starts_) * starts_;
+  double best = 0.0;
+  for (int k = 0; k < k_; ++k, d += stride) best = std::max(best, scale_res_ * (dx * ux_[k] + dy * uy_[k]) + *d);
+  if (!std::isfinite(best)) return best;
+  // Margin for the clamped round-off in w and the float sums: far below any cost difference.
+  return best - 1e-7 * (1.0 + best);
+}
+
 bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& goal) {
   if (!options_.obstacle_distance || !axle_inside_trailer_) {
     field_for_goal_ = false;
@@ -196,6 +283,7 @@ double InformedHeuristic::estimate(const LatticeState& from, const LatticeState&
     const double dth = std::remainder(heading_angles_[goal.heading] - heading_angles_[from.heading], 2 * M_PI);
     e = std::max(e, heading_factor_ * std::abs(dth));
   }
+  if (directional_) e = std::max(e, directional_->estimate(from, goal));
   if (field_for_goal_ && goal.x == field_gx_ && goal.y == field_gy_) {
     e = std::max(e, scale_ * field_.lowerBound(from.x * resolution_, from.y * resolution_));
   }

@@ -21,7 +21,7 @@ Planner::Planner(const schema::Library& lib, const PlannerOptions& options)
       options_(options),
       set_(lib, options.validation),
       base_heuristic_(makeHeuristic(lib, options.use_lookup_table)),
-      heuristic_(std::make_unique<InformedHeuristic>(lib, *base_heuristic_, options.informed)),
+      heuristic_(std::make_unique<InformedHeuristic>(set_, *base_heuristic_, options.informed)),
       search_(set_, *heuristic_, options.limits) {
   if (!(std::isfinite(options.path_spacing_m) && options.path_spacing_m > 0.0)) {
     throw std::invalid_argument("planner: path_spacing_m = " + std::to_string(options.path_spacing_m) +

@@ -25,13 +25,27 @@
 ///        length >= D(v_p) / 1.0824 - e_p - e_q   (cells),
 ///    D the vertex distance from q's corner. Unreachable vertices give +infinity (no path exists).
 ///    Computed once per (map, goal) in O(V log V); the planner caches it.
+///
+/// 3. Directional potential bound (DirectionalBound), combining distance and heading. For any fixed unit
+///    vector u, give every motion (heading-alpha a -> b, displacement d, cost c, direction) the reduced
+///    weight w_u = c - scale (d . u) >= 0 (c >= scale length >= scale |d|). Along a lattice path from p
+///    to q the costs add up to  sum c = sum w_u + scale (q - p) . u  (switch costs go into w_u as they
+///    are). sum w_u is at least the cheapest w_u-path in the small graph of (heading, alpha, last
+///    direction) nodes from the start's (heading, alpha) (no last direction) to the goal's, D_u[s][g].
+///    Hence  cost >= scale (q - p) . u + D_u[s][g]  for every u; the estimate is the max over K fixed
+///    directions. It captures "the trailer faces away from the goal, so it must turn around AND cover the
+///    distance": e.g. start facing away from a goal 146 m off gives ~146 m + the cost of a U-turn that
+///    makes no progress, where the max of the separate bounds gives only 146 m. D_u is computed once per
+///    library (K x starts small Dijkstras; ~ms).
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "g2t/runtime/heuristic.hpp"
 #include "g2t/runtime/lattice_state.hpp"
 #include "g2t/runtime/occupancy_grid.hpp"
+#include "g2t/runtime/primitive_set.hpp"
 #include "g2t/schema/library.hpp"
 
 namespace g2t::runtime {
@@ -60,11 +74,34 @@ class ObstacleDistanceField {
   std::vector<float> dist_;  // cells, per vertex (float: >= 7 significant digits, rounded down below)
 };
 
+/// The directional potential bound (file comment, item 3).
+class DirectionalBound {
+ public:
+  /// `directions`: K >= 1 equally spaced unit vectors u_k (angle 2 pi k / K).
+  DirectionalBound(const schema::Library& lib, const std::vector<Motion>& motions,
+                   const std::vector<uint32_t>& start_offsets, int directions);
+  /// Lower bound on the cost from `from` to `goal`, m (+infinity if the goal's (heading, alpha) cannot
+  /// be reached from `from`'s at all).
+  double estimate(const LatticeState& from, const LatticeState& goal) const;
+  int directions() const { return k_; }
+
+ private:
+  int k_ = 0, starts_ = 0, alphas_ = 0;
+  double scale_res_ = 0.0;         // scale * lattice resolution, m per cell
+  std::vector<double> ux_, uy_;    // per direction
+  std::vector<double> d_;          // [k][start][goal]
+};
+
 /// Tunables of InformedHeuristic. Both bounds are admissible, so the defaults turn them on; turning one
 /// off only serves comparisons (it can only increase expansions).
 struct InformedHeuristicOptions {
   bool heading_bound = true;
   bool obstacle_distance = true;
+  /// Directions of the directional bound; 0 turns it off. Each estimate takes the max over all of them
+  /// (one dot product and one look-up each), so more directions give a slightly tighter bound (the best
+  /// u is the direction to the goal) for a linearly growing cost per estimate. 16 (22.5 degrees): the
+  /// bound at the best of 16 is within cos(11.25 deg) = 98% of the distance term at the exact direction.
+  int directions = 16;
 };
 
 /// max(base estimate, heading bound, obstacle distance) - the planner's heuristic. `base` is the look-up
@@ -73,6 +110,8 @@ struct InformedHeuristicOptions {
 class InformedHeuristic final : public Heuristic {
  public:
   InformedHeuristic(const schema::Library& lib, const Heuristic& base, const InformedHeuristicOptions& options = {});
+  /// With the directional bound (needs the search's motion set).
+  InformedHeuristic(const PrimitiveSet& set, const Heuristic& base, const InformedHeuristicOptions& options = {});
 
   /// (Re)computes the obstacle field for `goal` on `grid` unless it is already the cached one (same grid
   /// contents, geometry and goal position). Returns true if it was recomputed.
@@ -96,6 +135,7 @@ class InformedHeuristic final : public Heuristic {
   bool axle_inside_trailer_;  // precondition of the obstacle bound
   std::vector<double> heading_angles_;
   ObstacleDistanceField field_;
+  std::unique_ptr<DirectionalBound> directional_;
   bool field_for_goal_ = false;
   int32_t field_gx_ = 0, field_gy_ = 0;
   uint64_t field_grid_hash_ = 0;

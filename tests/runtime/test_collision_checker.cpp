@@ -1,6 +1,8 @@
 // The swept-footprint collision checker against an independent exact footprint computation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
 #include <set>
 
 #include "g2t/runtime/collision_checker.hpp"
@@ -173,4 +175,51 @@ TEST(CollisionChecker, RejectsIncompatibleMaps) {
   EXPECT_THROW(CollisionChecker(fp, emptyGrid(10, 10, 0.5)), std::invalid_argument);
   EXPECT_THROW(CollisionChecker(fp, emptyGrid(10, 10, 0.25, 0.1, 0.0)), std::invalid_argument);
   EXPECT_NO_THROW(CollisionChecker(fp, emptyGrid(10, 10, 0.25, -5.0, 2.5)));  // same phase
+}
+
+// The block / clearance shortcut answers exactly what a plain scan of the footprint's cells answers, on
+// cluttered random maps (where both outcomes and both code paths occur), and the distance transform is
+// the brute-force one.
+TEST(CollisionChecker, BlockShortcutEqualsPlainScanAndClearanceIsExact) {
+  Fixture f;
+  std::mt19937 rng(17);
+  for (int density : {3, 30, 80}) {
+    std::vector<uint8_t> cells(100 * 90, 0);
+    for (int b = 0; b < density; ++b) cells[rng() % cells.size()] = 1;
+    const OccupancyGrid grid(100, 90, 0.25, 0, 0, cells);
+    for (int block : {1, 8, 13}) {
+      SweptFootprintOptions opt;
+      opt.block_cells = block;
+      const SweptFootprints fp(f.set, grid, opt);
+      const CollisionChecker c(fp, grid);
+      if (block == 8) {
+        for (int k = 0; k < 300; ++k) {
+          const int x = static_cast<int>(rng() % 100), y = static_cast<int>(rng() % 90);
+          int64_t best = int64_t{1} << 40;
+          for (int oy = -1; oy <= 90; ++oy) {
+            for (int ox = -1; ox <= 100; ++ox) {
+              if (!grid.occupied(ox, oy)) continue;
+              best = std::min<int64_t>(best, int64_t{ox - x} * (ox - x) + int64_t{oy - y} * (oy - y));
+            }
+          }
+          ASSERT_EQ(c.clearance2(x, y), best) << "cell (" << x << ", " << y << ")";
+        }
+      }
+      int blocked = 0, passed = 0;
+      for (int k = 0; k < 3000; ++k) {
+        const LatticeState s{static_cast<int32_t>(rng() % 50), static_cast<int32_t>(rng() % 45),
+                             static_cast<int16_t>(rng() % 16), static_cast<int16_t>(rng() % 3)};
+        const uint32_t b = f.set.motionsBegin(s.heading, s.alpha), n = f.set.motionsEnd(s.heading, s.alpha) - b;
+        const uint32_t m = b + static_cast<uint32_t>(rng() % n);
+        bool plain = true;
+        for (const CellOffset* o = fp.motionBegin(m); o != fp.motionEnd(m); ++o) {
+          if (grid.occupied(s.x * 2 + o->dx, s.y * 2 + o->dy)) plain = false;
+        }
+        ASSERT_EQ(c.motionFree(s, m), plain) << "block size " << block;
+        (plain ? passed : blocked)++;
+      }
+      EXPECT_GT(blocked, 20);  // both answers (and both code paths) exercised
+      EXPECT_GT(passed, 20);
+    }
+  }
 }

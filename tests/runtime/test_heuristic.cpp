@@ -3,6 +3,8 @@
 
 #include <random>
 
+#include "g2t/runtime/collision_checker.hpp"
+#include "g2t/runtime/informed_heuristic.hpp"
 #include "g2t/runtime/lookup_heuristic.hpp"
 #include "heuristic_table.hpp"
 #include "reference.hpp"
@@ -96,4 +98,111 @@ TEST(LookupTableHeuristic, RejectsMalformedTables) {
   EXPECT_THROW(LookupTableHeuristic(lattice, s.table, eu), std::invalid_argument);
   g2t::schema::Library no_table = s.lib;
   EXPECT_THROW(LookupTableHeuristic{no_table}, std::invalid_argument);
+}
+
+// ---- InformedHeuristic: every bound against exact Dijkstra costs ----
+
+namespace {
+// Random blocks on a width x width grid (deterministic).
+OccupancyGrid blocksMap(int width, double res, int blocks, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<uint8_t> cells(static_cast<std::size_t>(width) * width, 0);
+  for (int b = 0; b < blocks; ++b) {
+    const int w = 1 + static_cast<int>(rng() % 8), h = 1 + static_cast<int>(rng() % 8);
+    const int x0 = static_cast<int>(rng() % (width - w)), y0 = static_cast<int>(rng() % (width - h));
+    for (int y = y0; y < y0 + h; ++y) {
+      for (int x = x0; x < x0 + w; ++x) cells[static_cast<std::size_t>(y) * width + x] = 1;
+    }
+  }
+  return OccupancyGrid(width, width, res, 0.0, 0.0, std::move(cells));
+}
+}  // namespace
+
+TEST(InformedHeuristic, HeadingAndDirectionalBoundsAreAdmissibleInFreeSpace) {
+  for (double bf : {1.5, 0.6}) {  // backward dearer and cheaper than forward (scale = min(1, bf))
+    synth::SyntheticOptions o;
+    o.backward_factor = bf;
+    o.direction_switch_cost = 3.0;
+    const g2t::schema::Library lib = synth::makeSyntheticLibrary(o);
+    const PrimitiveSet set(lib);
+    const EuclideanHeuristic eu(lib);
+    const InformedHeuristic h(set, eu);
+    ASSERT_GT(h.headingRate(), 0.0);
+    int compared = 0, better = 0;
+    for (const LatticeState from : {LatticeState{0, 0, 0, 1}, LatticeState{0, 0, 3, 0}, LatticeState{0, 0, 6, 2}}) {
+      const auto dist = synth::dijkstraAll(set, from, [](const LatticeState&, uint32_t) { return true; }, 30, 18.0);
+      for (const auto& [k, c] : dist) {
+        const LatticeState goal{std::get<0>(k), std::get<1>(k), static_cast<int16_t>(std::get<2>(k)),
+                                static_cast<int16_t>(std::get<3>(k))};
+        const double e = h.estimate(from, goal);
+        ASSERT_LE(e, c + 1e-9) << "inadmissible, backward_factor " << bf << " goal (" << goal.x << ", " << goal.y
+                               << ", " << goal.heading << ", " << goal.alpha << ")";
+        ++compared;
+        if (e > eu.estimate(from, goal) + 0.5) ++better;
+      }
+    }
+    EXPECT_GT(compared, 2000);
+    EXPECT_GT(better, compared / 4) << "the bounds should beat Euclid on many states";
+  }
+}
+
+TEST(InformedHeuristic, DirectionalBoundSeesTurningAroundFarFromTheTable) {
+  auto& s = shared();
+  const EuclideanHeuristic eu(s.lib);
+  InformedHeuristicOptions only_dir;
+  only_dir.heading_bound = false;
+  only_dir.obstacle_distance = false;
+  const InformedHeuristic h(s.set, eu, only_dir);
+  // Facing away (heading 8 = pi) from a goal 30 m ahead in +x with the goal heading 0: far outside any
+  // table, Euclid says 30 m; turning around costs extra on top of the distance.
+  const LatticeState from{0, 0, 8, 1}, goal{60, 0, 0, 1};
+  EXPECT_GT(h.estimate(from, goal), eu.estimate(from, goal) + 3.0);
+}
+
+TEST(InformedHeuristic, ObstacleDistanceIsAdmissibleOnRandomMaps) {
+  auto& s = shared();
+  const EuclideanHeuristic eu(s.lib);
+  InformedHeuristicOptions only_obs;
+  only_obs.heading_bound = false;
+  only_obs.directions = 0;
+  InformedHeuristic h(s.set, eu, only_obs);
+  int compared = 0, better = 0;
+  for (unsigned seed : {3u, 4u}) {
+    const OccupancyGrid grid = blocksMap(80, 0.25, 25, seed);
+    const SweptFootprints fp(s.set, grid);
+    const CollisionChecker checker(fp, grid);
+    std::mt19937 rng(seed);
+    LatticeState start{};
+    do {
+      start = {static_cast<int32_t>(rng() % 40), static_cast<int32_t>(rng() % 40), static_cast<int16_t>(rng() % 16), 1};
+    } while (!checker.stateFree(start));
+    const auto dist = synth::dijkstraAll(
+        s.set, start, [&](const LatticeState& f, uint32_t m) { return checker.motionFree(f, m); }, 100000);
+    std::vector<std::pair<LatticeState, double>> reached;
+    for (const auto& [k, c] : dist) {
+      reached.push_back({{std::get<0>(k), std::get<1>(k), static_cast<int16_t>(std::get<2>(k)),
+                          static_cast<int16_t>(std::get<3>(k))}, c});
+    }
+    ASSERT_GT(reached.size(), 100u);
+    // The field bounds cost(start -> goal) from the start's side for each sampled goal.
+    for (int i = 0; i < 40; ++i) {
+      const auto& [goal, c] = reached[rng() % reached.size()];
+      h.prepare(grid, goal);
+      const double e = h.estimate(start, goal);
+      ASSERT_LE(e, c + 1e-9) << "obstacle distance inadmissible";
+      ++compared;
+      if (e > eu.estimate(start, goal) + 0.25) ++better;
+    }
+    // A goal sealed off by a ring of obstacles is +infinity away.
+    std::vector<uint8_t> cells = grid.cells();
+    for (int i = 60; i <= 76; ++i) cells[60 * 80 + i] = cells[76 * 80 + i] = cells[i * 80 + 60] = cells[i * 80 + 76] = 1;
+    for (int y = 61; y < 76; ++y) {
+      for (int x = 61; x < 76; ++x) cells[y * 80 + x] = 0;
+    }
+    const OccupancyGrid sealed(80, 80, 0.25, 0.0, 0.0, cells);
+    h.prepare(sealed, LatticeState{34, 34, 0, 1});  // (17 m, 17 m): inside the ring
+    EXPECT_TRUE(std::isinf(h.estimate(LatticeState{4, 4, 0, 1}, LatticeState{34, 34, 0, 1})));
+  }
+  EXPECT_GT(better, 0) << "obstacles should lengthen some bound";
+  ::testing::Test::RecordProperty("compared", compared);
 }

@@ -2,13 +2,16 @@
 #include "g2t/factory/heuristic_table.hpp"
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
+#include <queue>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -60,33 +63,134 @@ void requireSymmetric(const Library& lib, const std::vector<int>& hmap) {
   }
 }
 
+// What every slab's Dijkstra shares: the array extent and the lower bounds used for pruning.
+//
+// Pruning (keeps every entry exact): a state reached at cost g is dropped when g + lb > C, lb a lower bound
+// on the cost from it back into the window. lb is the maximum of
+//  - the straight-line bound: min(1, backward_factor) times the distance from its cell to the window;
+//  - four 1-D bounds, one per side of the window: the exact cheapest cost of reducing the excess beyond
+//    that side (e.g. x - R for x > R) to <= 0 from the state's (heading, alpha, last direction), over the
+//    same primitives with only their displacement across that side kept (a relaxation: every path into
+//    the window has such a projection). Unlike the straight line it charges heading the wrong way: a state
+//    facing away must turn or switch direction first.
+// A state dropped this way lies on no path of cost <= C into the window, so no entry changes.
+struct SlabShared {
+  int R = 0, B = 0, Wb = 0, HA = 0, E = 0;
+  double cap = 0, min_cost = 0, sw = 0;
+  std::vector<double> back_of;  // straight-line bound per cell of the (2B + 1)^2 array
+  // side_lb[side][(e - 1) * 2HA + ha * 2 + dbit], e = 1..E excess cells; side 0: x > R, 1: x < -R,
+  // 2: y > R, 3: y < -R.
+  std::vector<double> side_lb[4];
+};
+
+// The exact 1-D cost of reducing the excess to <= 0 (see SlabShared), by a Dijkstra backwards from the
+// target over nodes (excess 1..E, heading * A + alpha, last direction); excesses beyond E are clamped to E,
+// which can only lower the result (the cost is non-decreasing in the excess).
+std::vector<double> sideBound(const std::vector<std::vector<Motion>>& by_start, int HA, int E, double sw, int side) {
+  const int S = 2 * HA;
+  const std::size_t N = static_cast<std::size_t>(E) * S;
+  std::vector<double> dist(N, std::numeric_limits<double>::infinity());
+  if (E <= 0) return dist;
+  auto proj = [&](const Motion& mo) {
+    switch (side) {
+      case 0: return mo.dx;
+      case 1: return -mo.dx;
+      case 2: return mo.dy;
+      default: return -mo.dy;
+    }
+  };
+  // Reverse edges in CSR form.
+  std::vector<uint32_t> deg(N + 1, 0);
+  for (int e = 1; e <= E; ++e) {
+    for (int st = 0; st < S; ++st) {
+      const int last = (st & 1) ? 1 : -1;
+      const std::size_t u = static_cast<std::size_t>(e - 1) * S + st;
+      for (const Motion& mo : by_start[st >> 1]) {
+        const int ne = e + proj(mo);
+        const double c = mo.cost + (mo.dir != last ? sw : 0.0);
+        if (ne <= 0) {
+          dist[u] = std::min(dist[u], c);
+          continue;
+        }
+        ++deg[static_cast<std::size_t>(std::min(ne, E) - 1) * S + mo.end * 2 + (mo.dir > 0 ? 1 : 0) + 1];
+      }
+    }
+  }
+  for (std::size_t v = 0; v < N; ++v) deg[v + 1] += deg[v];
+  std::vector<std::pair<uint32_t, double>> rev(deg[N]);
+  {
+    std::vector<uint32_t> fill(deg.begin(), deg.end() - 1);
+    for (int e = 1; e <= E; ++e) {
+      for (int st = 0; st < S; ++st) {
+        const int last = (st & 1) ? 1 : -1;
+        const uint32_t u = static_cast<uint32_t>(static_cast<std::size_t>(e - 1) * S + st);
+        for (const Motion& mo : by_start[st >> 1]) {
+          const int ne = e + proj(mo);
+          if (ne <= 0) continue;
+          const std::size_t v = static_cast<std::size_t>(std::min(ne, E) - 1) * S + mo.end * 2 + (mo.dir > 0 ? 1 : 0);
+          rev[fill[v]++] = {u, mo.cost + (mo.dir != last ? sw : 0.0)};
+        }
+      }
+    }
+  }
+  using QE = std::pair<double, uint32_t>;
+  std::priority_queue<QE, std::vector<QE>, std::greater<QE>> open;
+  for (uint32_t u = 0; u < N; ++u) {
+    if (std::isfinite(dist[u])) open.emplace(dist[u], u);
+  }
+  while (!open.empty()) {
+    const auto [d, v] = open.top();
+    open.pop();
+    if (d > dist[v]) continue;
+    for (uint32_t k = deg[v]; k < deg[v + 1]; ++k) {
+      const auto [u, c] = rev[k];
+      if (d + c < dist[u]) {
+        dist[u] = d + c;
+        open.emplace(dist[u], u);
+      }
+    }
+  }
+  for (double& d : dist) d *= 1.0 - 1e-9;  // margin for the rounding of the sums
+  return dist;
+}
+
+// Per-thread arrays, reused across slabs and reset through the list of touched states.
+struct Workspace {
+  std::vector<double> dist;
+  std::vector<char> done;
+  std::vector<uint32_t> touched;
+  std::vector<std::vector<uint32_t>> bucket;
+};
+
 // The capped Dijkstra of one slab, written into `out` (W * W * H * A floats).
-void fillSlab(const Library& lib, const std::vector<std::vector<Motion>>& by_start, int start, int R, double cap,
-              double min_cost, float* out) {
-  const int HA = lib.lattice.headingCount() * lib.lattice.alphaCount();
-  const double per_metre = 1.0 / (lib.lattice.resolution_m * std::min(1.0, lib.cost.backward_factor));
-  const double sw = lib.cost.direction_switch_cost;
-  // Any state of cost <= cap lies within cap * per_metre cells of the origin.
-  const int B = std::max(R, static_cast<int>(std::floor(cap * per_metre)) + 1);
-  const int Wb = 2 * B + 1;
+void fillSlab(const SlabShared& sh, const std::vector<std::vector<Motion>>& by_start, int start, Workspace& ws,
+              float* out) {
+  const int HA = sh.HA, R = sh.R, B = sh.B, Wb = sh.Wb, S = 2 * HA;
+  const double cap = sh.cap, sw = sh.sw;
+  const double unset = cap * 2 + 1.0;
   const std::size_t n = static_cast<std::size_t>(Wb) * Wb * HA * 2;
-  std::vector<double> dist(n, cap * 2 + 1.0);
-  std::vector<char> done(n, 0);
+  if (ws.dist.size() != n) {
+    ws.dist.assign(n, unset);
+    ws.done.assign(n, 0);
+  }
+  std::vector<double>& dist = ws.dist;
+  std::vector<char>& done = ws.done;
   // Buckets of width w < every edge cost: a bucket's states never improve each other (Dial/radix-style),
   // so taking them in insertion order is exact. The margin absorbs rounding in floor(d / w).
-  const double w = min_cost * (1.0 - 1e-9);
-  std::vector<std::vector<uint32_t>> bucket(static_cast<std::size_t>(std::floor(cap / w)) + 2);
+  const double w = sh.min_cost * (1.0 - 1e-9);
+  ws.bucket.resize(static_cast<std::size_t>(std::floor(cap / w)) + 2);
+  auto& bucket = ws.bucket;
   auto index = [&](int x, int y, int ha, int dbit) {
     return static_cast<uint32_t>(((static_cast<std::size_t>(y + B) * Wb + (x + B)) * HA + ha) * 2 + dbit);
   };
-  // Lower bound on the cost from cell (x, y) back into the window.
-  auto back = [&](int x, int y) {
-    const int ex = std::max(0, std::abs(x) - R), ey = std::max(0, std::abs(y) - R);
-    return std::hypot(ex, ey) / per_metre * (1.0 - 1e-12);
-  };
+  const double* side0 = sh.side_lb[0].data() - S;  // indexed by e * S + state, e >= 1
+  const double* side1 = sh.side_lb[1].data() - S;
+  const double* side2 = sh.side_lb[2].data() - S;
+  const double* side3 = sh.side_lb[3].data() - S;
   for (int dbit = 0; dbit < 2; ++dbit) {  // no previous direction: either first direction is free
     const uint32_t s = index(0, 0, start, dbit);
     dist[s] = 0.0;
+    ws.touched.push_back(s);
     bucket[0].push_back(s);
   }
   for (std::size_t b = 0; b < bucket.size(); ++b) {
@@ -106,25 +210,45 @@ void fillSlab(const Library& lib, const std::vector<std::vector<Motion>>& by_sta
         const int nx = x + mo.dx, ny = y + mo.dy;
         if (std::abs(nx) > B || std::abs(ny) > B) continue;
         const double ng = g + mo.cost + (mo.dir != last ? sw : 0.0);
-        if (ng > cap || ng + back(nx, ny) > cap) continue;
-        const uint32_t t = index(nx, ny, mo.end, mo.dir > 0 ? 1 : 0);
+        if (ng > cap) continue;
+        double lb = sh.back_of[static_cast<std::size_t>(ny + B) * Wb + (nx + B)];
+        if (ng + lb > cap) continue;
+        const int st = mo.end * 2 + (mo.dir > 0 ? 1 : 0);
+        if (nx > R) {
+          lb = std::max(lb, side0[(nx - R) * S + st]);
+        } else if (nx < -R) {
+          lb = std::max(lb, side1[(-R - nx) * S + st]);
+        }
+        if (ny > R) {
+          lb = std::max(lb, side2[(ny - R) * S + st]);
+        } else if (ny < -R) {
+          lb = std::max(lb, side3[(-R - ny) * S + st]);
+        }
+        if (ng + lb > cap) continue;
+        const uint32_t t = static_cast<uint32_t>((static_cast<std::size_t>(ny + B) * Wb + (nx + B)) * S + st);
         if (ng >= dist[t]) continue;
+        if (dist[t] == unset) ws.touched.push_back(t);
         dist[t] = ng;
         bucket[static_cast<std::size_t>(std::floor(ng / w))].push_back(t);
       }
     }
-    std::vector<uint32_t>().swap(bucket[b]);
+    bucket[b].clear();
   }
   const int W = 2 * R + 1;
   for (int y = -R; y <= R; ++y) {
     for (int x = -R; x <= R; ++x) {
       float* cell = out + (static_cast<std::size_t>(y + R) * W + (x + R)) * HA;
-      for (int ha = 0; ha < HA; ++ha) {
-        const double d = std::min({dist[index(x, y, ha, 0)], dist[index(x, y, ha, 1)], cap});
-        cell[ha] = static_cast<float>(d);
+      for (int h = 0; h < HA; ++h) {
+        const double d = std::min({dist[index(x, y, h, 0)], dist[index(x, y, h, 1)], cap});
+        cell[h] = static_cast<float>(d);
       }
     }
   }
+  for (const uint32_t u : ws.touched) {
+    dist[u] = unset;
+    done[u] = 0;
+  }
+  ws.touched.clear();
 }
 
 }  // namespace
@@ -167,6 +291,14 @@ schema::HeuristicTable buildHeuristicTable(const Library& lib, double radius_m, 
         {p.dx, p.dy, p.end_heading * A + p.end_alpha, static_cast<int8_t>(p.direction), p.cost});
     min_cost = std::min(min_cost, p.cost);
   }
+  // Cost per cell of displacement, a lower bound over the primitives (with a margin for rounding).
+  double kappa = std::numeric_limits<double>::infinity();
+  for (const Primitive& p : lib.primitives) {
+    if (p.reduced_away || (p.dx == 0 && p.dy == 0)) continue;
+    kappa = std::min(kappa, p.cost / std::hypot(static_cast<double>(p.dx), static_cast<double>(p.dy)));
+  }
+  if (!std::isfinite(kappa)) kappa = 0.0;
+  kappa *= 1.0 - 1e-9;
   for (auto& v : by_start) {  // canonical order (the distances do not depend on it; the run time barely)
     std::sort(v.begin(), v.end(), [](const Motion& a, const Motion& b) {
       return std::tie(a.end, a.dx, a.dy, a.dir, a.cost) < std::tie(b.end, b.dx, b.dy, b.dir, b.cost);
@@ -187,11 +319,44 @@ schema::HeuristicTable buildHeuristicTable(const Library& lib, double radius_m, 
   }
   const std::size_t W = 2 * static_cast<std::size_t>(R) + 1, slab = W * W * H * A;
   t.cost.assign(t.start_heading.size() * slab, 0.0f);
+
+  SlabShared sh;
+  sh.R = R;
+  sh.HA = H * A;
+  sh.cap = cap_m;
+  sh.min_cost = min_cost;
+  sh.sw = lib.cost.direction_switch_cost;
+  const double per_metre = 1.0 / (L.resolution_m * std::min(1.0, lib.cost.backward_factor));
+  auto back = [&](int x, int y) {  // straight-line bound from cell (x, y) into the window
+    const int ex = std::max(0, std::abs(x) - R), ey = std::max(0, std::abs(y) - R);
+    return std::hypot(ex, ey) / per_metre * (1.0 - 1e-12);
+  };
+  // Any state of cost <= cap lies within cap * per_metre cells of the origin (B0). Tighter: a state that
+  // survives the pruning has kappa |p| <= cost and cost + back(p) <= cap; cells outside that convex region
+  // (plus one cell of margin) can never be stored, so the arrays stop there.
+  const int B0 = std::max(R, static_cast<int>(std::floor(cap_m * per_metre)) + 1);
+  int B = R;
+  for (int x = 0; x <= B0; ++x) {
+    for (int y = 0; y <= B0; ++y) {
+      if (kappa * std::hypot(x, y) * (1.0 - 1e-9) + back(x, y) > cap_m) break;  // convex: the rest of the row too
+      B = std::max(B, std::max(x, y));
+    }
+  }
+  sh.B = std::min(B0, B + 1);
+  sh.Wb = 2 * sh.B + 1;
+  sh.E = sh.B - R;
+  sh.back_of.resize(static_cast<std::size_t>(sh.Wb) * sh.Wb);
+  for (int y = -sh.B; y <= sh.B; ++y) {
+    for (int x = -sh.B; x <= sh.B; ++x) sh.back_of[static_cast<std::size_t>(y + sh.B) * sh.Wb + (x + sh.B)] = back(x, y);
+  }
+  tbb::enumerable_thread_specific<Workspace> spaces;
   auto work = [&] {
+    tbb::parallel_for(0, 4, [&](int side) { sh.side_lb[side] = sideBound(by_start, sh.HA, sh.E, sh.sw, side); });
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, t.start_heading.size(), 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {
+                        Workspace& ws = spaces.local();
                         for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                          fillSlab(lib, by_start, t.start_heading[k] * A + t.start_alpha[k], R, cap_m, min_cost,
+                          fillSlab(sh, by_start, t.start_heading[k] * A + t.start_alpha[k], ws,
                                    t.cost.data() + k * slab);
                         }
                       });

@@ -1,6 +1,11 @@
 // reducePrimitives(): the Section IV-B reduction (see reduction.hpp for the order and the guarantee).
 #include "g2t/factory/reduction.hpp"
 
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -40,47 +45,135 @@ struct Motion {  // one transition as the search sees it
   int8_t dir;        // +1 / -1
   double cost;
   int32_t trans;     // index into the transition list
+  int32_t orbit;     // its D4 orbit
 };
 
-// The A* search of step 3 (heuristic: straight-line distance to p's end times min(1, backward_factor),
-// admissible and consistent; states pruned when g + h exceeds the bound). Few states pass the bound, so
-// the visited states live in a hash map that is cleared, not freed, between runs.
+// std::hypot of integer offsets (|a|, |b|) < kHypotTable, tabulated: the same values bit for bit (glibc's
+// hypot is not sqrt(a^2 + b^2) in the last bit, and the search's order depends on those bits), 20x cheaper.
+constexpr int kHypotTable = 512;
+// Orbits decided per speculative batch (fixed, so the work done does not depend on the thread count).
+constexpr std::size_t kBatch = 8;
+
+// Admissible lower bound on the primitive costs of a path (no switch costs) from its net displacement E
+// (m) and net heading change Theta (rad, wrapped to [0, pi]), valid for every subset of the primitives it
+// was built from: sum c_p >= sum (a E_p + b Theta_p) >= a E + b Theta for every (a, b) >= 0 with
+// a E_p + b Theta_p <= c_p for all p (triangle inequality on the displacements and on the wrapped heading
+// changes). A few (a, b) on that polygon's boundary are sampled; the bound is their maximum.
+class LinearBound {
+ public:
+  LinearBound() = default;
+  // E_p, Theta_p, c_p of the primitives the bound must hold for (none = no path: infinite bound).
+  LinearBound(const std::vector<double>& e, const std::vector<double>& th, const std::vector<double>& c) {
+    if (c.empty()) {
+      empty_ = true;
+      return;
+    }
+    constexpr int kSamples = 24;
+    constexpr double kMetresPerRadian = 30.0;  // only spreads the samples; any value gives a valid bound
+    for (int k = 0; k < kSamples; ++k) {
+      const double phi = 0.5 * M_PI * k / (kSamples - 1);
+      const double a = k == kSamples - 1 ? 0.0 : std::cos(phi), b = k == 0 ? 0.0 : std::sin(phi) * kMetresPerRadian;
+      double scale = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        const double den = a * e[i] + b * th[i];
+        if (den > 0) scale = std::min(scale, c[i] / den);
+      }
+      if (!std::isfinite(scale)) continue;  // every primitive is free of this measure: nothing to bound
+      ab_.emplace_back(a * scale * (1.0 - 1e-9), b * scale * (1.0 - 1e-9));
+    }
+    // Drop dominated pairs (both coefficients no larger than another's).
+    std::vector<std::pair<double, double>> keep;
+    for (std::size_t i = 0; i < ab_.size(); ++i) {
+      bool dominated = false;
+      for (std::size_t j = 0; j < ab_.size() && !dominated; ++j) {
+        dominated = j != i && ab_[j].first >= ab_[i].first && ab_[j].second >= ab_[i].second &&
+                    (ab_[j] != ab_[i] || j < i);
+      }
+      if (!dominated) keep.push_back(ab_[i]);
+    }
+    ab_ = std::move(keep);
+  }
+  double operator()(double e, double th) const {
+    if (empty_) return std::numeric_limits<double>::infinity();
+    double best = 0.0;
+    for (const auto& [a, b] : ab_) best = std::max(best, a * e + b * th);
+    return best;
+  }
+
+ private:
+  bool empty_ = false;
+  std::vector<std::pair<double, double>> ab_;
+};
+
+// The A* search of step 3. Order: f = g + h with h the straight-line distance to p's end times
+// min(1, backward_factor) (admissible and consistent), ties broken by the packed state; states pruned
+// when f exceeds the bound. On top of that, a state is dropped when g plus a second admissible estimate
+// h2 (LinearBound on displacement and heading change, plus the direction switches the rest of the path
+// must make) exceeds the bound: such a state lies on no path to the goal within the bound, so it can
+// never be the parent of a state on the returned path nor change the order in which those states are
+// expanded - the returned sequence is exactly the one of the search without h2, only found with fewer
+// expansions. Visited states live in an open-addressing table (generation-stamped, never cleared).
 class BoundedSearch {
  public:
-  BoundedSearch(const Library& lib, const std::vector<std::vector<Motion>>& by_start)
+  BoundedSearch(const Library& lib, const std::vector<std::vector<Motion>>& by_start,
+                const std::vector<double>& hypot_table, const LinearBound& lb_fwd, const LinearBound& lb_bwd,
+                const LinearBound& lb_all)
       : by_start_(by_start),
         A_(lib.lattice.alphaCount()),
         switch_(lib.cost.direction_switch_cost),
-        per_metre_(1.0 / (lib.lattice.resolution_m * std::min(1.0, lib.cost.backward_factor))) {}
+        per_metre_(1.0 / (lib.lattice.resolution_m * std::min(1.0, lib.cost.backward_factor))),
+        res_(lib.lattice.resolution_m),
+        angles_(lib.lattice.heading_angles),
+        hypot_(hypot_table),
+        lb_fwd_(lb_fwd),
+        lb_bwd_(lb_bwd),
+        lb_all_(lb_all) {
+    resize(1 << 12);
+  }
+  BoundedSearch(const BoundedSearch& o)
+      : by_start_(o.by_start_), A_(o.A_), switch_(o.switch_), per_metre_(o.per_metre_), res_(o.res_),
+        angles_(o.angles_), hypot_(o.hypot_), lb_fwd_(o.lb_fwd_), lb_bwd_(o.lb_bwd_), lb_all_(o.lb_all_) {
+    resize(1 << 12);
+  }
 
   // Cheapest sequence (transition indices) from (0, 0, sh, sa) leaving with `dir` to (dx, dy, eh, ea)
-  // arriving with `dir`, using transitions whose orbit is not flagged in `absent`, of cost <= bound.
-  // Returns false if there is none.
-  bool run(int sh, int sa, int dx, int dy, int eh, int ea, int dir, double bound,
-           const std::vector<int32_t>& orbit_of, const std::vector<char>& absent, std::vector<int32_t>& seq) {
+  // arriving with `dir`, using transitions whose orbit is neither flagged in `absent` nor `own`, of
+  // cost <= bound. Returns false if there is none.
+  // Speculation: if `batch_pos` is given, orbits with 0 <= batch_pos[o] < my_pos may yet be removed;
+  // every such orbit whose transition actually changed the search (stored or improved a state) is listed
+  // in `touched`. If none of those is removed, the run is exactly the one without them.
+  bool run(int sh, int sa, int dx, int dy, int eh, int ea, int dir, double bound, const std::vector<char>& absent,
+           int32_t own, const int32_t* batch_pos, int32_t my_pos, std::vector<int32_t>& touched,
+           std::vector<int32_t>& seq) {
     nodes_.clear();
-    const double tx = dx, ty = dy;
-    auto h = [&](int x, int y) { return std::hypot(tx - x, ty - y) / per_metre_ * (1.0 - 1e-12); };
+    if (++stamp_ == 0) {  // wrapped: really clear once
+      std::fill(slots_.begin(), slots_.end(), Slot{0, 0});
+      stamp_ = 1;
+    }
     const int dbit = dir > 0 ? 1 : 0;
     const uint64_t seed = pack(0, 0, sh, sa, dbit), goal = pack(dx, dy, eh, ea, dbit);
     if (goal == seed) return false;
-    using Entry = std::tuple<double, uint64_t, double>;  // f, state, g (ties broken by the packed state)
+    // h2 pieces: heading change to the goal per heading; bounds for paths that stay in `dir` and for
+    // paths that use the other direction too (>= 1 switch back into `dir`, >= 2 if already in `dir`).
+    theta_.resize(angles_.size());
+    for (std::size_t k = 0; k < angles_.size(); ++k) {
+      theta_[k] = std::abs(std::remainder(angles_[eh] - angles_[k], 2.0 * M_PI));
+    }
+    const LinearBound& lb_same = dir > 0 ? lb_fwd_ : lb_bwd_;
+    const double sw_same = switch_ * (1.0 - 1e-9), sw_mixed_same = 2.0 * switch_ * (1.0 - 1e-9);
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-    nodes_[seed] = {0.0, seed, -1};
-    open.emplace(h(0, 0), seed, 0.0);
+    insert(seed, 0.0, kNone, -1);
+    open.push({hypotOf(dx, dy) / per_metre_ * (1.0 - 1e-12), seed, 0.0, 0});
     while (!open.empty()) {
-      const auto [f, s, g] = open.top();
+      const Entry top = open.top();
       open.pop();
-      (void)f;
-      if (g > nodes_[s].g) continue;
+      const uint64_t s = top.state;
+      const double g = top.g;
+      if (g > nodes_[top.node].g) continue;
       ++expanded_;
       if (s == goal) {
         seq.clear();
-        for (uint64_t v = goal; v != seed;) {
-          const Node& nd = nodes_[v];
-          seq.push_back(nd.via);
-          v = nd.parent;
-        }
+        for (uint32_t v = top.node; nodes_[v].parent != kNone; v = nodes_[v].parent) seq.push_back(nodes_[v].via);
         std::reverse(seq.begin(), seq.end());
         return true;
       }
@@ -88,19 +181,43 @@ class BoundedSearch {
       unpack(s, x, y, hh, aa, db);
       const int last = db ? 1 : -1;
       for (const Motion& mo : by_start_[hh * A_ + aa]) {
-        if (absent[orbit_of[mo.trans]]) continue;
+        if (absent[mo.orbit] || mo.orbit == own) continue;
         if (s == seed && mo.dir != dir) continue;  // the replacement starts with p's direction
         const int nx = x + mo.dx, ny = y + mo.dy;
         const double ng = g + mo.cost + (mo.dir != last ? switch_ : 0.0);
-        const double nf = ng + h(nx, ny);
+        const double dist = hypotOf(dx - nx, dy - ny);
+        const double nf = ng + dist / per_metre_ * (1.0 - 1e-12);
         if (nf > bound) continue;
-        const uint64_t t = pack(nx, ny, mo.end_heading, mo.end_alpha, mo.dir > 0 ? 1 : 0);
-        auto [it, fresh] = nodes_.try_emplace(t, Node{ng, s, mo.trans});
-        if (!fresh) {
-          if (it->second.g <= ng) continue;
-          it->second = {ng, s, mo.trans};
+        {  // h2
+          const double e = dist * res_, th = theta_[mo.end_heading];
+          const bool in_dir = mo.dir == dir;
+          const double h_same = lb_same(e, th) + (in_dir ? 0.0 : sw_same);
+          const double h_mixed = lb_all_(e, th) + (in_dir ? sw_mixed_same : sw_same);
+          if (ng + std::min(h_same, h_mixed) > bound) continue;
         }
-        open.emplace(nf, t, ng);
+        const uint64_t t = pack(nx, ny, mo.end_heading, mo.end_alpha, mo.dir > 0 ? 1 : 0);
+        const uint32_t parent = top.node;
+        if (batch_pos) {
+          const int32_t bp = batch_pos[mo.orbit];
+          if (bp >= 0 && bp < my_pos) {
+            const uint32_t* r = peek(t);
+            if (!r || nodes_[*r].g > ng) touched.push_back(mo.orbit);
+          }
+        }
+        uint32_t& ref = find(t);
+        if (ref == kNone) {
+          ref = static_cast<uint32_t>(nodes_.size());
+          const uint32_t id = ref;  // insert() may rehash and invalidate `ref`
+          insert(t, ng, parent, mo.trans);
+          open.push({nf, t, ng, id});
+        } else {
+          Node& nd = nodes_[ref];
+          if (nd.g <= ng) continue;
+          nd.g = ng;
+          nd.parent = parent;
+          nd.via = mo.trans;
+          open.push({nf, t, ng, ref});
+        }
       }
     }
     return false;
@@ -109,10 +226,27 @@ class BoundedSearch {
   std::size_t expanded_ = 0;  // states expanded over all runs
 
  private:
+  static constexpr uint32_t kNone = 0xFFFFFFFFu;
+  double hypotOf(int a, int b) const {
+    const int ua = std::abs(a), ub = std::abs(b);
+    return ua < kHypotTable && ub < kHypotTable ? hypot_[ua * kHypotTable + ub]
+                                                : std::hypot(static_cast<double>(a), static_cast<double>(b));
+  }
   struct Node {
+    uint64_t key;
     double g;
-    uint64_t parent;
-    int32_t via;  // transition that reached it
+    uint32_t parent;  // node index, kNone for the seed
+    int32_t via;      // transition that reached it
+  };
+  struct Entry {  // ordered by (f, state, g) as a tuple; node only locates the state
+    double f;
+    uint64_t state;
+    double g;
+    uint32_t node;
+    bool operator>(const Entry& o) const { return std::tie(f, state, g) > std::tie(o.f, o.state, o.g); }
+  };
+  struct Slot {
+    uint32_t stamp, node;
   };
   static constexpr int kOff = 1 << 20;  // positions offset into 21 bits (|x|, |y| < 2^20 cells)
   static uint64_t pack(int x, int y, int h, int a, int dbit) {
@@ -126,11 +260,56 @@ class BoundedSearch {
     y = static_cast<int>((s >> 22) & 0x1FFFFF) - kOff;
     x = static_cast<int>(s >> 43) - kOff;
   }
+  std::size_t hashOf(uint64_t k) const { return static_cast<std::size_t>((k * 0x9E3779B97F4A7C15ull) >> shift_); }
+  // The node slot of `k` (kNone if absent: then the caller stores the new node's index in it).
+  uint32_t& find(uint64_t k) {
+    std::size_t i = hashOf(k);
+    for (;; i = (i + 1) & mask_) {
+      Slot& sl = slots_[i];
+      if (sl.stamp != stamp_) {
+        sl.stamp = stamp_;
+        sl.node = kNone;
+        return sl.node;
+      }
+      if (sl.node == kNone || nodes_[sl.node].key == k) return sl.node;
+    }
+  }
+  const uint32_t* peek(uint64_t k) const {  // the node of `k` if stored, else nullptr
+    for (std::size_t i = hashOf(k);; i = (i + 1) & mask_) {
+      const Slot& sl = slots_[i];
+      if (sl.stamp != stamp_ || sl.node == kNone) return nullptr;
+      if (nodes_[sl.node].key == k) return &sl.node;
+    }
+  }
+  void insert(uint64_t k, double g, uint32_t parent, int32_t via) {
+    if (nodes_.empty()) {  // the seed: claim its slot
+      find(k) = 0;
+    }
+    nodes_.push_back({k, g, parent, via});
+    if (nodes_.size() * 2 > slots_.size()) {
+      resize(slots_.size() * 2);
+      for (uint32_t n = 0; n < nodes_.size(); ++n) find(nodes_[n].key) = n;
+    }
+  }
+  void resize(std::size_t n) {
+    slots_.assign(n, Slot{0, 0});
+    stamp_ = 1;
+    mask_ = n - 1;
+    shift_ = 64;
+    for (std::size_t v = n; v > 1; v >>= 1) --shift_;
+  }
 
   const std::vector<std::vector<Motion>>& by_start_;
   int A_;
-  double switch_, per_metre_;
-  std::unordered_map<uint64_t, Node> nodes_;
+  double switch_, per_metre_, res_;
+  std::vector<double> angles_, theta_;
+  const std::vector<double>& hypot_;
+  const LinearBound &lb_fwd_, &lb_bwd_, &lb_all_;
+  std::vector<Node> nodes_;
+  std::vector<Slot> slots_;
+  uint32_t stamp_ = 1;
+  std::size_t mask_ = 0;
+  int shift_ = 64;
 };
 
 struct Orbit {
@@ -150,13 +329,15 @@ std::string toString(const ReductionReport& r) {
      << r.reduction_percent << " % removed); per start " << r.min_per_start_before << "-" << r.max_per_start_before
      << " -> " << r.min_per_start_after << "-" << r.max_per_start_after << "; " << r.duplicates << " duplicates, "
      << r.orbits << " D4 orbits (" << r.orbits_removed << " removed, " << r.kept_by_recheck
-     << " kept to protect earlier removals), " << r.searches << " searches (" << r.expanded << " states expanded), " << r.seconds << " s";
+     << " kept to protect earlier removals), " << r.searches << " searches (" << r.speculation_reruns
+     << " speculation re-runs, " << r.expanded << " states expanded), " << r.seconds << " s";
   return os.str();
 }
 
-ReductionReport reducePrimitives(Library& lib, double m) {
+ReductionReport reducePrimitives(Library& lib, double m, int threads) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!(std::isfinite(m) && m >= 1.0)) throw std::invalid_argument("reduction: m must be >= 1, got " + std::to_string(m));
+  if (threads < 0) throw std::invalid_argument("reduction: threads must be >= 0");
   const auto& L = lib.lattice;
   const int H = L.headingCount(), A = L.alphaCount();
   if (H == 0 || A == 0 || H > 16383 || A > 127) {
@@ -276,45 +457,120 @@ ReductionReport reducePrimitives(Library& lib, double m) {
     const auto [sh, sa, eh, ea, dx, dy, dir] = trans_key[t];
     by_start[sh * A + sa].push_back({dx, dy, static_cast<int16_t>(eh), static_cast<int16_t>(ea),
                                      static_cast<int8_t>(dir), costOf(static_cast<int32_t>(t)),
-                                     static_cast<int32_t>(t)});
+                                     static_cast<int32_t>(t), orbit_of[t]});
   }
-  BoundedSearch search(lib, by_start);
+  // Lower bounds for h2 over the FULL set of transitions (the searched sets are subsets of it).
+  LinearBound lb[3];  // forward only, backward only, all
+  {
+    std::vector<double> e[3], th[3], c[3];
+    for (std::size_t t = 0; t < T; ++t) {
+      const auto [sh, sa, eh, ea, dx, dy, dir] = trans_key[t];
+      (void)sa;
+      (void)ea;
+      const double et = std::hypot(static_cast<double>(dx), static_cast<double>(dy)) * L.resolution_m;
+      const double tt = std::abs(std::remainder(L.heading_angles[eh] - L.heading_angles[sh], 2.0 * M_PI));
+      for (const int k : {dir > 0 ? 0 : 1, 2}) {
+        e[k].push_back(et);
+        th[k].push_back(tt);
+        c[k].push_back(costOf(static_cast<int32_t>(t)));
+      }
+    }
+    for (int k = 0; k < 3; ++k) lb[k] = LinearBound(e[k], th[k], c[k]);
+  }
+  std::vector<double> hypot_table(static_cast<std::size_t>(kHypotTable) * kHypotTable);
+  for (int a = 0; a < kHypotTable; ++a) {
+    for (int b = 0; b < kHypotTable; ++b) {
+      hypot_table[static_cast<std::size_t>(a) * kHypotTable + b] = std::hypot(static_cast<double>(a), static_cast<double>(b));
+    }
+  }
+  const BoundedSearch proto(lib, by_start, hypot_table, lb[0], lb[1], lb[2]);
+  BoundedSearch search(proto);
+  tbb::enumerable_thread_specific<BoundedSearch> spec_search(proto);
   std::vector<char> absent(orbits.size(), 0);
+  std::vector<int32_t> no_touch;
+  auto boundOf = [&](int32_t t) { return m * costOf(t) * (1.0 + kBoundSlack); };
   auto searchFor = [&](int32_t t, std::vector<int32_t>& seq) {
     const auto [sh, sa, eh, ea, dx, dy, dir] = trans_key[t];
     ++rep.searches;
-    return search.run(sh, sa, dx, dy, eh, ea, dir, m * costOf(t) * (1.0 + kBoundSlack), orbit_of, absent, seq);
+    return search.run(sh, sa, dx, dy, eh, ea, dir, boundOf(t), absent, -1, nullptr, 0, no_touch, seq);
   };
+  // Speculative batches: the searches of kBatch consecutive orbits run in parallel against the set as it
+  // is before the batch (each without its own orbit); then the orbits are decided in order. A result
+  // stands if the run is provably the one the sequential pass would make: it failed (removing more
+  // transitions cannot create a path), or no orbit removed earlier in the batch changed it (`touched`).
+  // Otherwise that search is run again on the current set. Re-checks always run on the current set.
+  struct Spec {
+    bool ok = false;
+    std::vector<int32_t> seq, touched;
+  };
+  std::vector<Spec> spec(kBatch);
+  std::vector<int32_t> batch_pos(orbits.size(), -1);
   std::vector<int32_t> seq;
   std::vector<std::pair<int32_t, std::vector<int32_t>>> rechecked;
-  for (const int32_t oi : order) {
-    Orbit& o = orbits[oi];
-    absent[oi] = 1;
-    bool remove = searchFor(o.rep, seq);
-    if (remove) {
-      std::vector<int32_t> new_seq = seq;
-      rechecked.clear();
-      for (std::size_t ri = 0; ri < orbits.size() && remove; ++ri) {
-        const Orbit& r = orbits[ri];
-        if (!r.removed) continue;
-        const bool uses = std::any_of(r.replacement.begin(), r.replacement.end(),
-                                      [&](int32_t t) { return orbit_of[t] == oi; });
-        if (!uses) continue;
-        if (searchFor(r.rep, seq)) {
-          rechecked.emplace_back(static_cast<int32_t>(ri), seq);
-        } else {
-          remove = false;
-          ++rep.kept_by_recheck;
+  auto pass = [&] {
+    for (std::size_t b0 = 0; b0 < order.size(); b0 += kBatch) {
+      const std::size_t nb = std::min(kBatch, order.size() - b0);
+      for (std::size_t j = 0; j < nb; ++j) batch_pos[order[b0 + j]] = static_cast<int32_t>(j);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nb, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        BoundedSearch& bs = spec_search.local();
+        for (std::size_t j = r.begin(); j != r.end(); ++j) {
+          const int32_t oi = order[b0 + j], t = orbits[oi].rep;
+          const auto [sh, sa, eh, ea, dx, dy, dir] = trans_key[t];
+          Spec& sp = spec[j];
+          sp.touched.clear();
+          sp.ok = bs.run(sh, sa, dx, dy, eh, ea, dir, boundOf(t), absent, oi, batch_pos.data(), static_cast<int32_t>(j),
+                         sp.touched, sp.seq);
         }
+      });
+      rep.searches += nb;
+      for (std::size_t j = 0; j < nb; ++j) {
+        const int32_t oi = order[b0 + j];
+        Orbit& o = orbits[oi];
+        absent[oi] = 1;
+        const Spec& sp = spec[j];
+        const bool valid = !sp.ok || std::none_of(sp.touched.begin(), sp.touched.end(),
+                                                  [&](int32_t u) { return orbits[u].removed; });
+        bool remove;
+        if (valid) {
+          remove = sp.ok;
+          seq = sp.seq;
+        } else {
+          ++rep.speculation_reruns;
+          remove = searchFor(o.rep, seq);
+        }
+        if (remove) {
+          std::vector<int32_t> new_seq = seq;
+          rechecked.clear();
+          for (std::size_t ri = 0; ri < orbits.size() && remove; ++ri) {
+            const Orbit& r = orbits[ri];
+            if (!r.removed) continue;
+            const bool uses = std::any_of(r.replacement.begin(), r.replacement.end(),
+                                          [&](int32_t t) { return orbit_of[t] == oi; });
+            if (!uses) continue;
+            if (searchFor(r.rep, seq)) {
+              rechecked.emplace_back(static_cast<int32_t>(ri), seq);
+            } else {
+              remove = false;
+              ++rep.kept_by_recheck;
+            }
+          }
+          if (remove) {
+            o.removed = true;
+            o.replacement = std::move(new_seq);
+            for (auto& [ri, s] : rechecked) orbits[ri].replacement = std::move(s);
+            ++rep.orbits_removed;
+          }
+        }
+        if (!o.removed) absent[oi] = 0;
       }
-      if (remove) {
-        o.removed = true;
-        o.replacement = std::move(new_seq);
-        for (auto& [ri, s] : rechecked) orbits[ri].replacement = std::move(s);
-        ++rep.orbits_removed;
-      }
+      for (std::size_t j = 0; j < nb; ++j) batch_pos[order[b0 + j]] = -1;
     }
-    if (!o.removed) absent[oi] = 0;
+  };
+  if (threads == 0) {
+    pass();
+  } else {
+    tbb::task_arena arena(threads);
+    arena.execute(pass);
   }
 
   // Write back: members' replacements are the representative's mapped by the member's symmetry.
@@ -353,6 +609,7 @@ ReductionReport reducePrimitives(Library& lib, double m) {
   rep.duplicates = duplicates.size();
   rep.orbits = orbits.size();
   rep.expanded = search.expanded_;
+  for (const BoundedSearch& bs : spec_search) rep.expanded += bs.expanded_;
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;
 }

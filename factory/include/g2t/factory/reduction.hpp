@@ -54,7 +54,8 @@ struct ReductionReport {
   std::size_t orbits = 0;             ///< D4 orbits of transitions decided
   std::size_t orbits_removed = 0;
   std::size_t kept_by_recheck = 0;    ///< orbits replaceable themselves but kept to protect a removed one
-  std::size_t searches = 0;           ///< A* searches run (orbits + re-checks)
+  std::size_t searches = 0;           ///< A* searches run (orbits + re-checks + speculation re-runs)
+  std::size_t speculation_reruns = 0; ///< searches repeated because an earlier orbit of the batch went
   std::size_t expanded = 0;           ///< lattice states expanded by all searches (the work)
   double seconds = 0.0;               ///< wall time
 };
@@ -63,8 +64,10 @@ struct ReductionReport {
 std::string toString(const ReductionReport& r);
 
 /// Reduces `lib` in place: clears every reduced_away / replaced_by, then applies the procedure above.
-/// m >= 1 (the paper uses 1.2). Throws std::invalid_argument for m < 1 or non-finite, a library whose
+/// m >= 1 (the paper uses 1.2). Throws std::invalid_argument for m < 1 or non-finite, threads < 0, a library whose
 /// transitions are not D4-closed with equal costs, or an alpha set that is not symmetric about zero.
-ReductionReport reducePrimitives(schema::Library& lib, double m);
+/// `threads` >= 1 workers for the speculative batches of searches (0 = TBB's default); the result, and
+/// every figure of the report but `seconds`, is the same for every thread count.
+ReductionReport reducePrimitives(schema::Library& lib, double m, int threads = 0);
 
 }  // namespace g2t::factory

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "g2t/model/body_poses.hpp"
 #include "rasterize.hpp"
@@ -179,7 +181,7 @@ void SweptFootprints::build(const SweptFootprintOptions& options) {
                                      cornerRadius(grown.footprint.truck)};
   const double inv = 1.0 / map_resolution_;
   std::vector<Polygon> polys;
-  auto addPose = [&](const model::VehicleParams& params, const Pose& q) {
+  auto addPose = [&](std::vector<Polygon>& out, const model::VehicleParams& params, const Pose& q) {
     const model::FootprintPolygons fp = model::footprintPolygons(params, q);
     for (const auto* corners : {&fp.trailer, &fp.dolly, &fp.truck}) {
       Polygon poly;
@@ -187,7 +189,7 @@ void SweptFootprints::build(const SweptFootprintOptions& options) {
         poly.x[c] = phase_x_ + (*corners)[c].x * inv;
         poly.y[c] = phase_y_ + (*corners)[c].y * inv;
       }
-      polys.push_back(poly);
+      out.push_back(poly);
     }
   };
 
@@ -196,13 +198,50 @@ void SweptFootprints::build(const SweptFootprintOptions& options) {
   motion_box_.resize(motions.size());
   motion_blocks_.assign(motions.size() + 1, 0);
   block_cells_ = options.block_cells;
+  // Motions are independent: workers rasterise batches into their own buffers, merged in motion order
+  // afterwards, so the table is identical for any thread count.
+  struct Result {
+    std::vector<CellOffset> cells;
+    std::vector<FootprintBlock> blocks;  // begin relative to cells
+    CellBox box;
+  };
+  std::vector<Result> results(motions.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    std::vector<Polygon> local;
+    for (;;) {
+      const std::size_t first = next.fetch_add(8);
+      if (first >= motions.size()) return;
+      for (std::size_t m = first; m < std::min(first + 8, motions.size()); ++m) {
+        local.clear();
+        const schema::Primitive& p = lib.primitives[motions[m].primitive];
+        forEachStepPose(p, v.geometry, rho, delta_m, [&](const Pose& q) { addPose(local, grown, q); });
+        rasterizeAll(local, block_cells_, results[m].cells, results[m].blocks, results[m].box);
+      }
+    }
+  };
+  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::max(1, std::min(threads, 64));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  std::size_t total = 0;
+  for (const Result& r : results) total += r.cells.size();
+  cells_.reserve(total + total / 64);
   for (std::size_t m = 0; m < motions.size(); ++m) {
-    polys.clear();
-    const schema::Primitive& p = lib.primitives[motions[m].primitive];
-    forEachStepPose(p, v.geometry, rho, delta_m, [&](const Pose& q) { addPose(grown, q); });
+    Result& r = results[m];
     motion_blocks_[m] = static_cast<uint32_t>(blocks_.size());
-    rasterizeAll(polys, block_cells_, cells_, blocks_, motion_box_[m]);
+    const uint32_t base = static_cast<uint32_t>(cells_.size());
+    for (FootprintBlock b : r.blocks) {
+      b.begin += base;
+      blocks_.push_back(b);
+    }
+    cells_.insert(cells_.end(), r.cells.begin(), r.cells.end());
+    motion_box_[m] = r.box;
     motion_begin_[m + 1] = static_cast<uint32_t>(cells_.size());
+    std::vector<CellOffset>().swap(r.cells);  // free as we go
+    std::vector<FootprintBlock>().swap(r.blocks);
   }
   const int starts = set_->headingCount() * set_->alphaCount();
   state_begin_.assign(static_cast<std::size_t>(starts) + 1, static_cast<uint32_t>(cells_.size()));
@@ -214,7 +253,7 @@ void SweptFootprints::build(const SweptFootprintOptions& options) {
       polys.clear();
       Pose q;
       q << 0.0, 0.0, lib.lattice.heading_angles[hd], lib.lattice.beta3e[a], lib.lattice.beta2e[a];
-      addPose(v, q);  // standing still: the exact rectangles, rasterised conservatively
+      addPose(polys, v, q);  // standing still: the exact rectangles, rasterised conservatively
       const int s = set_->startIndex(hd, a);
       state_begin_[s] = static_cast<uint32_t>(cells_.size());
       state_blocks_[s] = static_cast<uint32_t>(blocks_.size());

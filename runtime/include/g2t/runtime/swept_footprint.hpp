@@ -52,6 +52,9 @@ struct SweptFootprintOptions {
   /// map): a full-size swept footprint (~20 m x 4 m) is ~30 blocks instead of ~2000 cells, and most
   /// parking-lot aisles are wider than a block's radius. Does not change which cells are checked.
   int block_cells = 8;
+  /// Worker threads for the build (motions are independent; the table is identical for any count).
+  /// 0: std::thread::hardware_concurrency(). Set 1 when the caller runs builds in parallel itself.
+  int threads = 0;
 };
 
 /// A group of a footprint's offsets: cells [begin, next block's begin) of the table, all within

@@ -124,25 +124,76 @@ bool ObstacleDistanceField::compute(const OccupancyGrid& grid, double goal_x_m, 
       default: return freeCell(x - 1, y - 1);
     }
   };
-  using Item = std::pair<double, int32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  // Passability of the 8 edges of every vertex, once (bit k: edge to neighbour k is allowed).
+  std::vector<uint8_t> pass(dist_.size(), 0);
+  for (int y = 0; y < vh_; ++y) {
+    for (int x = 0; x < vw_; ++x) {
+      uint8_t m = 0;
+      for (int k = 0; k < 8; ++k) {
+        const int nx = x + kDx[k], ny = y + kDy[k];
+        if (nx >= 0 && ny >= 0 && nx < vw_ && ny < vh_ && passable(x, y, k)) m = static_cast<uint8_t>(m | (1u << k));
+      }
+      pass[static_cast<std::size_t>(y) * vw_ + x] = m;
+    }
+  }
   std::vector<double> d(dist_.size(), kInf);
   const int32_t g = vy * vw_ + vx;
   d[g] = 0.0;
-  open.push({0.0, g});
-  while (!open.empty()) {
-    const auto [dv, v] = open.top();
-    open.pop();
-    if (dv != d[v]) continue;
-    const int x = v % vw_, y = v / vw_;
-    for (int k = 0; k < 8; ++k) {
-      const int nx = x + kDx[k], ny = y + kDy[k];
-      if (nx < 0 || ny < 0 || nx >= vw_ || ny >= vh_) continue;
-      const int32_t n = ny * vw_ + nx;
-      const double nd = dv + kCost[k];
-      if (nd >= d[n] || !passable(x, y, k)) continue;
-      d[n] = nd;
-      open.push({nd, n});
+  // Geodesic chamfer sweeps (Bellman-Ford in raster order): a forward sweep pulls from the W, SW, S, SE
+  // neighbours, a backward sweep from E, NE, N, NW; repeated until nothing changes, the fixed point is the
+  // exact shortest-path distance (the same values as a Dijkstra). Open maps converge in a few sweeps; a
+  // maze that needs many falls back to the Dijkstra below.
+  // Edge u -> v is allowed iff the edge v -> u is (passability is symmetric), so pulling into v from
+  // neighbour k uses v's own bit k.
+  constexpr int kForward[4] = {1, 7, 3, 6};   // (-1,0) (-1,-1) (0,-1) (+1,-1)
+  constexpr int kBackward[4] = {0, 4, 2, 5};  // (+1,0) (+1,+1) (0,+1) (-1,+1)
+  const int32_t off[8] = {1, -1, vw_, -vw_, vw_ + 1, vw_ - 1, -vw_ + 1, -vw_ - 1};
+  bool converged = false;
+  for (int iter = 0; iter < 24 && !converged; ++iter) {
+    bool changed = false;
+    for (int32_t v = 0; v < static_cast<int32_t>(d.size()); ++v) {
+      const uint8_t m = pass[v];
+      double best = d[v];
+      for (int k : kForward) {
+        if (m & (1u << k)) best = std::min(best, d[v + off[k]] + kCost[k]);
+      }
+      if (best < d[v]) {
+        d[v] = best;
+        changed = true;
+      }
+    }
+    for (int32_t v = static_cast<int32_t>(d.size()) - 1; v >= 0; --v) {
+      const uint8_t m = pass[v];
+      double best = d[v];
+      for (int k : kBackward) {
+        if (m & (1u << k)) best = std::min(best, d[v + off[k]] + kCost[k]);
+      }
+      if (best < d[v]) {
+        d[v] = best;
+        changed = true;
+      }
+    }
+    converged = !changed;
+  }
+  if (!converged) {
+    using Item = std::pair<double, int32_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+    for (int32_t v = 0; v < static_cast<int32_t>(d.size()); ++v) {
+      if (std::isfinite(d[v])) open.push({d[v], v});  // sweeps give upper bounds; Dijkstra finishes
+    }
+    while (!open.empty()) {
+      const auto [dv, v] = open.top();
+      open.pop();
+      if (dv != d[v]) continue;
+      for (int k = 0; k < 8; ++k) {
+        if (!(pass[v] & (1u << k))) continue;
+        const int32_t n = v + off[k];
+        const double nd = dv + kCost[k];
+        if (nd < d[n]) {
+          d[n] = nd;
+          open.push({nd, n});
+        }
+      }
     }
   }
   for (std::size_t i = 0; i < d.size(); ++i) {

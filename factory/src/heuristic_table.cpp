@@ -30,6 +30,11 @@ struct Motion {
   int32_t end;   // end heading * A + end alpha
   int8_t dir;    // +1 / -1
   double cost;
+  // In the per-(start, last direction) lists: cost + switch cost - straight-line bound of the displacement.
+  // The straight-line bound back into the window is 1-Lipschitz in the position, so a motion cannot
+  // survive the pruning unless g + back(here) + slack <= C; the lists are sorted by slack, so the scan of
+  // a state's motions stops at the first one that fails this.
+  double slack = 0.0;
 };
 
 // Images of one transition under D4 must cost the same up to this (relative, with a floor of 1 m).
@@ -77,6 +82,7 @@ void requireSymmetric(const Library& lib, const std::vector<int>& hmap) {
 struct SlabShared {
   int R = 0, B = 0, Wb = 0, HA = 0, E = 0;
   double cap = 0, min_cost = 0, sw = 0;
+  double slack_margin = 0;      // absorbs rounding in the Lipschitz test of Motion::slack
   std::vector<double> back_of;  // straight-line bound per cell of the (2B + 1)^2 array
   // side_lb[side][(e - 1) * 2HA + ha * 2 + dbit], e = 1..E excess cells; side 0: x > R, 1: x < -R,
   // 2: y > R, 3: y < -R.
@@ -163,7 +169,7 @@ struct Workspace {
 };
 
 // The capped Dijkstra of one slab, written into `out` (W * W * H * A floats).
-void fillSlab(const SlabShared& sh, const std::vector<std::vector<Motion>>& by_start, int start, Workspace& ws,
+void fillSlab(const SlabShared& sh, const std::vector<std::vector<Motion>>& by_last, int start, Workspace& ws,
               float* out) {
   const int HA = sh.HA, R = sh.R, B = sh.B, Wb = sh.Wb, S = 2 * HA;
   const double cap = sh.cap, sw = sh.sw;
@@ -206,7 +212,9 @@ void fillSlab(const SlabShared& sh, const std::vector<std::vector<Motion>>& by_s
       rest /= HA;
       const int x = static_cast<int>(rest % Wb) - B, y = static_cast<int>(rest / Wb) - B;
       const int last = dbit ? 1 : -1;
-      for (const Motion& mo : by_start[ha]) {
+      const double reach = cap - g - sh.back_of[static_cast<std::size_t>(y + B) * Wb + (x + B)] + sh.slack_margin;
+      for (const Motion& mo : by_last[ha * 2 + dbit]) {
+        if (mo.slack > reach) break;
         const int nx = x + mo.dx, ny = y + mo.dy;
         if (std::abs(nx) > B || std::abs(ny) > B) continue;
         const double ng = g + mo.cost + (mo.dir != last ? sw : 0.0);
@@ -349,6 +357,19 @@ schema::HeuristicTable buildHeuristicTable(const Library& lib, double radius_m, 
   for (int y = -sh.B; y <= sh.B; ++y) {
     for (int x = -sh.B; x <= sh.B; ++x) sh.back_of[static_cast<std::size_t>(y + sh.B) * sh.Wb + (x + sh.B)] = back(x, y);
   }
+  sh.slack_margin = 1e-9 * (1.0 + cap_m);
+  std::vector<std::vector<Motion>> by_last(2 * by_start.size());
+  for (std::size_t ha = 0; ha < by_start.size(); ++ha) {
+    for (int dbit = 0; dbit < 2; ++dbit) {
+      auto& v = by_last[ha * 2 + dbit];
+      v = by_start[ha];
+      for (Motion& mo : v) {
+        mo.slack = mo.cost + (mo.dir != (dbit ? 1 : -1) ? sh.sw : 0.0) -
+                   std::hypot(static_cast<double>(mo.dx), static_cast<double>(mo.dy)) / per_metre;
+      }
+      std::stable_sort(v.begin(), v.end(), [](const Motion& a, const Motion& b) { return a.slack < b.slack; });
+    }
+  }
   tbb::enumerable_thread_specific<Workspace> spaces;
   auto work = [&] {
     tbb::parallel_for(0, 4, [&](int side) { sh.side_lb[side] = sideBound(by_start, sh.HA, sh.E, sh.sw, side); });
@@ -356,7 +377,7 @@ schema::HeuristicTable buildHeuristicTable(const Library& lib, double radius_m, 
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         Workspace& ws = spaces.local();
                         for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                          fillSlab(sh, by_start, t.start_heading[k] * A + t.start_alpha[k], ws,
+                          fillSlab(sh, by_last, t.start_heading[k] * A + t.start_alpha[k], ws,
                                    t.cost.data() + k * slab);
                         }
                       });

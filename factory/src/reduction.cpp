@@ -46,6 +46,9 @@ struct Motion {  // one transition as the search sees it
   double cost;
   int32_t trans;     // index into the transition list
   int32_t orbit;     // its D4 orbit
+  // cost + switch cost (after the list's last direction) - straight-line bound of the displacement: the
+  // straight-line h is 1-Lipschitz, so f(child) >= f(here) + slack; lists sorted by it stop early.
+  double slack;
 };
 
 // std::hypot of integer offsets (|a|, |b|) < kHypotTable, tabulated: the same values bit for bit (glibc's
@@ -115,10 +118,10 @@ class LinearBound {
 // expansions. Visited states live in an open-addressing table (generation-stamped, never cleared).
 class BoundedSearch {
  public:
-  BoundedSearch(const Library& lib, const std::vector<std::vector<Motion>>& by_start,
+  BoundedSearch(const Library& lib, const std::vector<std::vector<Motion>>& by_last,
                 const std::vector<double>& hypot_table, const LinearBound& lb_fwd, const LinearBound& lb_bwd,
                 const LinearBound& lb_all)
-      : by_start_(by_start),
+      : by_last_(by_last),
         A_(lib.lattice.alphaCount()),
         switch_(lib.cost.direction_switch_cost),
         per_metre_(1.0 / (lib.lattice.resolution_m * std::min(1.0, lib.cost.backward_factor))),
@@ -131,7 +134,7 @@ class BoundedSearch {
     resize(1 << 12);
   }
   BoundedSearch(const BoundedSearch& o)
-      : by_start_(o.by_start_), A_(o.A_), switch_(o.switch_), per_metre_(o.per_metre_), res_(o.res_),
+      : by_last_(o.by_last_), A_(o.A_), switch_(o.switch_), per_metre_(o.per_metre_), res_(o.res_),
         angles_(o.angles_), hypot_(o.hypot_), lb_fwd_(o.lb_fwd_), lb_bwd_(o.lb_bwd_), lb_all_(o.lb_all_) {
     resize(1 << 12);
   }
@@ -160,6 +163,7 @@ class BoundedSearch {
       theta_[k] = std::abs(std::remainder(angles_[eh] - angles_[k], 2.0 * M_PI));
     }
     const LinearBound& lb_same = dir > 0 ? lb_fwd_ : lb_bwd_;
+    const double slack_margin = 1e-9 * (1.0 + bound);
     const double sw_same = switch_ * (1.0 - 1e-9), sw_mixed_same = 2.0 * switch_ * (1.0 - 1e-9);
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
     insert(seed, 0.0, kNone, -1);
@@ -180,7 +184,9 @@ class BoundedSearch {
       int x, y, hh, aa, db;
       unpack(s, x, y, hh, aa, db);
       const int last = db ? 1 : -1;
-      for (const Motion& mo : by_start_[hh * A_ + aa]) {
+      const double reach = bound - top.f + slack_margin;
+      for (const Motion& mo : by_last_[(hh * A_ + aa) * 2 + db]) {
+        if (mo.slack > reach) break;
         if (absent[mo.orbit] || mo.orbit == own) continue;
         if (s == seed && mo.dir != dir) continue;  // the replacement starts with p's direction
         const int nx = x + mo.dx, ny = y + mo.dy;
@@ -299,7 +305,7 @@ class BoundedSearch {
     for (std::size_t v = n; v > 1; v >>= 1) --shift_;
   }
 
-  const std::vector<std::vector<Motion>>& by_start_;
+  const std::vector<std::vector<Motion>>& by_last_;  // per (heading * A + alpha) * 2 + last direction bit
   int A_;
   double switch_, per_metre_, res_;
   std::vector<double> angles_, theta_;
@@ -457,7 +463,24 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
     const auto [sh, sa, eh, ea, dx, dy, dir] = trans_key[t];
     by_start[sh * A + sa].push_back({dx, dy, static_cast<int16_t>(eh), static_cast<int16_t>(ea),
                                      static_cast<int8_t>(dir), costOf(static_cast<int32_t>(t)),
-                                     static_cast<int32_t>(t), orbit_of[t]});
+                                     static_cast<int32_t>(t), orbit_of[t], 0.0});
+  }
+  // The search scans a state's motions by ascending slack (the order of one state's motions does not
+  // change the search: they reach distinct states, and the open list orders by (f, state, g)).
+  std::vector<std::vector<Motion>> by_last(2 * by_start.size());
+  {
+    const double per_metre = 1.0 / (L.resolution_m * std::min(1.0, lib.cost.backward_factor));
+    for (std::size_t ha = 0; ha < by_start.size(); ++ha) {
+      for (int dbit = 0; dbit < 2; ++dbit) {
+        auto& v = by_last[ha * 2 + dbit];
+        v = by_start[ha];
+        for (Motion& mo : v) {
+          mo.slack = mo.cost + (mo.dir != (dbit ? 1 : -1) ? lib.cost.direction_switch_cost : 0.0) -
+                     std::hypot(static_cast<double>(mo.dx), static_cast<double>(mo.dy)) / per_metre;
+        }
+        std::stable_sort(v.begin(), v.end(), [](const Motion& a, const Motion& b) { return a.slack < b.slack; });
+      }
+    }
   }
   // Lower bounds for h2 over the FULL set of transitions (the searched sets are subsets of it).
   LinearBound lb[3];  // forward only, backward only, all
@@ -483,7 +506,7 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
       hypot_table[static_cast<std::size_t>(a) * kHypotTable + b] = std::hypot(static_cast<double>(a), static_cast<double>(b));
     }
   }
-  const BoundedSearch proto(lib, by_start, hypot_table, lb[0], lb[1], lb[2]);
+  const BoundedSearch proto(lib, by_last, hypot_table, lb[0], lb[1], lb[2]);
   BoundedSearch search(proto);
   tbb::enumerable_thread_specific<BoundedSearch> spec_search(proto);
   std::vector<char> absent(orbits.size(), 0);

@@ -2,11 +2,15 @@
 // the runtime tests' independent reference Dijkstra (not confined to the window), looked up through
 // g2t::runtime::LookupTableHeuristic for canonical and non-canonical starts; identical for 1 and 2
 // threads; the estimate (table inside, Euclidean outside) never exceeds the true cost; A* with the table
-// returns the same costs as without it.
+// returns the same costs as without it; bit for bit the table of the original implementation (kept below
+// as `reference::table`) for several radii and caps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <vector>
 
 #include "g2t/factory/heuristic_table.hpp"
 #include "g2t/factory/reduction.hpp"
@@ -16,6 +20,108 @@
 #include "synthetic_library.hpp"
 
 namespace {
+
+// ---------------------------------------------------------------------------------------------------
+// The slab Dijkstra as first written (commit f64ae07: straight-line pruning only, the full (2 B0 + 1)^2
+// array), kept verbatim as the reference the optimised build must match bit for bit.
+namespace reference {
+using g2t::schema::Library;
+using g2t::schema::Primitive;
+struct Motion {
+  int32_t dx, dy;
+  int32_t end;   // end heading * A + end alpha
+  int8_t dir;    // +1 / -1
+  double cost;
+};
+
+// The capped Dijkstra of one slab, written into `out` (W * W * H * A floats).
+void fillSlab(const Library& lib, const std::vector<std::vector<Motion>>& by_start, int start, int R, double cap,
+              double min_cost, float* out) {
+  const int HA = lib.lattice.headingCount() * lib.lattice.alphaCount();
+  const double per_metre = 1.0 / (lib.lattice.resolution_m * std::min(1.0, lib.cost.backward_factor));
+  const double sw = lib.cost.direction_switch_cost;
+  // Any state of cost <= cap lies within cap * per_metre cells of the origin.
+  const int B = std::max(R, static_cast<int>(std::floor(cap * per_metre)) + 1);
+  const int Wb = 2 * B + 1;
+  const std::size_t n = static_cast<std::size_t>(Wb) * Wb * HA * 2;
+  std::vector<double> dist(n, cap * 2 + 1.0);
+  std::vector<char> done(n, 0);
+  // Buckets of width w < every edge cost: a bucket's states never improve each other (Dial/radix-style),
+  // so taking them in insertion order is exact. The margin absorbs rounding in floor(d / w).
+  const double w = min_cost * (1.0 - 1e-9);
+  std::vector<std::vector<uint32_t>> bucket(static_cast<std::size_t>(std::floor(cap / w)) + 2);
+  auto index = [&](int x, int y, int ha, int dbit) {
+    return static_cast<uint32_t>(((static_cast<std::size_t>(y + B) * Wb + (x + B)) * HA + ha) * 2 + dbit);
+  };
+  // Lower bound on the cost from cell (x, y) back into the window.
+  auto back = [&](int x, int y) {
+    const int ex = std::max(0, std::abs(x) - R), ey = std::max(0, std::abs(y) - R);
+    return std::hypot(ex, ey) / per_metre * (1.0 - 1e-12);
+  };
+  for (int dbit = 0; dbit < 2; ++dbit) {  // no previous direction: either first direction is free
+    const uint32_t s = index(0, 0, start, dbit);
+    dist[s] = 0.0;
+    bucket[0].push_back(s);
+  }
+  for (std::size_t b = 0; b < bucket.size(); ++b) {
+    for (std::size_t i = 0; i < bucket[b].size(); ++i) {
+      const uint32_t s = bucket[b][i];
+      if (done[s]) continue;
+      done[s] = 1;
+      const double g = dist[s];
+      uint32_t rest = s;
+      const int dbit = static_cast<int>(rest % 2);
+      rest /= 2;
+      const int ha = static_cast<int>(rest % HA);
+      rest /= HA;
+      const int x = static_cast<int>(rest % Wb) - B, y = static_cast<int>(rest / Wb) - B;
+      const int last = dbit ? 1 : -1;
+      for (const Motion& mo : by_start[ha]) {
+        const int nx = x + mo.dx, ny = y + mo.dy;
+        if (std::abs(nx) > B || std::abs(ny) > B) continue;
+        const double ng = g + mo.cost + (mo.dir != last ? sw : 0.0);
+        if (ng > cap || ng + back(nx, ny) > cap) continue;
+        const uint32_t t = index(nx, ny, mo.end, mo.dir > 0 ? 1 : 0);
+        if (ng >= dist[t]) continue;
+        dist[t] = ng;
+        bucket[static_cast<std::size_t>(std::floor(ng / w))].push_back(t);
+      }
+    }
+    std::vector<uint32_t>().swap(bucket[b]);
+  }
+  const int W = 2 * R + 1;
+  for (int y = -R; y <= R; ++y) {
+    for (int x = -R; x <= R; ++x) {
+      float* cell = out + (static_cast<std::size_t>(y + R) * W + (x + R)) * HA;
+      for (int ha = 0; ha < HA; ++ha) {
+        const double d = std::min({dist[index(x, y, ha, 0)], dist[index(x, y, ha, 1)], cap});
+        cell[ha] = static_cast<float>(d);
+      }
+    }
+  }
+}
+
+
+// The whole table the reference way, slabs in the build's canonical start order.
+std::vector<float> table(const Library& lib, const g2t::schema::HeuristicTable& shape, double cap) {
+  const int H = lib.lattice.headingCount(), A = lib.lattice.alphaCount(), R = shape.radius_cells;
+  std::vector<std::vector<Motion>> by_start(static_cast<std::size_t>(H) * A);
+  double min_cost = cap;
+  for (const Primitive& p : lib.primitives) {
+    if (p.reduced_away) continue;
+    by_start[p.start_heading * A + p.start_alpha].push_back(
+        {p.dx, p.dy, p.end_heading * A + p.end_alpha, static_cast<int8_t>(p.direction), p.cost});
+    min_cost = std::min(min_cost, p.cost);
+  }
+  const std::size_t W = 2 * static_cast<std::size_t>(R) + 1, slab = W * W * H * A;
+  std::vector<float> out(shape.start_heading.size() * slab);
+  for (std::size_t k = 0; k < shape.start_heading.size(); ++k) {
+    fillSlab(lib, by_start, shape.start_heading[k] * A + shape.start_alpha[k], R, cap, min_cost, out.data() + k * slab);
+  }
+  return out;
+}
+}  // namespace reference
+// ---------------------------------------------------------------------------------------------------
 
 using g2t::runtime::LatticeState;
 using g2t::schema::Library;
@@ -192,6 +298,20 @@ TEST(HeuristicTable, RejectsBadInput) {
     }
   }
   EXPECT_THROW(g2t::factory::buildHeuristicTable(broken, 4.0, 1), std::invalid_argument);
+}
+
+TEST(HeuristicTable, BitIdenticalToTheReferenceImplementation) {
+  const auto& lib = shared().lib;
+  for (const auto& [radius, cap] : std::vector<std::pair<double, double>>{{4.0, 20.0}, {2.0, 30.0}, {6.0, 12.0}, {0.5, 8.0}}) {
+    for (int threads : {1, 2}) {
+      const auto t = g2t::factory::buildHeuristicTable(lib, radius, threads, cap);
+      const auto want = reference::table(lib, t, cap);
+      ASSERT_EQ(t.cost.size(), want.size());
+      std::size_t differ = 0;
+      for (std::size_t i = 0; i < want.size(); ++i) differ += t.cost[i] != want[i];
+      EXPECT_EQ(differ, 0u) << "radius " << radius << " m, cap " << cap << " m, " << threads << " threads";
+    }
+  }
 }
 
 }  // namespace

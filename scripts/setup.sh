@@ -17,6 +17,7 @@ packages=(
   libssl-dev                  # SHA-256 of configs (libcrypto)
   libgtest-dev libgmock-dev   # tests
   libbenchmark-dev            # benchmarks
+  libompl-dev                 # benchmarks: OMPL peer (bench/ompl, optional; never linked by the runtime)
 )
 
 missing=()

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -62,6 +63,7 @@ void AStarSearch::setLimits(const SearchLimits& limits) {
 
 SearchResult AStarSearch::search(const CollisionChecker& checker, const LatticeState& start,
                                  const LatticeState& goal) {
+  if (lazy_) return searchLazy(checker, start, goal);
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   SearchResult res;
@@ -147,6 +149,98 @@ SearchResult AStarSearch::search(const CollisionChecker& checker, const LatticeS
         heap_.push_back({g2 + n.h, g2, j});
       }
       std::push_heap(heap_.begin(), heap_.end(), later);
+    }
+  }
+  return finish(PlanStatus::kNoPath);
+}
+
+SearchResult AStarSearch::searchLazy(const CollisionChecker& checker, const LatticeState& start,
+                                     const LatticeState& goal) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  SearchResult res;
+  checkState(*set_, start, "start");
+  checkState(*set_, goal, "goal");
+  auto finish = [&](PlanStatus st) {
+    res.status = st;
+    res.stats.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    return res;
+  };
+  if (!checker.stateFree(start)) return finish(PlanStatus::kInvalidStart);
+  if (!checker.stateFree(goal)) return finish(PlanStatus::kInvalidGoal);
+
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  nodes_.clear();
+  lazy_heap_.clear();
+  const std::size_t expect = std::min<std::size_t>(limits_.max_states, 1 << 16);
+  nodes_.reserve(expect);
+  lazy_heap_.reserve(4 * expect);
+  map_.reset(expect);
+
+  const std::vector<Motion>& motions = set_->motions();
+  const double h0 = heuristic_->estimate(start, goal);
+  if (!std::isfinite(h0)) return finish(PlanStatus::kNoPath);
+  // Node g is the best *verified* cost (+inf until an edge into it has been checked).
+  nodes_.push_back({start, kInf, h0, StateMap::kNone, 0, 0, false});
+  map_.insert(packSearchState(start, 0), 0);
+  lazy_heap_.push_back({h0, 0.0, 0, StateMap::kNone, 0});
+  res.stats.generated = 1;
+  const Later later;
+
+  while (!lazy_heap_.empty()) {
+    std::pop_heap(lazy_heap_.begin(), lazy_heap_.end(), later);
+    const LazyEntry top = lazy_heap_.back();
+    lazy_heap_.pop_back();
+    if (!(top.g < nodes_[top.node].g)) continue;  // reached at no more than this already
+    if (top.parent != StateMap::kNone) {
+      ++res.stats.evaluated_edges;
+      if (!checker.motionFree(nodes_[top.parent].s, top.motion)) continue;  // blocked: drop the candidate
+    }
+    Node& cur = nodes_[top.node];
+    if (cur.closed) ++res.stats.reopened;
+    cur.g = top.g;
+    cur.parent = top.parent;
+    cur.motion = top.motion;
+    if (cur.s == goal) {
+      res.cost = cur.g;
+      for (uint32_t n = top.node; nodes_[n].parent != StateMap::kNone; n = nodes_[n].parent) {
+        res.steps.push_back({nodes_[n].motion, nodes_[nodes_[n].parent].s});
+      }
+      std::reverse(res.steps.begin(), res.steps.end());
+      return finish(PlanStatus::kFound);
+    }
+    if (res.stats.expanded >= limits_.max_expansions) return finish(PlanStatus::kLimitReached);
+    if ((res.stats.expanded & 63u) == 0 &&
+        std::chrono::duration<double>(Clock::now() - t0).count() > limits_.max_time_s) {
+      return finish(PlanStatus::kLimitReached);
+    }
+    cur.closed = true;
+    ++res.stats.expanded;
+    const LatticeState s = cur.s;  // `cur` is invalidated when nodes_ grows
+    const double g = cur.g;
+    const uint8_t dir = cur.dir;
+    const uint32_t m_end = set_->motionsEnd(s.heading, s.alpha);
+    for (uint32_t m = set_->motionsBegin(s.heading, s.alpha); m < m_end; ++m) {
+      const Motion& mo = motions[m];
+      const uint8_t nd = mo.direction > 0 ? 1 : 2;
+      const double g2 = g + mo.cost + ((dir != 0 && dir != nd) ? switch_cost_ : 0.0);
+      const LatticeState ns{s.x + mo.dx, s.y + mo.dy, mo.end_heading, mo.end_alpha};
+      const uint64_t key = packSearchState(ns, nd);
+      uint32_t j = map_.find(key);
+      if (j == StateMap::kNone) {
+        if (nodes_.size() >= limits_.max_states) return finish(PlanStatus::kLimitReached);
+        const double h = heuristic_->estimate(ns, goal);
+        j = static_cast<uint32_t>(nodes_.size());
+        nodes_.push_back({ns, kInf, h, StateMap::kNone, 0, nd, false});
+        map_.insert(key, j);
+        ++res.stats.generated;
+      } else if (!(g2 < nodes_[j].g)) {
+        continue;
+      }
+      const double h = nodes_[j].h;
+      if (!std::isfinite(h)) continue;  // provably cannot reach the goal
+      lazy_heap_.push_back({g2 + h, g2, j, top.node, m});
+      std::push_heap(lazy_heap_.begin(), lazy_heap_.end(), later);
     }
   }
   return finish(PlanStatus::kNoPath);

@@ -23,6 +23,7 @@ Planner::Planner(const schema::Library& lib, const PlannerOptions& options)
       base_heuristic_(makeHeuristic(lib, options.use_lookup_table)),
       heuristic_(std::make_unique<InformedHeuristic>(set_, *base_heuristic_, options.informed)),
       search_(set_, *heuristic_, options.limits) {
+  search_.setLazy(options.lazy_edges);
   if (!(std::isfinite(options.path_spacing_m) && options.path_spacing_m > 0.0)) {
     throw std::invalid_argument("planner: path_spacing_m = " + std::to_string(options.path_spacing_m) +
                                 " must be positive");

@@ -89,6 +89,12 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
   eu_opt.use_lookup_table = false;
   Planner eu(sh.lib, eu_opt);
   Planner lut(sh.lib_lut);
+  PlannerOptions eager_opt;  // eager edge evaluation and none of the extra bounds: the plain A*
+  eager_opt.lazy_edges = false;
+  eager_opt.informed.heading_bound = false;
+  eager_opt.informed.obstacle_distance = false;
+  eager_opt.informed.directions = 0;
+  Planner eager(sh.lib_lut, eager_opt);
   const CollisionChecker checker(eu.footprintsFor(grid), grid);
   const int n = static_cast<int>(width * res / sh.lib.lattice.resolution_m);
   std::mt19937 rng(seed + 1);
@@ -100,7 +106,7 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
     for (int gi = 0; gi < goals; ++gi) {
       const LatticeState goal = randomFreeState(rng, checker, n, n);
       const auto it = dist.find({goal.x, goal.y, goal.heading, goal.alpha});
-      for (Planner* p : {&eu, &lut}) {
+      for (Planner* p : {&eu, &lut, &eager}) {
         const PlanResult r = p->plan(grid, start, goal);
         if (it == dist.end()) {
           EXPECT_EQ(r.status, PlanStatus::kNoPath);
@@ -108,7 +114,7 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
           continue;
         }
         ASSERT_EQ(r.status, PlanStatus::kFound) << toString(r.status);
-        EXPECT_NEAR(r.cost, it->second, 1e-6) << (p == &eu ? "Euclidean" : "look-up table") << " A* not optimal";
+        EXPECT_NEAR(r.cost, it->second, 1e-6) << (p == &eu ? "Euclidean" : p == &lut ? "look-up table" : "eager") << " A* not optimal";
         checkPlan(sh.lib, grid, r, start, goal);
         ++found;
         for (std::size_t i = 1; i < r.motions.size(); ++i) switches += r.motions[i].direction != r.motions[i - 1].direction;

@@ -12,6 +12,15 @@
 /// heuristic such as the look-up table is still exact). Edges are collision-checked lazily: only when
 /// they would improve their end state ("evaluated edges" counts these checks).
 ///
+/// Lazy edge evaluation (default, setLazy): instead of collision-checking every improving edge when its
+/// parent is expanded, the edge is pushed unchecked as a candidate (f, g, child, parent, motion) and
+/// checked only when it is popped; a blocked candidate is dropped and the child stays reachable through
+/// its other candidates (all candidates cheaper than the child's verified cost are kept, so none is
+/// lost). Popping the goal through a checked edge is still optimal: every heap entry's f lower-bounds
+/// every solution through it, and blocked edges only remove solutions. With an informed heuristic most
+/// pushed candidates never pop, so checks drop from ~motions per expansion to ~1. Cost: one heap entry
+/// (40 B) per improving candidate instead of per improved state. "evaluated_edges" counts checks done.
+///
 /// A heuristic value of +infinity is a proof that the goal is unreachable from that state (e.g. the
 /// obstacle-distance bound in a closed-off region): such states are not stored, and a start with +inf
 /// gives kNoPath at once.
@@ -93,6 +102,9 @@ class AStarSearch {
   SearchResult search(const CollisionChecker& checker, const LatticeState& start, const LatticeState& goal);
 
   const SearchLimits& limits() const { return limits_; }
+  /// Lazy (default) or eager edge evaluation; both return the same optimal cost.
+  void setLazy(bool lazy) { lazy_ = lazy; }
+  bool lazy() const { return lazy_; }
   void setLimits(const SearchLimits& limits);
 
  private:
@@ -110,6 +122,14 @@ class AStarSearch {
     double g;
     uint32_t node;
   };
+  struct LazyEntry {
+    double f;
+    double g;
+    uint32_t node;    // child
+    uint32_t parent;  // StateMap::kNone for the start
+    uint32_t motion;
+  };
+  SearchResult searchLazy(const CollisionChecker& checker, const LatticeState& start, const LatticeState& goal);
 
   const PrimitiveSet* set_;
   const Heuristic* heuristic_;
@@ -117,7 +137,9 @@ class AStarSearch {
   double switch_cost_;
   std::vector<Node> nodes_;
   std::vector<HeapEntry> heap_;
+  std::vector<LazyEntry> lazy_heap_;
   StateMap map_;
+  bool lazy_ = true;
 };
 
 }  // namespace g2t::runtime

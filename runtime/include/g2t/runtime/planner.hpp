@@ -30,6 +30,9 @@ struct PlannerOptions {
   /// than the Euclidean bound, typically cutting expansions by one to two orders of magnitude; off
   /// only for comparisons.
   bool use_lookup_table = true;
+  /// Lazy edge evaluation in A* (astar.hpp): collision-check an edge only when it is popped. Same
+  /// optimal cost; with an informed heuristic it removes most collision checks. Off only for comparisons.
+  bool lazy_edges = true;
   /// Extra admissible bounds on top of the table (informed_heuristic.hpp); on by default.
   InformedHeuristicOptions informed;
   /// Densest spacing of the output path's samples, m of trailer travel. 0.1 m: finer than any

@@ -322,6 +322,25 @@ bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& g
   const uint64_t hash = gridHash(grid);
   if (field_for_goal_ && hash == field_grid_hash_ && goal.x == field_gx_ && goal.y == field_gy_) return false;
   field_for_goal_ = field_.compute(grid, goal.x * resolution_, goal.y * resolution_);
+  lattice_bound_.clear();
+  if (field_for_goal_) {
+    // Lattice points whose world position lies on the grid.
+    lx0_ = static_cast<int32_t>(std::ceil(grid.originX() / resolution_));
+    ly0_ = static_cast<int32_t>(std::ceil(grid.originY() / resolution_));
+    lw_ = static_cast<int32_t>(std::floor((grid.originX() + grid.width() * grid.resolution()) / resolution_)) - lx0_ + 1;
+    lh_ = static_cast<int32_t>(std::floor((grid.originY() + grid.height() * grid.resolution()) / resolution_)) - ly0_ + 1;
+    lw_ = std::max(lw_, 0);
+    lh_ = std::max(lh_, 0);
+    lattice_bound_.resize(static_cast<std::size_t>(lw_) * lh_);
+    for (int32_t y = 0; y < lh_; ++y) {
+      for (int32_t x = 0; x < lw_; ++x) {
+        const double b = scale_ * field_.lowerBound((lx0_ + x) * resolution_, (ly0_ + y) * resolution_);
+        float f = static_cast<float>(b);
+        if (std::isfinite(b) && static_cast<double>(f) > b) f = std::nextafter(f, 0.0f);  // never round up
+        lattice_bound_[static_cast<std::size_t>(y) * lw_ + x] = f;
+      }
+    }
+  }
   field_grid_hash_ = hash;
   field_gx_ = goal.x;
   field_gy_ = goal.y;
@@ -336,7 +355,10 @@ double InformedHeuristic::estimate(const LatticeState& from, const LatticeState&
   }
   if (directional_) e = std::max(e, directional_->estimate(from, goal));
   if (field_for_goal_ && goal.x == field_gx_ && goal.y == field_gy_) {
-    e = std::max(e, scale_ * field_.lowerBound(from.x * resolution_, from.y * resolution_));
+    const int32_t x = from.x - lx0_, y = from.y - ly0_;
+    if (x >= 0 && y >= 0 && x < lw_ && y < lh_) {
+      e = std::max(e, static_cast<double>(lattice_bound_[static_cast<std::size_t>(y) * lw_ + x]));
+    }
   }
   return e;
 }

@@ -136,6 +136,10 @@ class InformedHeuristic final : public Heuristic {
   std::vector<double> heading_angles_;
   ObstacleDistanceField field_;
   std::unique_ptr<DirectionalBound> directional_;
+  // The field's bound (m, already x scale) sampled at the lattice points over the grid, so that an
+  // estimate is one look-up in a table k^2 times smaller than the vertex field (hot in cache).
+  std::vector<float> lattice_bound_;
+  int32_t lx0_ = 0, ly0_ = 0, lw_ = 0, lh_ = 0;
   bool field_for_goal_ = false;
   int32_t field_gx_ = 0, field_gy_ = 0;
   uint64_t field_grid_hash_ = 0;

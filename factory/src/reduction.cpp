@@ -61,7 +61,8 @@ constexpr std::size_t kBatch = 8;
 // (m) and net heading change Theta (rad, wrapped to [0, pi]), valid for every subset of the primitives it
 // was built from: sum c_p >= sum (a E_p + b Theta_p) >= a E + b Theta for every (a, b) >= 0 with
 // a E_p + b Theta_p <= c_p for all p (triangle inequality on the displacements and on the wrapped heading
-// changes). A few (a, b) on that polygon's boundary are sampled; the bound is their maximum.
+// changes). The best such (a, b) for any (E, Theta) is a vertex of that polygon: its vertices are the
+// edges of the upper-right convex hull of the points (E_p / c_p, Theta_p / c_p), usually a handful.
 class LinearBound {
  public:
   LinearBound() = default;
@@ -71,30 +72,46 @@ class LinearBound {
       empty_ = true;
       return;
     }
-    constexpr int kSamples = 24;
-    constexpr double kMetresPerRadian = 30.0;  // only spreads the samples; any value gives a valid bound
-    for (int k = 0; k < kSamples; ++k) {
-      const double phi = 0.5 * M_PI * k / (kSamples - 1);
-      const double a = k == kSamples - 1 ? 0.0 : std::cos(phi), b = k == 0 ? 0.0 : std::sin(phi) * kMetresPerRadian;
-      double scale = std::numeric_limits<double>::infinity();
+    std::vector<std::pair<double, double>> pts;
+    for (std::size_t i = 0; i < c.size(); ++i) pts.emplace_back(e[i] / c[i], th[i] / c[i]);
+    std::sort(pts.begin(), pts.end());
+    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+    // Upper hull, left to right (monotone chain), then its part from the highest to the rightmost point.
+    std::vector<std::pair<double, double>> hull;
+    for (const auto& q : pts) {
+      while (hull.size() >= 2) {
+        const auto& o = hull[hull.size() - 2];
+        const auto& p = hull.back();
+        const double cross = (p.first - o.first) * (q.second - o.second) - (p.second - o.second) * (q.first - o.first);
+        if (cross < 0) break;  // right turn: keep
+        hull.pop_back();
+      }
+      hull.push_back(q);
+    }
+    std::size_t top = 0;
+    for (std::size_t i = 1; i < hull.size(); ++i) {
+      if (hull[i].second >= hull[top].second) top = i;
+    }
+    std::vector<std::pair<double, double>> cand;
+    if (hull[top].second > 0) cand.emplace_back(0.0, 1.0 / hull[top].second);
+    if (hull.back().first > 0) cand.emplace_back(1.0 / hull.back().first, 0.0);
+    for (std::size_t i = top; i + 1 < hull.size(); ++i) {
+      const auto [u1, v1] = hull[i];
+      const auto [u2, v2] = hull[i + 1];
+      const double det = u1 * v2 - u2 * v1;
+      if (!(det < 0)) continue;
+      cand.emplace_back((v2 - v1) / det, (u1 - u2) / det);
+    }
+    // Make every candidate feasible whatever the rounding above, with a margin.
+    for (auto [a, b] : cand) {
+      if (!(a >= 0 && b >= 0 && std::isfinite(a) && std::isfinite(b))) continue;
+      double scale = 1.0;
       for (std::size_t i = 0; i < c.size(); ++i) {
         const double den = a * e[i] + b * th[i];
-        if (den > 0) scale = std::min(scale, c[i] / den);
+        if (den > c[i]) scale = std::min(scale, c[i] / den);
       }
-      if (!std::isfinite(scale)) continue;  // every primitive is free of this measure: nothing to bound
       ab_.emplace_back(a * scale * (1.0 - 1e-9), b * scale * (1.0 - 1e-9));
     }
-    // Drop dominated pairs (both coefficients no larger than another's).
-    std::vector<std::pair<double, double>> keep;
-    for (std::size_t i = 0; i < ab_.size(); ++i) {
-      bool dominated = false;
-      for (std::size_t j = 0; j < ab_.size() && !dominated; ++j) {
-        dominated = j != i && ab_[j].first >= ab_[i].first && ab_[j].second >= ab_[i].second &&
-                    (ab_[j] != ab_[i] || j < i);
-      }
-      if (!dominated) keep.push_back(ab_[i]);
-    }
-    ab_ = std::move(keep);
   }
   double operator()(double e, double th) const {
     if (empty_) return std::numeric_limits<double>::infinity();
@@ -102,6 +119,7 @@ class LinearBound {
     for (const auto& [a, b] : ab_) best = std::max(best, a * e + b * th);
     return best;
   }
+  std::size_t vertices() const { return ab_.size(); }
 
  private:
   bool empty_ = false;
@@ -162,6 +180,8 @@ class BoundedSearch {
     for (std::size_t k = 0; k < angles_.size(); ++k) {
       theta_[k] = std::abs(std::remainder(angles_[eh] - angles_[k], 2.0 * M_PI));
     }
+    absent_.assign(absent.begin(), absent.end());
+    if (own >= 0) absent_[own] = 1;
     const LinearBound& lb_same = dir > 0 ? lb_fwd_ : lb_bwd_;
     const double slack_margin = 1e-9 * (1.0 + bound);
     const double sw_same = switch_ * (1.0 - 1e-9), sw_mixed_same = 2.0 * switch_ * (1.0 - 1e-9);
@@ -185,10 +205,11 @@ class BoundedSearch {
       unpack(s, x, y, hh, aa, db);
       const int last = db ? 1 : -1;
       const double reach = bound - top.f + slack_margin;
+      const bool at_seed = s == seed;
       for (const Motion& mo : by_last_[(hh * A_ + aa) * 2 + db]) {
         if (mo.slack > reach) break;
-        if (absent[mo.orbit] || mo.orbit == own) continue;
-        if (s == seed && mo.dir != dir) continue;  // the replacement starts with p's direction
+        if (absent_[mo.orbit]) continue;
+        if (at_seed && mo.dir != dir) continue;  // the replacement starts with p's direction
         const int nx = x + mo.dx, ny = y + mo.dy;
         const double ng = g + mo.cost + (mo.dir != last ? switch_ : 0.0);
         const double dist = hypotOf(dx - nx, dy - ny);
@@ -309,6 +330,7 @@ class BoundedSearch {
   int A_;
   double switch_, per_metre_, res_;
   std::vector<double> angles_, theta_;
+  std::vector<char> absent_;  // this run's: the caller's plus `own`
   const std::vector<double>& hypot_;
   const LinearBound &lb_fwd_, &lb_bwd_, &lb_all_;
   std::vector<Node> nodes_;

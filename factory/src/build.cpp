@@ -204,7 +204,7 @@ schema::Library buildLibrary(const FactoryConfig& config, const BuildOptions& op
   BuildReport r;
   r.solve_wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
   const auto t_red = Clock::now();
-  const ReductionReport red = reducePrimitives(lib, config.reduction.m);
+  const ReductionReport red = reducePrimitives(lib, config.reduction.m, options.workers);
   r.reduction_summary = toString(red);
   r.reduction_s = std::chrono::duration<double>(Clock::now() - t_red).count();
   const auto t_h = Clock::now();

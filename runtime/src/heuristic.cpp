@@ -275,8 +275,9 @@ DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector
       w[m] = std::max(0.0, motions[m].cost - scale_res_ * (motions[m].dx * ux_[k] + motions[m].dy * uy_[k]));
     }
     for (int src = 0; src < starts_; ++src) {
-      double* row = d_.data() + (static_cast<std::size_t>(k) * starts_ + src) * starts_;
-      row[src] = 0.0;
+      // Layout [start][goal][direction]: an estimate reads K contiguous values.
+      auto at = [&](int goal) -> double& { return d_[(static_cast<std::size_t>(src) * starts_ + goal) * k_ + k]; };
+      at(src) = 0.0;
       std::fill(dist.begin(), dist.end(), kInf);
       std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
       auto relaxFrom = [&](int s, int dir, double base) {
@@ -295,7 +296,7 @@ DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector
         const auto [c, n] = open.top();
         open.pop();
         if (c != dist[n]) continue;
-        row[n / 2] = std::min(row[n / 2], c);
+        at(n / 2) = std::min(at(n / 2), c);
         relaxFrom(n / 2, n % 2 + 1, c);
       }
     }
@@ -305,10 +306,9 @@ DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector
 double DirectionalBound::estimate(const LatticeState& from, const LatticeState& goal) const {
   const int s = from.heading * alphas_ + from.alpha, g = goal.heading * alphas_ + goal.alpha;
   const double dx = static_cast<double>(goal.x) - from.x, dy = static_cast<double>(goal.y) - from.y;
-  const double* d = d_.data() + static_cast<std::size_t>(s) * starts_ + g;
-  const std::size_t stride = static_cast<std::size_t>(starts_) * starts_;
+  const double* d = d_.data() + (static_cast<std::size_t>(s) * starts_ + g) * k_;
   double best = 0.0;
-  for (int k = 0; k < k_; ++k, d += stride) best = std::max(best, scale_res_ * (dx * ux_[k] + dy * uy_[k]) + *d);
+  for (int k = 0; k < k_; ++k, ++d) best = std::max(best, scale_res_ * (dx * ux_[k] + dy * uy_[k]) + *d);
   if (!std::isfinite(best)) return best;
   // Margin for the clamped round-off in w and the float sums: far below any cost difference.
   return best - 1e-7 * (1.0 + best);

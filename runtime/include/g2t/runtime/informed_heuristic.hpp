@@ -89,7 +89,7 @@ class DirectionalBound {
   int k_ = 0, starts_ = 0, alphas_ = 0;
   double scale_res_ = 0.0;         // scale * lattice resolution, m per cell
   std::vector<double> ux_, uy_;    // per direction
-  std::vector<double> d_;          // [k][start][goal]
+  std::vector<double> d_;          // [start][goal][k]
 };
 
 /// Tunables of InformedHeuristic. Both bounds are admissible, so the defaults turn them on; turning one

@@ -24,9 +24,9 @@ cost:
 solver:
   intervals: 40                      # Hermite-Simpson intervals
   time_weight: 0.0                   # the paper's objective: integral of 10 omega^2 + u^2 only
-  max_iterations: 50
+  max_iterations: 50                 # decides when hopeless problems stop (deterministic)
   tolerance: 1.0e-8
-  time_limit_s: 1.0
+  time_limit_s: 10.0                 # safety net only: CPU time depends on machine load
 
 verification:
   position_tol_m: 1.0e-3

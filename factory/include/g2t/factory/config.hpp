@@ -73,9 +73,15 @@ struct CostConfig {
 struct SolverConfig {
   int intervals = 40;            ///< Hermite-Simpson intervals N; more is more accurate and slower
   double time_weight = 0.0;      ///< objective += time_weight * T; 0 is the paper's objective
-  int max_iterations = 200;      ///< Ipopt max_iter: hopeless problems stop here
+  /// Ipopt max_iter: the limit that decides when a hopeless problem stops. Feasible lattice problems
+  /// converge in 5-40 iterations; each further iteration costs ~3 ms. It is deterministic, so it (not
+  /// the time limit) must be the binding limit for the library to be reproducible.
+  int max_iterations = 50;
   double tolerance = 1e-8;       ///< Ipopt tol
-  double time_limit_s = 5.0;     ///< per OCP: Ipopt max_cpu_time; the worker is killed at 2x + 1 s
+  /// Per OCP: Ipopt max_cpu_time, a safety net only; the worker is killed at 2x + 1 s wall. CPU time
+  /// depends on machine load, so a limit that binds would make the library depend on the load: keep
+  /// it far above the slowest legitimate solve (~0.3 s here at max_iterations = 50).
+  double time_limit_s = 10.0;
   /// The solver sees every bound of eq. (4) shrunk by this fraction. Collocation enforces bounds at its
   /// samples only; a solution riding the steering bound overshoots it between samples by up to ~1.5e-3 rad
   /// (measured, N = 40), which verification would reject. 1 % (6e-3 rad on alpha) removes that with margin

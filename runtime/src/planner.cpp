@@ -31,6 +31,11 @@ Planner::Planner(const schema::Library& lib, const PlannerOptions& options)
 }
 
 const SweptFootprints& Planner::footprintsFor(const OccupancyGrid& grid) {
+  checkerFor(grid);
+  return *footprints_;
+}
+
+const SweptFootprints& Planner::tableFor(const OccupancyGrid& grid) {
   last_build_s_ = 0.0;
   if (!footprints_ || !footprints_->compatibleWith(grid)) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -43,7 +48,7 @@ const SweptFootprints& Planner::footprintsFor(const OccupancyGrid& grid) {
 }
 
 const CollisionChecker& Planner::checkerFor(const OccupancyGrid& grid) {
-  const SweptFootprints& fp = footprintsFor(grid);
+  const SweptFootprints& fp = tableFor(grid);
   last_map_s_ = 0.0;
   const uint64_t hash = gridHash(grid);
   if (!checker_ || checker_grid_ != &grid || checker_cells_ != grid.cells().data() || checker_hash_ != hash) {

@@ -9,8 +9,9 @@
 ///
 /// Resolution optimal: with an admissible heuristic the returned cost is the optimum over the lattice
 /// (states whose cost improves after expansion are re-opened, so an admissible but inconsistent
-/// heuristic such as the look-up table is still exact). Edges are collision-checked lazily: only when
-/// they would improve their end state ("evaluated edges" counts these checks).
+/// heuristic such as the look-up table is still exact). Edges are only collision-checked when they could
+/// matter: in eager mode when they would improve their end state, in lazy mode (default, below) when
+/// their candidate is popped ("evaluated edges" counts the checks actually done).
 ///
 /// Lazy edge evaluation (default, setLazy): instead of collision-checking every improving edge when its
 /// parent is expanded, the edge is pushed unchecked as a candidate (f, g, child, parent, motion) and
@@ -19,7 +20,7 @@
 /// lost). Popping the goal through a checked edge is still optimal: every heap entry's f lower-bounds
 /// every solution through it, and blocked edges only remove solutions. With an informed heuristic most
 /// pushed candidates never pop, so checks drop from ~motions per expansion to ~1. Cost: one heap entry
-/// (40 B) per improving candidate instead of per improved state. "evaluated_edges" counts checks done.
+/// (32 B) per improving candidate instead of per improved state. "evaluated_edges" counts checks done.
 ///
 /// A heuristic value of +infinity is a proof that the goal is unreachable from that state (e.g. the
 /// obstacle-distance bound in a closed-off region): such states are not stored, and a start with +inf
@@ -57,8 +58,10 @@ struct SearchLimits {
   std::size_t max_expansions = 2'000'000;
   /// Wall time, s (checked every 64 expansions). 5 s: far above any plan the caller can still use.
   double max_time_s = 5.0;
-  /// Stored search states, the memory bound: ~40 B per node + ~32 B of hash slots + heap entries, so
-  /// 8e6 states is ~0.8 GB at worst. Lower it on small machines.
+  /// Stored search states, the memory bound: ~40 B per node + ~32 B of hash slots + heap entries (lazy
+  /// mode: one entry per pushed candidate (32 B), up to ~motions per expansion), so 8e6 states is
+  /// ~0.6 GB plus the heap at worst; max_expansions bounds the lazy heap (~motions x 32 B each).
+  /// Lower it on small machines.
   std::size_t max_states = 8'000'000;
 };
 

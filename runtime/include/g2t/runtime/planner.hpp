@@ -66,7 +66,9 @@ class Planner {
   const Heuristic& heuristic() const { return *heuristic_; }
   /// Forgets the per-goal cache (obstacle field) so that the next plan pays for it again; benchmarks.
   void forgetGoalCache() { heuristic_->forget(); }
-  /// The swept-footprint table for `grid` (built on first use for its resolution and phase).
+  /// The per-map precomputation for `grid`: the swept-footprint table (built on first use for its
+  /// resolution and phase) and the collision checker for this grid (checkerFor), so that a following
+  /// plan() on the same grid pays only for planning. Returns the table.
   const SweptFootprints& footprintsFor(const OccupancyGrid& grid);
   /// The collision checker for `grid` (footprint table and checker built on first use / map change).
   const CollisionChecker& checkerFor(const OccupancyGrid& grid);
@@ -83,6 +85,7 @@ class Planner {
   const uint8_t* checker_cells_ = nullptr;
   uint64_t checker_hash_ = 0;
   AStarSearch search_;
+  const SweptFootprints& tableFor(const OccupancyGrid& grid);
   double last_build_s_ = 0.0, last_map_s_ = 0.0;
 };
 

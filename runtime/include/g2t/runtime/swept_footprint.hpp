@@ -43,8 +43,9 @@ struct SweptFootprintOptions {
   /// side) but more steps, i.e. slower precomputation (the table itself barely grows, cells are
   /// deduplicated). 0.25 grows the rectangles by 1/8 cell - small against the up-to-one-cell
   /// quantisation of conservative rasterisation. Measured: 576 motions of a 6 m test rig on a 0.25 m
-  /// map in ~0.1 s (bench_runtime); cost grows with swept area / delta, so a full-size library of
-  /// ~3300 primitives should take seconds - once per map resolution, not per plan.
+  /// map in ~0.1 s (bench_runtime); the paper library (5160 motions, full-size rig, 19.6 M cells) takes
+  /// ~10 s of CPU on a 0.25 m map (bench_paper_scenarios BM_MapPrecompute), spread over the worker
+  /// threads - once per map resolution / origin phase, not per plan. Cost grows with swept area / delta.
   double max_point_step_cells = 0.25;
   /// Side of the offset blocks, cells (1..64). A block costs one clearance look-up when the map is clear
   /// within its radius (~0.7 B cells) and a scan of its cells otherwise: larger blocks need fewer

@@ -113,13 +113,14 @@ class LinearBound {
       ab_.emplace_back(a * scale * (1.0 - 1e-9), b * scale * (1.0 - 1e-9));
     }
   }
-  double operator()(double e, double th) const {
-    if (empty_) return std::numeric_limits<double>::infinity();
-    double best = 0.0;
-    for (const auto& [a, b] : ab_) best = std::max(best, a * e + b * th);
-    return best;
+  // Whether the bound exceeds t (stops at the first vertex that shows it).
+  bool exceeds(double e, double th, double t) const {
+    if (empty_) return true;
+    for (const auto& [a, b] : ab_) {
+      if (a * e + b * th > t) return true;
+    }
+    return t < 0.0;
   }
-  std::size_t vertices() const { return ab_.size(); }
 
  private:
   bool empty_ = false;
@@ -215,12 +216,14 @@ class BoundedSearch {
         const double dist = hypotOf(dx - nx, dy - ny);
         const double nf = ng + dist / per_metre_ * (1.0 - 1e-12);
         if (nf > bound) continue;
-        {  // h2
+        {  // h2 = min(h_same, h_mixed); drop the state if g + h2 > bound
           const double e = dist * res_, th = theta_[mo.end_heading];
           const bool in_dir = mo.dir == dir;
-          const double h_same = lb_same(e, th) + (in_dir ? 0.0 : sw_same);
-          const double h_mixed = lb_all_(e, th) + (in_dir ? sw_mixed_same : sw_same);
-          if (ng + std::min(h_same, h_mixed) > bound) continue;
+          const double room = bound - ng;  // g + h > bound  <=>  h > room
+          if (lb_all_.exceeds(e, th, room - (in_dir ? sw_mixed_same : sw_same)) &&
+              lb_same.exceeds(e, th, room - (in_dir ? 0.0 : sw_same))) {
+            continue;
+          }
         }
         const uint64_t t = pack(nx, ny, mo.end_heading, mo.end_alpha, mo.dir > 0 ? 1 : 0);
         const uint32_t parent = top.node;

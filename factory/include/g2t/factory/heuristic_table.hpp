@@ -12,8 +12,10 @@
 ///
 /// The Dijkstra behind each slab is NOT confined to the window: an optimal path may leave it and come
 /// back. It is cut off at cost C instead, and every entry is min(true cost, C) - still a lower bound, so
-/// admissible. States are only pruned when even a straight line back into the window would exceed C
-/// (cost >= min(1, backward_factor) * straight-line distance), which keeps entries exact.
+/// admissible. States are only pruned when a lower bound on the cost back into the window would exceed
+/// C, which keeps entries exact: the straight line (cost >= min(1, backward_factor) * distance) and, per
+/// side of the window, the exact cost of the 1-D relaxation that keeps only the displacement across that
+/// side (it charges a state facing away for turning or switching direction).
 ///
 /// Units: radius in metres (converted to floor(radius_m / resolution_m) cells), costs in metres of
 /// weighted trailer path. Output is deterministic: identical for every thread count.
@@ -27,7 +29,8 @@ namespace g2t::factory {
 /// informative, never wrong); the search area, hence the build time, grows with C^2. Measured: for the
 /// small synthetic test rig (3 m turn radius) R = 10 m, C = 28 m clips 0.6 % of the entries; for the paper
 /// rig (/tmp/paper3.h5, 5056 primitives, long primitives) the same C clips 99.99 % and C = 120 m is
-/// needed to clip only 9 % (6 s on 2 loaded cores). Pass an explicit cap_m for such libraries.
+/// needed to clip only 9 % (6 s on 2 loaded cores before the 1-D pruning, see bench_reduction for now).
+/// Pass an explicit cap_m for such libraries.
 constexpr double kHeuristicCapFactor = 2.0;
 
 /// Builds the table with C = kHeuristicCapFactor * sqrt(2) * R * r. `threads` >= 1 workers over the start

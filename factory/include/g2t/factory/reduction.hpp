@@ -30,6 +30,11 @@
 ///     fails O is kept, else O is removed and the re-checked orbits take their new replacements. Every
 ///     orbit is decided once. Replacements of the other members of an orbit are the representative's
 ///     mapped through the symmetry.
+///  Implementation (does not change any result, see reduction.cpp): the A* is ordered by the straight-line
+///  heuristic as written above, but drops states that a second admissible bound (displacement and heading
+///  change against the cheapest primitives, plus forced direction switches) proves useless, which cannot
+///  alter the returned sequence; and the searches of batches of consecutive orbits run speculatively in
+///  parallel, each result used only when provably equal to the sequential one (else searched again).
 ///  Invariant, hence the guarantee: every removed primitive's replaced_by consists of primitives of the
 ///  FINAL set and costs <= m times its cost (searches are exact lattice optima of the set at the time).
 ///

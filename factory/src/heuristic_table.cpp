@@ -30,10 +30,11 @@ struct Motion {
   int32_t end;   // end heading * A + end alpha
   int8_t dir;    // +1 / -1
   double cost;
-  // In the per-(start, last direction) lists: cost + switch cost - straight-line bound of the displacement.
-  // The straight-line bound back into the window is 1-Lipschitz in the position, so a motion cannot
-  // survive the pruning unless g + back(here) + slack <= C; the lists are sorted by slack, so the scan of
-  // a state's motions stops at the first one that fails this.
+  // In the per-(region, start, last direction) lists: cost + switch cost + a lower bound, over the
+  // region's cells p, of the change of the straight-line bound back(p + d) - back(p) (back is convex:
+  // back(p + d) >= back(p) + <n, d> / per_metre for its gradient n at p, and n is known per region - see
+  // regionOf()). So a motion cannot survive the pruning unless g + back(p) + slack <= C; the lists are
+  // sorted by slack, so the scan of a state's motions stops at the first one that fails this.
   double slack = 0.0;
 };
 
@@ -68,6 +69,40 @@ void requireSymmetric(const Library& lib, const std::vector<int>& hmap) {
   }
 }
 
+// Regions of cells by the gradient n of the distance to the window: 0 inside (back = 0, bound 0);
+// 1..4 beside a side (n = +x, -x, +y, -y); then per corner quadrant kSectors sectors of the angle of n.
+constexpr int kSectors = 4;
+constexpr int kRegions = 5 + 4 * kSectors;
+int regionOf(int x, int y, int R) {
+  const int ex = std::abs(x) - R, ey = std::abs(y) - R;
+  if (ex <= 0 && ey <= 0) return 0;
+  if (ey <= 0) return x > 0 ? 1 : 2;
+  if (ex <= 0) return y > 0 ? 3 : 4;
+  const int q = (x > 0 ? 0 : 1) + (y > 0 ? 0 : 2);
+  const double phi = std::atan2(static_cast<double>(ey), static_cast<double>(ex));  // (0, pi/2)
+  const int k = std::min(kSectors - 1, static_cast<int>(phi / (0.5 * M_PI / kSectors)));
+  return 5 + q * kSectors + k;
+}
+// A lower bound on <n, d> over the gradients n of region r (cells; 0 inside the window).
+double lowerDot(int r, int dx, int dy) {
+  if (r == 0) return 0.0;
+  if (r <= 4) {
+    const int v[5] = {0, dx, -dx, dy, -dy};
+    return v[r];
+  }
+  const int q = (r - 5) / kSectors, k = (r - 5) % kSectors;
+  const double sx = (q & 1) ? -1.0 : 1.0, sy = (q & 2) ? -1.0 : 1.0;
+  // n = (sx cos phi, sy sin phi), phi in the sector: <n, d> = cos(phi) sx dx + sin(phi) sy dy, whose minimum
+  // over an arc shorter than pi is at an end unless the direction opposite to d lies inside.
+  const double a = sx * dx, b = sy * dy, w = 0.5 * M_PI / kSectors;
+  const double lo = k * w, hi = (k + 1) * w;
+  double m = std::min(a * std::cos(lo) + b * std::sin(lo), a * std::cos(hi) + b * std::sin(hi));
+  double opp = std::atan2(-b, -a);  // angle (in the (cos, sin) frame) of -d
+  if (opp < 0) opp += 2.0 * M_PI;
+  if (opp >= lo && opp <= hi) m = -std::hypot(a, b);
+  return m - 1e-9 * (1.0 + std::abs(a) + std::abs(b));
+}
+
 // What every slab's Dijkstra shares: the array extent and the lower bounds used for pruning.
 //
 // Pruning (keeps every entry exact): a state reached at cost g is dropped when g + lb > C, lb a lower bound
@@ -82,8 +117,10 @@ void requireSymmetric(const Library& lib, const std::vector<int>& hmap) {
 struct SlabShared {
   int R = 0, B = 0, Wb = 0, HA = 0, E = 0;
   double cap = 0, min_cost = 0, sw = 0;
-  double slack_margin = 0;      // absorbs rounding in the Lipschitz test of Motion::slack
+  double slack_margin = 0;      // absorbs rounding in the test of Motion::slack
   std::vector<double> back_of;  // straight-line bound per cell of the (2B + 1)^2 array
+  std::vector<uint8_t> region_of;  // per cell: see regionOf()
+  std::vector<std::vector<Motion>> lists;  // per (region * HA + start) * 2 + last direction bit
   // side_lb[side][(e - 1) * 2HA + ha * 2 + dbit], e = 1..E excess cells; side 0: x > R, 1: x < -R,
   // 2: y > R, 3: y < -R.
   std::vector<double> side_lb[4];
@@ -169,7 +206,7 @@ struct Workspace {
 };
 
 // The capped Dijkstra of one slab, written into `out` (W * W * H * A floats).
-void fillSlab(const SlabShared& sh, const std::vector<std::vector<Motion>>& by_last, int start, Workspace& ws,
+void fillSlab(const SlabShared& sh, int start, Workspace& ws,
               float* out) {
   const int HA = sh.HA, R = sh.R, B = sh.B, Wb = sh.Wb, S = 2 * HA;
   const double cap = sh.cap, sw = sh.sw;
@@ -212,8 +249,9 @@ void fillSlab(const SlabShared& sh, const std::vector<std::vector<Motion>>& by_l
       rest /= HA;
       const int x = static_cast<int>(rest % Wb) - B, y = static_cast<int>(rest / Wb) - B;
       const int last = dbit ? 1 : -1;
-      const double reach = cap - g - sh.back_of[static_cast<std::size_t>(y + B) * Wb + (x + B)] + sh.slack_margin;
-      for (const Motion& mo : by_last[ha * 2 + dbit]) {
+      const std::size_t cell = static_cast<std::size_t>(y + B) * Wb + (x + B);
+      const double reach = cap - g - sh.back_of[cell] + sh.slack_margin;
+      for (const Motion& mo : sh.lists[(static_cast<std::size_t>(sh.region_of[cell]) * HA + ha) * 2 + dbit]) {
         if (mo.slack > reach) break;
         const int nx = x + mo.dx, ny = y + mo.dy;
         if (std::abs(nx) > B || std::abs(ny) > B) continue;
@@ -358,16 +396,23 @@ schema::HeuristicTable buildHeuristicTable(const Library& lib, double radius_m, 
     for (int x = -sh.B; x <= sh.B; ++x) sh.back_of[static_cast<std::size_t>(y + sh.B) * sh.Wb + (x + sh.B)] = back(x, y);
   }
   sh.slack_margin = 1e-9 * (1.0 + cap_m);
-  std::vector<std::vector<Motion>> by_last(2 * by_start.size());
-  for (std::size_t ha = 0; ha < by_start.size(); ++ha) {
-    for (int dbit = 0; dbit < 2; ++dbit) {
-      auto& v = by_last[ha * 2 + dbit];
-      v = by_start[ha];
-      for (Motion& mo : v) {
-        mo.slack = mo.cost + (mo.dir != (dbit ? 1 : -1) ? sh.sw : 0.0) -
-                   std::hypot(static_cast<double>(mo.dx), static_cast<double>(mo.dy)) / per_metre;
+  sh.region_of.resize(sh.back_of.size());
+  for (int y = -sh.B; y <= sh.B; ++y) {
+    for (int x = -sh.B; x <= sh.B; ++x) {
+      sh.region_of[static_cast<std::size_t>(y + sh.B) * sh.Wb + (x + sh.B)] = static_cast<uint8_t>(regionOf(x, y, R));
+    }
+  }
+  sh.lists.resize(static_cast<std::size_t>(kRegions) * by_start.size() * 2);
+  for (int r = 0; r < kRegions; ++r) {
+    for (std::size_t ha = 0; ha < by_start.size(); ++ha) {
+      for (int dbit = 0; dbit < 2; ++dbit) {
+        auto& v = sh.lists[(r * by_start.size() + ha) * 2 + dbit];
+        v = by_start[ha];
+        for (Motion& mo : v) {
+          mo.slack = mo.cost + (mo.dir != (dbit ? 1 : -1) ? sh.sw : 0.0) + lowerDot(r, mo.dx, mo.dy) / per_metre;
+        }
+        std::stable_sort(v.begin(), v.end(), [](const Motion& a, const Motion& b) { return a.slack < b.slack; });
       }
-      std::stable_sort(v.begin(), v.end(), [](const Motion& a, const Motion& b) { return a.slack < b.slack; });
     }
   }
   tbb::enumerable_thread_specific<Workspace> spaces;
@@ -377,7 +422,7 @@ schema::HeuristicTable buildHeuristicTable(const Library& lib, double radius_m, 
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         Workspace& ws = spaces.local();
                         for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                          fillSlab(sh, by_last, t.start_heading[k] * A + t.start_alpha[k], ws,
+                          fillSlab(sh, t.start_heading[k] * A + t.start_alpha[k], ws,
                                    t.cost.data() + k * slab);
                         }
                       });

@@ -223,6 +223,16 @@ InformedHeuristic::InformedHeuristic(const schema::Library& lib, const Heuristic
       resolution_(lib.lattice.resolution_m), heading_angles_(lib.lattice.heading_angles) {
   kappa_ = maxHeadingRate(lib);
   heading_factor_ = (std::isfinite(kappa_) && kappa_ > 0.0) ? scale_ / kappa_ * (1.0 - 1e-9) : 0.0;
+  headings_ = static_cast<int>(heading_angles_.size());
+  if (options_.heading_bound && heading_factor_ > 0.0) {
+    heading_bound_.resize(static_cast<std::size_t>(headings_) * headings_);
+    for (int a = 0; a < headings_; ++a) {
+      for (int b = 0; b < headings_; ++b) {
+        const double dth = std::remainder(heading_angles_[b] - heading_angles_[a], 2 * M_PI);
+        heading_bound_[static_cast<std::size_t>(a) * headings_ + b] = heading_factor_ * std::abs(dth);
+      }
+    }
+  }
   const model::BodyRect& t = lib.vehicle.footprint.trailer;
   axle_inside_trailer_ = t.x_min <= 0.0 && t.x_max >= 0.0 && t.width > 0.0;
 }
@@ -349,10 +359,7 @@ bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& g
 
 double InformedHeuristic::estimate(const LatticeState& from, const LatticeState& goal) const {
   double e = base_->estimate(from, goal);
-  if (options_.heading_bound && heading_factor_ > 0.0) {
-    const double dth = std::remainder(heading_angles_[goal.heading] - heading_angles_[from.heading], 2 * M_PI);
-    e = std::max(e, heading_factor_ * std::abs(dth));
-  }
+  if (!heading_bound_.empty()) e = std::max(e, heading_bound_[static_cast<std::size_t>(from.heading) * headings_ + goal.heading]);
   if (directional_) e = std::max(e, directional_->estimate(from, goal));
   if (field_for_goal_ && goal.x == field_gx_ && goal.y == field_gy_) {
     const int32_t x = from.x - lx0_, y = from.y - ly0_;

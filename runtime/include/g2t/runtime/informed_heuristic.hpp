@@ -134,6 +134,8 @@ class InformedHeuristic final : public Heuristic {
   double kappa_;
   bool axle_inside_trailer_;  // precondition of the obstacle bound
   std::vector<double> heading_angles_;
+  int headings_ = 0;
+  std::vector<double> heading_bound_;  // [from heading][goal heading], m; empty when off
   ObstacleDistanceField field_;
   std::unique_ptr<DirectionalBound> directional_;
   // The field's bound (m, already x scale) sampled at the lattice points over the grid, so that an

@@ -4,6 +4,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -425,7 +426,8 @@ schema::HeuristicTable buildHeuristicTable(const Library& lib, double radius_m, 
                           fillSlab(sh, t.start_heading[k] * A + t.start_alpha[k], ws,
                                    t.cost.data() + k * slab);
                         }
-                      });
+                      },
+                      tbb::simple_partitioner());
   };
   if (threads == 0) {
     work();

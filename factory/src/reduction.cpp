@@ -4,6 +4,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
 #include <algorithm>
@@ -569,7 +570,7 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
           sp.ok = bs.run(sh, sa, dx, dy, eh, ea, dir, boundOf(t), absent, oi, batch_pos.data(), static_cast<int32_t>(j),
                          sp.touched, sp.seq);
         }
-      });
+      }, tbb::simple_partitioner());  // one search per task: their costs differ by orders of magnitude
       rep.searches += nb;
       for (std::size_t j = 0; j < nb; ++j) {
         const int32_t oi = order[b0 + j];

@@ -47,6 +47,7 @@ FactoryConfig pointConfig(const SweepSpec& spec, const SweepPoint& p) {
   if (!p.vehicle_path.empty()) root["vehicle"] = p.vehicle_path;
   if (p.headings > 0) root["lattice"]["headings"] = p.headings;
   if (!p.equilibria_yaml.empty()) root["lattice"]["equilibria"] = YAML::Load(p.equilibria_yaml);
+  if (!p.heading_changes_yaml.empty()) root["primitives"]["heading_changes"] = YAML::Load(p.heading_changes_yaml);
   YAML::Emitter e;
   e.SetDoublePrecision(17);
   e << root;
@@ -123,11 +124,28 @@ SweepSpec loadSweep(const std::string& path) {
     if (n && n.size() == 0) throw ConfigError(path, key, "is empty");
     return n;
   };
-  auto headingsOf = [&](const YAML::Node& n, const std::string& key) {
+  auto headingCount = [&](const YAML::Node& n, const std::string& key) {
     try {
       return n.as<int>();
     } catch (const YAML::Exception&) {
       throw ConfigError(path, key, "must be an integer heading count, got '" + flow(n) + "'");
+    }
+  };
+  // A heading entry: a count, or {count: N, heading_changes: [...]} (the changes are in steps of that set).
+  auto headingsOf = [&](const YAML::Node& n, const std::string& key, SweepPoint& p) {
+    if (n.IsMap()) {
+      for (const auto& kv : n) {
+        const std::string k = kv.first.as<std::string>();
+        if (k != "count" && k != "heading_changes") throw ConfigError(path, key + "." + k, "unknown key (allowed: count, heading_changes)");
+      }
+      if (!n["count"]) throw ConfigError(path, key + ".count", "is required");
+      p.headings = headingCount(n["count"], key + ".count");
+      if (n["heading_changes"]) {
+        if (!n["heading_changes"].IsSequence()) throw ConfigError(path, key + ".heading_changes", "must be a list of steps");
+        p.heading_changes_yaml = flow(n["heading_changes"]);
+      }
+    } else {
+      p.headings = headingCount(n, key);
     }
   };
   auto equilibriaOf = [&](const YAML::Node& n, const std::string& key) {
@@ -142,7 +160,7 @@ SweepSpec loadSweep(const std::string& path) {
         for (std::size_t ie = 0; ie < ne; ++ie) {
           SweepPoint p;
           if (vs) p.vehicle_path = absolute(vs[iv].as<std::string>(), path);
-          if (hs) p.headings = headingsOf(hs[ih], "headings[" + std::to_string(ih) + "]");
+          if (hs) headingsOf(hs[ih], "headings[" + std::to_string(ih) + "]", p);
           if (es) p.equilibria_yaml = equilibriaOf(es[ie], "equilibria[" + std::to_string(ie) + "]");
           s.points.push_back(p);
         }
@@ -160,7 +178,7 @@ SweepSpec loadSweep(const std::string& path) {
         if (k == "vehicle") {
           p.vehicle_path = absolute(kv.second.as<std::string>(), path);
         } else if (k == "headings") {
-          p.headings = headingsOf(kv.second, key + ".headings");
+          headingsOf(kv.second, key + ".headings", p);
         } else if (k == "equilibria") {
           p.equilibria_yaml = equilibriaOf(kv.second, key + ".equilibria");
         } else {
@@ -176,6 +194,7 @@ SweepSpec loadSweep(const std::string& path) {
     p.index = static_cast<int>(i);
     p.label = "vehicle=" + (p.vehicle_path.empty() ? std::string("base") : fs::path(p.vehicle_path).stem().string()) +
               " headings=" + (p.headings ? std::to_string(p.headings) : std::string("base")) +
+              (p.heading_changes_yaml.empty() ? std::string() : " heading_changes=" + p.heading_changes_yaml) +
               " equilibria=" + (p.equilibria_yaml.empty() ? std::string("base") : p.equilibria_yaml);
   }
   return s;

@@ -28,6 +28,9 @@ TEST(Sweep, LoadsTheCrossProductAndPoints) {
   EXPECT_NE(s.points[1].vehicle_path.find("city_rig"), std::string::npos);
   const SweepSpec fleet = loadSweep(std::string(G2T_SOURCE_DIR) + "/configs/sweeps/fleet.yaml");
   EXPECT_EQ(fleet.points.size(), 12u);
+  EXPECT_EQ(fleet.points[0].headings, 8);
+  EXPECT_EQ(fleet.points[0].heading_changes_yaml, "[0, 1, -1, 2, -2]");
+  EXPECT_TRUE(fleet.points[2].heading_changes_yaml.empty());  // 16 headings: the base config's changes
 }
 
 TEST(Sweep, ImpossiblePointIsReportedOthersFinishRerunBuildsNothing) {

@@ -6,7 +6,8 @@
 ///     name: fleet
 ///     base: ../paper.yaml                  # every point starts from this config (relative to the sweep file)
 ///     vehicles: [../vehicles/a.yaml, ...]  # axes: the cross product of all given axes ...
-///     headings: [8, 16]
+///     headings: [{count: 8, heading_changes: [0, 1, -1, 2, -2]}, 16]   # a count, or a count with the
+///                                          # heading changes (steps) that fit it
 ///     equilibria: [{alpha_e: [0.0]}, {trailer_radii_m: [20.0]}]
 ///     points:                              # ... or/and an explicit list (each may set any of the three)
 ///       - {vehicle: ../vehicles/a.yaml, headings: 32, equilibria: {alpha_e: [0.0]}}
@@ -31,6 +32,7 @@ struct SweepPoint {
   std::string vehicle_path;   ///< as given (resolved to an absolute path), or empty = base vehicle
   int headings = 0;           ///< 0 = base value
   std::string equilibria_yaml;  ///< flow YAML of the equilibria mapping, or empty = base value
+  std::string heading_changes_yaml;  ///< flow YAML list of heading changes (steps), or empty = base value
 };
 
 struct SweepSpec {

@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j "$(nproc)"
+cmake --build build -j "$(nproc)" --target lattice-factory lattice-plan   # the programs only; the tests build in run_tests.sh
 out="${G2T_OUT:-out}"
 mkdir -p "$out"
 ./build/factory/lattice-factory build configs/paper.yaml -o "$out/paper.h5" -j "$(nproc)"

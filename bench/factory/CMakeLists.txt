@@ -12,3 +12,7 @@ target_link_libraries(factory_speedup PRIVATE g2t_factory g2t_warnings)
 target_compile_definitions(factory_speedup PRIVATE G2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   G2T_FACTORY_EXE="$<TARGET_FILE:lattice-factory>")
 add_dependencies(factory_speedup lattice-factory)
+
+# One OCP solve for typical transitions (Google Benchmark).
+add_executable(bench_ocp bench_ocp.cpp)
+target_link_libraries(bench_ocp PRIVATE g2t_ocp g2t_warnings benchmark::benchmark)

@@ -319,14 +319,8 @@ schema::HeuristicTable buildHeuristicTable(const Library& lib, double radius_m, 
   }
   const int R = static_cast<int>(std::floor(radius_m / L.resolution_m + 1e-9));
   if (R > 4096) throw std::invalid_argument("heuristic table: radius exceeds 4096 cells");
-  model::HeadingSet hs;
-  hs.vectors = L.heading_vectors;
-  hs.angles = L.heading_angles;
   const auto syms = model::gridSymmetries();
-  std::vector<int> hmap(8 * static_cast<std::size_t>(H));
-  for (int s = 0; s < 8; ++s) {
-    for (int h = 0; h < H; ++h) hmap[s * H + h] = model::mapHeading(hs, syms[s], h);
-  }
+  const std::vector<int> hmap = model::headingSymmetryTable(L.headingSet());
   requireSymmetric(lib, hmap);
 
   std::vector<std::vector<Motion>> by_start(static_cast<std::size_t>(H) * A);

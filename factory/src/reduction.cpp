@@ -380,14 +380,8 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
       throw std::invalid_argument("reduction: alpha_e is not symmetric about zero; reflections cannot be applied");
     }
   }
-  model::HeadingSet hs;
-  hs.vectors = L.heading_vectors;
-  hs.angles = L.heading_angles;
   const auto syms = model::gridSymmetries();
-  std::vector<int> hmap(8 * static_cast<std::size_t>(H));
-  for (int s = 0; s < 8; ++s) {
-    for (int h = 0; h < H; ++h) hmap[s * H + h] = model::mapHeading(hs, syms[s], h);
-  }
+  const std::vector<int> hmap = model::headingSymmetryTable(L.headingSet());
   auto mapKey = [&](const Key& k, int s) {
     const auto [sh, sa, eh, ea, dx, dy, dir] = k;
     const bool r = syms[s].reflects();

@@ -12,13 +12,6 @@ namespace g2t::factory {
 namespace {
 int mirrorAlpha(int alpha, const schema::LatticeInfo& lat, bool reflects) { return reflects ? lat.alphaCount() - 1 - alpha : alpha; }
 
-model::HeadingSet headingSet(const schema::LatticeInfo& lat) {
-  model::HeadingSet h;
-  h.vectors = lat.heading_vectors;
-  h.angles = lat.heading_angles;
-  return h;
-}
-
 }  // namespace
 
 double trailerCurvature(const model::Geometry& g, double alpha_e) {
@@ -104,7 +97,7 @@ schema::LatticeInfo makeLattice(const FactoryConfig& c) {
 }
 
 Transition transform(const Transition& t, const model::GridSymmetry& s, const schema::LatticeInfo& lat) {
-  const model::HeadingSet h = headingSet(lat);
+  const model::HeadingSet h = lat.headingSet();
   const bool r = s.reflects();
   Transition o = t;
   o.start_heading = model::mapHeading(h, s, t.start_heading);
@@ -118,7 +111,7 @@ Transition transform(const Transition& t, const model::GridSymmetry& s, const sc
 }
 
 StartClass transform(const StartClass& c, const model::GridSymmetry& s, const schema::LatticeInfo& lat) {
-  return {model::mapHeading(headingSet(lat), s, c.heading), mirrorAlpha(c.alpha, lat, s.reflects())};
+  return {model::mapHeading(lat.headingSet(), s, c.heading), mirrorAlpha(c.alpha, lat, s.reflects())};
 }
 
 std::vector<StartClass> canonicalStarts(const schema::LatticeInfo& lat) {

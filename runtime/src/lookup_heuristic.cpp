@@ -46,9 +46,7 @@ LookupTableHeuristic::LookupTableHeuristic(const schema::LatticeInfo& lattice, c
            std::to_string(table.start_alpha[s]) + ") is out of range");
     }
   }
-  model::HeadingSet hs;
-  hs.vectors = lattice.heading_vectors;
-  hs.angles = lattice.heading_angles;
+  const model::HeadingSet hs = lattice.headingSet();
   const auto syms = model::gridSymmetries();
   heading_map_.resize(8 * static_cast<std::size_t>(headings_));
   for (int k = 0; k < 8; ++k) {

@@ -134,4 +134,15 @@ inline int mapHeading(const HeadingSet& h, const GridSymmetry& s, int k) {
   throw std::logic_error("heading set is not closed under the grid symmetry");
 }
 
+/// mapHeading for every symmetry and heading: entry [s * |Theta| + k] is the image of heading k under
+/// gridSymmetries()[s]. Throws like mapHeading.
+inline std::vector<int> headingSymmetryTable(const HeadingSet& h) {
+  const auto syms = gridSymmetries();
+  std::vector<int> table(8 * static_cast<std::size_t>(h.size()));
+  for (int s = 0; s < 8; ++s) {
+    for (int k = 0; k < h.size(); ++k) table[static_cast<std::size_t>(s) * h.size() + k] = mapHeading(h, syms[s], k);
+  }
+  return table;
+}
+
 }  // namespace g2t::model

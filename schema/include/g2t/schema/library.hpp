@@ -31,6 +31,8 @@ struct LatticeInfo {
   std::vector<double> beta3e;                    ///< equilibrium trailer-dolly angle per alpha_e, rad
   std::vector<double> beta2e;                    ///< equilibrium dolly-truck angle per alpha_e, rad
   int headingCount() const { return static_cast<int>(heading_vectors.size()); }
+  /// The headings as a model::HeadingSet (for nearest() and the grid symmetries).
+  model::HeadingSet headingSet() const { return {heading_vectors, heading_angles}; }
   int alphaCount() const { return static_cast<int>(alpha_e.size()); }
 };
 

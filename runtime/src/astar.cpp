@@ -61,6 +61,20 @@ void AStarSearch::setLimits(const SearchLimits& limits) {
   limits_ = limits;
 }
 
+void AStarSearch::tracePath(uint32_t node, SearchResult& res) const {
+  res.cost = nodes_[node].g;
+  for (uint32_t n = node; nodes_[n].parent != StateMap::kNone; n = nodes_[n].parent) {
+    res.steps.push_back({nodes_[n].motion, nodes_[nodes_[n].parent].s});
+  }
+  std::reverse(res.steps.begin(), res.steps.end());
+}
+
+bool AStarSearch::budgetSpent(const SearchStats& stats, std::chrono::steady_clock::time_point t0) const {
+  if (stats.expanded >= limits_.max_expansions) return true;
+  return (stats.expanded & 63u) == 0 &&
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > limits_.max_time_s;
+}
+
 SearchResult AStarSearch::search(const CollisionChecker& checker, const LatticeState& start,
                                  const LatticeState& goal) {
   if (lazy_) return searchLazy(checker, start, goal);
@@ -100,18 +114,10 @@ SearchResult AStarSearch::search(const CollisionChecker& checker, const LatticeS
     Node& cur = nodes_[top.node];
     if (cur.closed || top.g != cur.g) continue;  // stale entry (lazy deletion)
     if (cur.s == goal) {
-      res.cost = cur.g;
-      for (uint32_t n = top.node; nodes_[n].parent != StateMap::kNone; n = nodes_[n].parent) {
-        res.steps.push_back({nodes_[n].motion, nodes_[nodes_[n].parent].s});
-      }
-      std::reverse(res.steps.begin(), res.steps.end());
+      tracePath(top.node, res);
       return finish(PlanStatus::kFound);
     }
-    if (res.stats.expanded >= limits_.max_expansions) return finish(PlanStatus::kLimitReached);
-    if ((res.stats.expanded & 63u) == 0 &&
-        std::chrono::duration<double>(Clock::now() - t0).count() > limits_.max_time_s) {
-      return finish(PlanStatus::kLimitReached);
-    }
+    if (budgetSpent(res.stats, t0)) return finish(PlanStatus::kLimitReached);
     cur.closed = true;
     ++res.stats.expanded;
     const LatticeState s = cur.s;  // `cur` is invalidated when nodes_ grows
@@ -202,18 +208,10 @@ SearchResult AStarSearch::searchLazy(const CollisionChecker& checker, const Latt
     cur.parent = top.parent;
     cur.motion = top.motion;
     if (cur.s == goal) {
-      res.cost = cur.g;
-      for (uint32_t n = top.node; nodes_[n].parent != StateMap::kNone; n = nodes_[n].parent) {
-        res.steps.push_back({nodes_[n].motion, nodes_[nodes_[n].parent].s});
-      }
-      std::reverse(res.steps.begin(), res.steps.end());
+      tracePath(top.node, res);
       return finish(PlanStatus::kFound);
     }
-    if (res.stats.expanded >= limits_.max_expansions) return finish(PlanStatus::kLimitReached);
-    if ((res.stats.expanded & 63u) == 0 &&
-        std::chrono::duration<double>(Clock::now() - t0).count() > limits_.max_time_s) {
-      return finish(PlanStatus::kLimitReached);
-    }
+    if (budgetSpent(res.stats, t0)) return finish(PlanStatus::kLimitReached);
     cur.closed = true;
     ++res.stats.expanded;
     const LatticeState s = cur.s;  // `cur` is invalidated when nodes_ grows

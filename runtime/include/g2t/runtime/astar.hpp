@@ -30,6 +30,7 @@
 /// the node, binary heap of (f, g, node) with lazy deletion (stale entries skipped on pop). Buffers are
 /// kept between calls to search(); one AStarSearch is therefore not thread-safe - use one per thread.
 
+#include <chrono>
 #include <cstdint>
 #include <vector>
 
@@ -133,6 +134,10 @@ class AStarSearch {
     uint32_t motion;
   };
   SearchResult searchLazy(const CollisionChecker& checker, const LatticeState& start, const LatticeState& goal);
+  /// Sets res.cost and res.steps (driving order) from the parents of `node`, the goal node.
+  void tracePath(uint32_t node, SearchResult& res) const;
+  /// True when max_expansions or max_time_s (checked every 64 expansions) is spent.
+  bool budgetSpent(const SearchStats& stats, std::chrono::steady_clock::time_point t0) const;
 
   const PrimitiveSet* set_;
   const Heuristic* heuristic_;

@@ -22,7 +22,7 @@ foreach(lib IN LISTS OMPL_LIBRARIES)
   endif()
 endforeach()
 
-add_executable(peer_benchmark peer_benchmark.cpp rig_ompl.cpp)
+add_executable(peer_benchmark peer_benchmark.cpp peer_runs.cpp peer_report.cpp rig_ompl.cpp)
 # SYSTEM: OMPL's and Boost's headers are not ours to keep -Wall -Wextra clean.
 target_include_directories(peer_benchmark SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(peer_benchmark PRIVATE g2t_runtime g2t_runtime_io g2t_warnings ${G2T_OMPL_LIBS})

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 #include <ompl/base/ProjectionEvaluator.h>
@@ -207,18 +208,39 @@ std::unique_ptr<oc::SimpleSetup> makeRigSetup(const runtime::OccupancyGrid& grid
   return ss;
 }
 
-ob::PlannerPtr makePlanner(const std::string& name, const oc::SpaceInformationPtr& si) {
+ob::PlannerPtr makePlanner(const std::string& name, const oc::SpaceInformationPtr& si, const RigOmplOptions& o) {
   if (name == "SST") {
     auto p = std::make_shared<oc::SST>(si);
+    p->setGoalBias(o.goal_bias);
     // Radii in the state metric (m + weighted rad): OMPL's defaults (0.2 / 0.1) are tuned for unit-size
     // robots; these keep about one witness per rig-width cell.
     p->setSelectionRadius(1.5);
     p->setPruningRadius(0.5);
     return p;
   }
-  if (name == "KPIECE1") return std::make_shared<oc::KPIECE1>(si);
-  if (name == "RRT") return std::make_shared<oc::RRT>(si);
+  if (name == "KPIECE1") {
+    auto p = std::make_shared<oc::KPIECE1>(si);
+    p->setGoalBias(o.goal_bias);  // here: expand from one of the motions closest to the goal
+    return p;
+  }
+  if (name == "RRT") {
+    auto p = std::make_shared<oc::RRT>(si);
+    p->setGoalBias(o.goal_bias);
+    // Every propagation step becomes a tree node and is tested against the goal; without it RRT only
+    // tests the end of a 1 ... 10 m motion against the 0.5 m / 0.1 rad box. (KPIECE1 splits its motions
+    // where the projection cell changes and tests each piece's end; SST tests motion ends.)
+    p->setIntermediateStates(true);
+    return p;
+  }
   throw std::invalid_argument("unknown OMPL planner '" + name + "' (SST, KPIECE1, RRT)");
+}
+
+std::string plannerSettings(const ob::Planner& planner) {
+  std::map<std::string, std::string> params;
+  planner.params().getParams(params);
+  std::string out;
+  for (const auto& [key, value] : params) out += (out.empty() ? "" : ", ") + key + " " + value;
+  return out;
 }
 
 }  // namespace g2t::bench

@@ -105,7 +105,7 @@ load_at_measure="$(cut -d' ' -f1-3 /proc/loadavg)"
 
 # ---- 1. planner and OMPL peer ----
 "$build/bench/ompl/peer_benchmark" --library "$library" --out-dir "$raw/peer" >/dev/null ||
-  die "peer_benchmark failed (a library of an older schema_version? rebuild it or point G2T_LIBRARY elsewhere)"
+  die "peer_benchmark failed (a library of another schema_version? rebuild $library or point G2T_LIBRARY elsewhere)"
 
 # ---- 2. micro-benchmarks: aggregates (median, cv) only, JSON for the report ----
 export G2T_LIBRARY="$library"  # bench_runtime's paper-library benchmarks use the same library

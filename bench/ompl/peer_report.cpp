@@ -81,8 +81,8 @@ void omplTable(std::ostream& md, const PeerReport& r) {
      << o.max_control_steps << " steps); goal box " << fmt(o.goal.position_m, 2) << " m, " << fmt(o.goal.angle_rad, 2)
      << " rad on theta3, beta3, beta2. Planner parameters as set:";
   for (const auto& [name, settings] : r.planner_settings) md << " " << name << ": " << settings << ";";
-  md << " (KPIECE1's goal_bias is the probability of expanding from the motion closest to the goal; it never "
-        "samples the goal.)\n";
+  md << " (KPIECE1's goal_bias is the probability of expanding from one of the motions closest to the goal; it "
+        "never samples the goal.)\n";
   md << "\nClosest goal distance of an unsolved run: position error m + " << fmt(o.heading_weight_m_per_rad, 0)
      << " m/rad x |theta3 error| + " << fmt(o.joint_weight_m_per_rad, 0)
      << " m/rad x (|beta3 error| + |beta2 error|) of the state nearest the goal.\n";

@@ -52,7 +52,7 @@ def peer_rows(path):
 def factory_rows(path):
     with open(path, newline="") as f:
         for rec in csv.DictReader(f):
-            yield ["factory", rec["measure"], rec["workers"], rec["measure"], rec["value"], rec["unit"]]
+            yield ["factory", "library build", rec["workers"], rec["measure"], rec["value"], rec["unit"]]
 
 
 def quick_run_note(settings):

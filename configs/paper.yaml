@@ -35,5 +35,8 @@ verification:
 
 reduction:
   m: 1.2
-  heuristic_radius_m: 10.0   # m; build time ~ radius^2 (5 s budget on 2 cores), see factory/include/g2t/factory/config.hpp
-  heuristic_cost_cap_m: 120.0  # m; informative for the long paper primitives (0 = 2 sqrt(2) x radius)
+  # The table covers the paper scenarios' manoeuvres near the goal (the open-area U-turn reaches 29 m from
+  # it): 30 m cut open-area expansions from 6314 (10 m) and 2651 (20 m) to 281. Price: ~2 min of table
+  # build on 2 cores (10 m: 1 s) and 19.7 MB in the library (10 m: 2.3 MB). See factory/.../config.hpp.
+  heuristic_radius_m: 30.0   # m
+  heuristic_cost_cap_m: 200.0  # m; above the costliest entry that matters (0 = 2 sqrt(2) x radius)

@@ -6,7 +6,10 @@ add_library(g2t_runtime
   src/primitive_set.cpp
   src/swept_footprint.cpp
   src/collision_checker.cpp
+  src/occupancy_grid.cpp
   src/heuristic.cpp
+  src/obstacle_field.cpp
+  src/informed_heuristic.cpp
   src/lookup_heuristic.cpp
   src/astar.cpp
   src/path.cpp

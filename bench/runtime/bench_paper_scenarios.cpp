@@ -8,7 +8,8 @@
 //                              collision checker (linear offsets + distance transform) for that map
 //   BM_Plan/<name>             one plan with everything per-map cached, 20 repetitions (use the median);
 //                              includes the per-goal obstacle-distance field, which is forgotten before
-//                              every iteration. Counters: expanded, edges, cost, heuristic_prepare_ms,
+//                              every iteration. Counters: expanded, edges, rescans (partial-expansion
+//                              tokens taken up), cost, heuristic_prepare_ms,
 //                              h_start (the heuristic at the start; its ratio to cost shows how informed
 //                              the search is).
 //   peak_rss_mb                getrusage peak resident set size of the process after the run.
@@ -114,6 +115,7 @@ void BM_Plan(benchmark::State& st, const std::string& name) {
   }
   st.counters["expanded"] = static_cast<double>(r.stats.expanded);
   st.counters["edges"] = static_cast<double>(r.stats.evaluated_edges);
+  st.counters["rescans"] = static_cast<double>(r.stats.rescans);
   st.counters["cost"] = r.cost;
   st.counters["heuristic_prepare_ms"] = r.heuristic_prepare_s * 1e3;
   st.counters["h_start"] = p.heuristic().estimate(r.start.state, r.goal.state);  // vs cost: heuristic quality

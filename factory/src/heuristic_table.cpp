@@ -206,7 +206,7 @@ struct Workspace {
   std::vector<std::vector<uint32_t>> bucket;
 };
 
-// The capped Dijkstra of one slab, written into `out` (W * W * H * A floats).
+// The capped Dijkstra of one slab, written into `out` (H * A * W * W floats, [end state][dy][dx]).
 void fillSlab(const SlabShared& sh, int start, Workspace& ws,
               float* out) {
   const int HA = sh.HA, R = sh.R, B = sh.B, Wb = sh.Wb, S = 2 * HA;
@@ -281,13 +281,14 @@ void fillSlab(const SlabShared& sh, int start, Workspace& ws,
     }
     bucket[b].clear();
   }
-  const int W = 2 * R + 1;
-  for (int y = -R; y <= R; ++y) {
-    for (int x = -R; x <= R; ++x) {
-      float* cell = out + (static_cast<std::size_t>(y + R) * W + (x + R)) * HA;
-      for (int h = 0; h < HA; ++h) {
+  // Layout of one slab (schema::HeuristicTable::index): [end state][dy][dx].
+  const std::size_t W = 2 * static_cast<std::size_t>(R) + 1;
+  for (int h = 0; h < HA; ++h) {
+    float* plane = out + static_cast<std::size_t>(h) * W * W;
+    for (int y = -R; y <= R; ++y) {
+      for (int x = -R; x <= R; ++x) {
         const double d = std::min({dist[index(x, y, h, 0)], dist[index(x, y, h, 1)], cap});
-        cell[h] = static_cast<float>(d);
+        plane[static_cast<std::size_t>(y + R) * W + static_cast<std::size_t>(x + R)] = static_cast<float>(d);
       }
     }
   }

@@ -102,9 +102,9 @@ double LookupTableHeuristic::tableValue(const LatticeState& from, const LatticeS
   if (mx < -radius_ || mx > radius_ || my < -radius_ || my > radius_) return std::numeric_limits<double>::infinity();
   const int h = heading_map_[static_cast<std::size_t>(sm.symmetry) * headings_ + goal.heading];
   const int a = reflects_[sm.symmetry] ? alphas_ - 1 - goal.alpha : goal.alpha;
-  const std::size_t cell = static_cast<std::size_t>((my + radius_) * width_ + (mx + radius_));
-  const std::size_t idx =
-      (static_cast<std::size_t>(sm.slab) * width_ * width_ + cell) * headings_ * alphas_ + h * alphas_ + a;
+  const std::size_t idx = table_->index(static_cast<std::size_t>(sm.slab), static_cast<std::size_t>(h) * alphas_ + a,
+                                        static_cast<std::size_t>(headings_) * alphas_, static_cast<int32_t>(mx),
+                                        static_cast<int32_t>(my));
   // float storage rounds to 2^-24 relative; shrink so that rounding up never breaks admissibility.
   return static_cast<double>(table_->cost[idx]) * (1.0 - 1e-6);
 }

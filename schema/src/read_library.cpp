@@ -269,7 +269,7 @@ std::optional<HeuristicTable> readHeuristic(const Reader& r, const Node& root, c
   const hsize_t HA = static_cast<hsize_t>(l.headingCount()) * static_cast<hsize_t>(l.alphaCount());
   const auto start_alpha = column<int32_t>(r, n, "start_alpha", K, "one per /heuristic/start_heading", load);
   Data cd = r.open<float>(n, "cost", 3);
-  r.requireDims(cd, {K, W * W, HA}, "K slabs x W*W cells x H*A end states");
+  r.requireDims(cd, {K, HA, W * W}, "K slabs x H*A end states x W*W cells");
   if (!load) return std::nullopt;
   h.start_heading = r.read<int32_t>(sh);
   h.start_alpha = start_alpha;

@@ -208,8 +208,8 @@ void writeHeuristic(const h5::Writer& w, const Node& root, const HeuristicTable&
   const hsize_t HA = static_cast<hsize_t>(l.headingCount()) * static_cast<hsize_t>(l.alphaCount());
   w.dataset(n, "start_heading", h.start_heading, {K}, "1", "start heading index of slab k");
   w.dataset(n, "start_alpha", h.start_alpha, {K}, "1", "start alpha index of slab k");
-  w.dataset(n, "cost", h.cost, {K, W * W, HA}, "m",
-            "cost[k][(dy + R) * W + (dx + R)][end_heading * A + end_alpha]; +inf = unreachable within R", true);
+  w.dataset(n, "cost", h.cost, {K, HA, W * W}, "m",
+            "cost[k][end_heading * A + end_alpha][(dy + R) * W + (dx + R)]; +inf = unreachable within R", true);
 }
 
 void writeContents(const h5::Writer& w, hid_t file, const Library& lib) {

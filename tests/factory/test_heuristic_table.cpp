@@ -92,10 +92,9 @@ void fillSlab(const Library& lib, const std::vector<std::vector<Motion>>& by_sta
   const int W = 2 * R + 1;
   for (int y = -R; y <= R; ++y) {
     for (int x = -R; x <= R; ++x) {
-      float* cell = out + (static_cast<std::size_t>(y + R) * W + (x + R)) * HA;
       for (int ha = 0; ha < HA; ++ha) {
         const double d = std::min({dist[index(x, y, ha, 0)], dist[index(x, y, ha, 1)], cap});
-        cell[ha] = static_cast<float>(d);
+        out[(static_cast<std::size_t>(ha) * W + (y + R)) * W + (x + R)] = static_cast<float>(d);  // [end][dy][dx]
       }
     }
   }

@@ -34,8 +34,7 @@ schema::HeuristicTable buildHeuristicTable(const PrimitiveSet& set, int radius, 
     for (const auto& [k, d] : dist) {
       const auto [x, y, h, a] = k;
       if (std::abs(x) > radius || std::abs(y) > radius) continue;
-      t.cost[s * slab + (static_cast<std::size_t>(y + radius) * W + (x + radius)) * H * A + h * A + a] =
-          static_cast<float>(d);
+      t.cost[t.index(s, static_cast<std::size_t>(h) * A + a, static_cast<std::size_t>(H) * A, x, y)] = static_cast<float>(d);
     }
   }
   return t;

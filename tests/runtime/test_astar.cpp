@@ -95,6 +95,9 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
   eager_opt.informed.obstacle_distance = false;
   eager_opt.informed.directions = 0;
   Planner eager(sh.lib_lut, eager_opt);
+  PlannerOptions nocache_opt;  // partial expansion without the f cache: every rescan recomputes
+  nocache_opt.limits.expansion_cache_mb = 0.0;
+  Planner nocache(sh.lib_lut, nocache_opt);
   const CollisionChecker checker(eu.footprintsFor(grid), grid);
   const int n = static_cast<int>(width * res / sh.lib.lattice.resolution_m);
   std::mt19937 rng(seed + 1);
@@ -106,7 +109,7 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
     for (int gi = 0; gi < goals; ++gi) {
       const LatticeState goal = randomFreeState(rng, checker, n, n);
       const auto it = dist.find({goal.x, goal.y, goal.heading, goal.alpha});
-      for (Planner* p : {&eu, &lut, &eager}) {
+      for (Planner* p : {&eu, &lut, &eager, &nocache}) {
         const PlanResult r = p->plan(grid, start, goal);
         if (it == dist.end()) {
           EXPECT_EQ(r.status, PlanStatus::kNoPath);
@@ -114,7 +117,7 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
           continue;
         }
         ASSERT_EQ(r.status, PlanStatus::kFound) << toString(r.status);
-        EXPECT_NEAR(r.cost, it->second, 1e-6) << (p == &eu ? "Euclidean" : p == &lut ? "look-up table" : "eager") << " A* not optimal";
+        EXPECT_NEAR(r.cost, it->second, 1e-6) << (p == &eu ? "Euclidean" : p == &lut ? "look-up table" : p == &eager ? "eager" : "uncached") << " A* not optimal";
         checkPlan(sh.lib, grid, r, start, goal);
         ++found;
         for (std::size_t i = 1; i < r.motions.size(); ++i) switches += r.motions[i].direction != r.motions[i - 1].direction;
@@ -190,6 +193,8 @@ TEST(AStar, LimitsGiveLimitReached) {
   opt.limits.max_states = 8'000'000;
   Planner unlimited(sh.lib, opt);
   EXPECT_EQ(unlimited.plan(grid, LatticeState{15, 15, 0, 1}, LatticeState{45, 45, 8, 1}).status, PlanStatus::kFound);
+  opt.limits.expansion_cache_mb = -1.0;
+  EXPECT_THROW(Planner(sh.lib, opt), std::invalid_argument);
 }
 
 TEST(AStar, StartEqualsGoalAndSnapping) {

@@ -1,6 +1,10 @@
 // Euclidean and look-up-table heuristics; the table is built by a free-space Dijkstra in the test.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
 #include <random>
 
 #include "g2t/runtime/collision_checker.hpp"
@@ -194,10 +198,16 @@ TEST(InformedHeuristic, ObstacleDistanceIsAdmissibleOnRandomMaps) {
       if (e > eu.estimate(start, goal) + 0.25) ++better;
     }
     // A goal sealed off by a ring of obstacles is +infinity away.
+    // The wall is two map cells thick and aligned with the lattice's 0.5 m cells: the field works on those
+    // (a coarse cell is passable if any of its map cells is free), so a one-cell wall would not seal it.
     std::vector<uint8_t> cells = grid.cells();
-    for (int i = 60; i <= 76; ++i) cells[60 * 80 + i] = cells[76 * 80 + i] = cells[i * 80 + 60] = cells[i * 80 + 76] = 1;
-    for (int y = 61; y < 76; ++y) {
-      for (int x = 61; x < 76; ++x) cells[y * 80 + x] = 0;
+    for (int i = 60; i <= 77; ++i) {
+      for (int t = 0; t < 2; ++t) {
+        cells[(60 + t) * 80 + i] = cells[(76 + t) * 80 + i] = cells[i * 80 + 60 + t] = cells[i * 80 + 76 + t] = 1;
+      }
+    }
+    for (int y = 62; y < 76; ++y) {
+      for (int x = 62; x < 76; ++x) cells[y * 80 + x] = 0;
     }
     const OccupancyGrid sealed(80, 80, 0.25, 0.0, 0.0, cells);
     h.prepare(sealed, LatticeState{34, 34, 0, 1});  // (17 m, 17 m): inside the ring
@@ -205,4 +215,72 @@ TEST(InformedHeuristic, ObstacleDistanceIsAdmissibleOnRandomMaps) {
   }
   EXPECT_GT(better, 0) << "obstacles should lengthen some bound";
   ::testing::Test::RecordProperty("compared", compared);
+}
+
+// The field against a direct computation: with only the goal seeded, every lattice point's bound is
+// scale r / 1.0824 times the octile Dijkstra distance over the passable coarse cells, computed here by
+// a plain Dijkstra on the same graph; obstacles only ever lengthen it beyond the straight line.
+TEST(ObstacleDistanceField, MatchesAPlainDijkstraAndNeverBeatsTheStraightLine) {
+  const double res = 0.5, scale = 0.8;
+  const OccupancyGrid grid = blocksMap(60, 0.25, 18, 11);  // 15 m x 15 m, 0.25 m cells: 2 x 2 per coarse cell
+  ObstacleDistanceField f;
+  ASSERT_TRUE(f.compute(grid, res, scale, 10, 12));
+  // Reference: coarse cell (i, j) = map cells [2i, 2i + 2) x [2j, 2j + 2), passable if one is free.
+  const int n = 30;  // coarse cells per side; vertices 0..30
+  auto passable = [&](int i, int j) {
+    if (i < 0 || j < 0 || i >= n || j >= n) return false;
+    for (int y = 2 * j; y < 2 * j + 2; ++y)
+      for (int x = 2 * i; x < 2 * i + 2; ++x)
+        if (!grid.occupied(x, y)) return true;
+    return false;
+  };
+  std::vector<double> d((n + 1) * (n + 1), std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  d[12 * (n + 1) + 10] = 0.0;
+  open.push({0.0, 12 * (n + 1) + 10});
+  while (!open.empty()) {
+    const auto [dv, v] = open.top();
+    open.pop();
+    if (dv != d[v]) continue;
+    const int x = v % (n + 1), y = v / (n + 1);
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (!dx && !dy) continue;
+        const int nx = x + dx, ny = y + dy;
+        if (nx < 0 || ny < 0 || nx > n || ny > n) continue;
+        bool ok;
+        if (dx && dy) ok = passable(std::min(x, nx), std::min(y, ny));
+        else if (dx) ok = passable(std::min(x, nx), y) || passable(std::min(x, nx), y - 1);
+        else ok = passable(x, std::min(y, ny)) || passable(x - 1, std::min(y, ny));
+        const double c = dv + ((dx && dy) ? M_SQRT2 : 1.0);
+        if (ok && c < d[ny * (n + 1) + nx]) {
+          d[ny * (n + 1) + nx] = c;
+          open.push({c, ny * (n + 1) + nx});
+        }
+      }
+    }
+  }
+  const double to_m = scale * res / std::sqrt(4.0 - 2.0 * std::sqrt(2.0));
+  int finite = 0, longer = 0;
+  for (int y = 0; y <= n; ++y) {
+    for (int x = 0; x <= n; ++x) {
+      const double want = d[y * (n + 1) + x] * to_m, got = f.lowerBound(x, y);
+      if (std::isinf(want)) {
+        EXPECT_TRUE(std::isinf(got)) << "(" << x << ", " << y << ")";
+        continue;
+      }
+      ++finite;
+      EXPECT_NEAR(got, want, 1e-5 * (1.0 + want)) << "(" << x << ", " << y << ")";
+      EXPECT_LE(got, want);
+      const double straight = scale * res * std::hypot(x - 10, y - 12);
+      if (got > straight + 1e-6) ++longer;
+    }
+  }
+  EXPECT_GT(finite, 500);
+  EXPECT_GT(longer, 0) << "the blocks should lengthen some distances";
+  EXPECT_EQ(f.lowerBound(-5, 3), 0.0);  // off the field: no information
+  EXPECT_THROW(f.compute(grid, 0.0, scale, 0, 0), std::invalid_argument);
+  EXPECT_THROW(f.compute(grid, res, 1.5, 0, 0), std::invalid_argument);
+  EXPECT_FALSE(f.compute(grid, res, scale, 500, 500));  // goal off the map
 }

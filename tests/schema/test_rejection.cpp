@@ -90,9 +90,9 @@ TEST_F(SchemaRejection, ForeignHdf5WithOtherFormat) {
 
 TEST_F(SchemaRejection, WrongSchemaVersionNamesBothVersions) {
   const std::string p = copy("v2.h5");
-  setRootInt(p, "schema_version", 2);
+  setRootInt(p, "schema_version", kSchemaVersion + 1);
   const std::string msg = rejection(p);
-  EXPECT_CONTAINS(msg, "schema_version 2");
+  EXPECT_CONTAINS(msg, "schema_version " + std::to_string(kSchemaVersion + 1));
   EXPECT_CONTAINS(msg, "schema_version " + std::to_string(kSchemaVersion) + " only");
 }
 

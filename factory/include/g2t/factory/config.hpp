@@ -103,10 +103,12 @@ struct VerifyConfig {
 /// Section IV-B and the heuristic table.
 struct ReductionConfig {
   double m = 1.2;                ///< remove p if other primitives make its transition at cost <= m c(p)
-  /// Half-width of the heuristic table's square window, m. The build time grows with the square of its
-  /// cost cut-off (2 sqrt(2) x radius, see factory/heuristic_table.hpp): 10 m keeps reduction + table of a
-  /// paper library within ~5 s on 2 cores (40 m would take ~16x longer and store 35 MB instead of 2.3 MB);
-  /// beyond it A* falls back to the Euclidean estimate.
+  /// Half-width of the heuristic table's square window, m. Inside it A* knows the exact free-space cost
+  /// to go; outside only weaker bounds, so the radius decides how many states a search expands when its
+  /// manoeuvre happens near the goal. The build time grows with the cost cut-off squared and the window's
+  /// area, the size with the area: for the paper library (2 cores) 10 m / cap 120 m: 1 s, 2.3 MB; 20 m /
+  /// 160 m: ~1 min, 8.8 MB; 30 m / 200 m: ~2 min, 19.7 MB (open-area expansions 6314 / 2651 / 281).
+  /// 10 m stays the default for sweeps and tests; configs/paper.yaml uses 30 m.
   double heuristic_radius_m = 10.0;
   /// Cost cut-off C of the table's Dijkstra, m: entries store min(true cost, C), which stays admissible.
   /// 0 = derived from the radius (2 sqrt(2) x radius). Long primitives (a paper 90-degree turn is ~50 m)

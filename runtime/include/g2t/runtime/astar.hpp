@@ -14,21 +14,33 @@
 /// their candidate is popped ("evaluated edges" counts the checks actually done).
 ///
 /// Lazy edge evaluation (default, setLazy): instead of collision-checking every improving edge when its
-/// parent is expanded, the edge is pushed unchecked as a candidate (f, g, child, parent, motion) and
-/// checked only when it is popped; a blocked candidate is dropped and the child stays reachable through
-/// its other candidates (all candidates cheaper than the child's verified cost are kept, so none is
-/// lost). Popping the goal through a checked edge is still optimal: every heap entry's f lower-bounds
-/// every solution through it, and blocked edges only remove solutions. With an informed heuristic most
-/// pushed candidates never pop, so checks drop from ~motions per expansion to ~1. Cost: one heap entry
-/// (32 B) per improving candidate instead of per improved state. "evaluated_edges" counts checks done.
+/// parent is expanded, the edge is pushed unchecked as a candidate (f, g, parent, motion) and checked only
+/// when it is popped; a blocked candidate is dropped and the child stays reachable through its other
+/// candidates. Popping the goal through a checked edge is still optimal: every heap entry's f
+/// lower-bounds every solution through it, and blocked edges only remove solutions. A candidate names
+/// its child only implicitly (parent state + motion): the child's search node is looked up - or created
+/// - when the candidate pops, so pushing costs no hash look-up and nodes exist only for states actually
+/// reached (measured on the paper scenarios: the look-ups' cache misses at push time were ~60 % of the
+/// search time). The price: a candidate is pushed even if its child is already reached more cheaply;
+/// it is skipped when it pops. "evaluated_edges" counts the collision checks done.
+///
+/// Partial expansion (lazy mode; Felner et al.'s PEA*): an expansion popped at key F pushes only the
+/// candidates with f <= F and one token keyed by the smallest f of the rest; when the token pops
+/// (key F'), the node's motions with f in (F, F'] are pushed, and so on. A token's key lower-bounds
+/// every candidate it stands for, so the pop order and the optimality argument are those of plain A*;
+/// with an informed heuristic almost every child has f > F and never becomes a heap entry. The first
+/// pass keeps the children's f (rounded down to float) in a cache block of the node, so a rescan costs
+/// one comparison per motion and a heuristic evaluation only for the motions it pushes
+/// (SearchLimits::expansion_cache_mb bounds that memory). A node improved after its expansion gets a
+/// new epoch, which voids its older tokens ("rescans" counts tokens taken up).
 ///
 /// A heuristic value of +infinity is a proof that the goal is unreachable from that state (e.g. the
-/// obstacle-distance bound in a closed-off region): such states are not stored, and a start with +inf
-/// gives kNoPath at once.
+/// obstacle-distance bound in a closed-off region): no candidate into such a state is pushed, and a start
+/// with +inf gives kNoPath at once.
 ///
 /// Data layout: nodes in one vector (no per-node allocation), StateMap from the packed 64-bit key to
-/// the node, binary heap of (f, g, node) with lazy deletion (stale entries skipped on pop). Buffers are
-/// kept between calls to search(); one AStarSearch is therefore not thread-safe - use one per thread.
+/// the node, binary heap with lazy deletion (stale entries skipped on pop). Buffers are kept between
+/// calls to search(); one AStarSearch is therefore not thread-safe - use one per thread.
 
 #include <chrono>
 #include <cstdint>
@@ -59,11 +71,16 @@ struct SearchLimits {
   std::size_t max_expansions = 2'000'000;
   /// Wall time, s (checked every 64 expansions). 5 s: far above any plan the caller can still use.
   double max_time_s = 5.0;
-  /// Stored search states, the memory bound: ~40 B per node + ~32 B of hash slots + heap entries (lazy
-  /// mode: one entry per pushed candidate (32 B), up to ~motions per expansion), so 8e6 states is
-  /// ~0.6 GB plus the heap at worst; max_expansions bounds the lazy heap (~motions x 32 B each).
-  /// Lower it on small machines.
+  /// Stored search states, the memory bound: ~48 B per node + ~32 B of hash slots + heap entries (lazy
+  /// mode: one entry (32 B) per pushed candidate - with partial expansion a few per expansion, at worst
+  /// the node's motions), so 8e6 states is ~0.7 GB plus the heap at worst; max_expansions bounds the
+  /// lazy heap (~motions x 32 B each). Lower it on small machines.
   std::size_t max_states = 8'000'000;
+  /// Memory for the children's f values that partial expansion keeps per partly expanded node, MiB
+  /// (4 B per motion of the node). When full, later nodes recompute their children's heuristic at every
+  /// rescan instead (same result, slower). 64 MiB holds ~140 k nodes of a 120-motion library - twenty
+  /// times the hardest paper scenario.
+  double expansion_cache_mb = 64.0;
 };
 
 /// What one search did.
@@ -72,6 +89,7 @@ struct SearchStats {
   std::size_t evaluated_edges = 0;  ///< edges collision-checked
   std::size_t generated = 0;        ///< search states created
   std::size_t reopened = 0;         ///< closed states whose cost improved (0 for a consistent heuristic)
+  std::size_t rescans = 0;          ///< lazy mode: deferred parts of expansions taken up again (tokens)
   double time_s = 0.0;              ///< wall time of the search
 };
 
@@ -118,6 +136,8 @@ class AStarSearch {
     double h;
     uint32_t parent;
     uint32_t motion;
+    uint32_t epoch;  // lazy mode: number of times the node was accepted (token validity)
+    uint32_t cache;  // lazy mode: its block of cached child f values, StateMap::kNone if none
     uint8_t dir;
     bool closed;
   };
@@ -126,13 +146,19 @@ class AStarSearch {
     double g;
     uint32_t node;
   };
+  /// A heap entry of the lazy search: a candidate edge (node = parent, motion) at cost g - the child is
+  /// derived from them when it pops -, the start (motion == kStart, node = the start), or a token
+  /// (motion == kToken): the rest of a partial expansion of `node`, its motions with f in (g, f], valid
+  /// while the node's epoch is `epoch`.
   struct LazyEntry {
     double f;
     double g;
-    uint32_t node;    // child
-    uint32_t parent;  // StateMap::kNone for the start
+    uint32_t node;
     uint32_t motion;
+    uint32_t epoch;
   };
+  static constexpr uint32_t kToken = ~uint32_t{0};
+  static constexpr uint32_t kStart = ~uint32_t{0} - 1;
   SearchResult searchLazy(const CollisionChecker& checker, const LatticeState& start, const LatticeState& goal);
   /// Sets res.cost and res.steps (driving order) from the parents of `node`, the goal node.
   void tracePath(uint32_t node, SearchResult& res) const;
@@ -146,6 +172,10 @@ class AStarSearch {
   std::vector<Node> nodes_;
   std::vector<HeapEntry> heap_;
   std::vector<LazyEntry> lazy_heap_;
+  uint32_t block_size_ = 0;            // most motions of any (heading, alpha)
+  std::size_t max_cache_floats_ = 0;   // from limits_.expansion_cache_mb
+  std::vector<float> fcache_;          // blocks of block_size_ child f values (partial expansion)
+  std::vector<uint32_t> free_blocks_;
   StateMap map_;
   bool lazy_ = true;
 };

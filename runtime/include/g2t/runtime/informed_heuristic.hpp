@@ -12,19 +12,9 @@
 ///    Hence cost >= scale |wrap(dtheta)| / kappa_max. Helps wherever the table is blind (outside its
 ///    window): turning the trailer around costs at least pi / kappa_max.
 ///
-/// 2. Obstacle distance (ObstacleDistanceField), the Nav2 idea made exact. The trailer rear axle lies
-///    inside the trailer rectangle, so every cell it passes is in the swept footprint, i.e. free: its
-///    path is a curve inside U = union of the free closed map cells, and cost >= scale x length of the
-///    shortest curve in U. U's boundary vertices are grid vertices, so a shortest curve between two grid
-///    vertices is a polyline with grid-vertex corners, each segment inside U. A Dijkstra on grid
-///    vertices, 8-connected (axis step 1 cell, diagonal sqrt 2) where an axis edge is allowed when one of
-///    its two cells is free and a diagonal when the cell it crosses is free, follows every such segment
-///    (a,b) with a digital line of length octile(a,b) <= sqrt(4 - 2 sqrt 2) |(a,b)| = 1.0824 |(a,b)|
-///    (each step lies in the free cell the segment crosses in that column). With p and q snapped to the
-///    nearest corner of their (free) cells, off by e_p and e_q cells:
-///        length >= D(v_p) / 1.0824 - e_p - e_q   (cells),
-///    D the vertex distance from q's corner. Unreachable vertices give +infinity (no path exists).
-///    Computed once per (map, goal) in O(V log V); the planner caches it.
+/// 2. Obstacle distance (ObstacleDistanceField, obstacle_field.hpp): scale x the geodesic distance of
+///    the trailer axle through the free part of the map, on the lattice grid. Computed once per (map,
+///    goal) by prepare(); the planner caches it.
 ///
 /// 3. Directional potential bound (DirectionalBound), combining distance and heading. For any fixed unit
 ///    vector u, give every motion (heading-alpha a -> b, displacement d, cost c, direction) the reduced
@@ -44,35 +34,18 @@
 
 #include "g2t/runtime/heuristic.hpp"
 #include "g2t/runtime/lattice_state.hpp"
+#include "g2t/runtime/obstacle_field.hpp"
 #include "g2t/runtime/occupancy_grid.hpp"
 #include "g2t/runtime/primitive_set.hpp"
 #include "g2t/schema/library.hpp"
 
 namespace g2t::runtime {
 
+class LookupTableHeuristic;
+
 /// kappa_max of the library's (non-reduced) primitives, rad per metre of trailer path; 0 when no
 /// primitive turns; +infinity if a primitive turns with zero length (the bound is then useless).
 double maxHeadingRate(const schema::Library& lib);
-
-/// Admissible lower bound on the trailer path length from one world point to a fixed goal point
-/// through the free cells of a grid (see file comment, item 2).
-class ObstacleDistanceField {
- public:
-  ObstacleDistanceField() = default;
-  /// Runs the vertex Dijkstra from the goal point (world frame, m). Returns false (field empty) if
-  /// the goal lies outside the grid.
-  bool compute(const OccupancyGrid& grid, double goal_x_m, double goal_y_m);
-  bool valid() const { return !dist_.empty(); }
-  /// Lower bound (m, unweighted trailer path length) from world point (x, y) to the goal; +infinity if
-  /// no free path exists, 0 if the point is outside the grid (no information). Only meaningful for
-  /// points whose containing cells are free (true for every state the search reaches).
-  double lowerBound(double x_m, double y_m) const;
-
- private:
-  int vw_ = 0, vh_ = 0;  // vertices per row / column: width + 1, height + 1
-  double res_ = 1.0, ox_ = 0.0, oy_ = 0.0, goal_snap_cells_ = 0.0;
-  std::vector<float> dist_;  // cells, per vertex (float: >= 7 significant digits, rounded down below)
-};
 
 /// The directional potential bound (file comment, item 3).
 class DirectionalBound {
@@ -89,6 +62,7 @@ class DirectionalBound {
   int k_ = 0, starts_ = 0, alphas_ = 0;
   double scale_res_ = 0.0;         // scale * lattice resolution, m per cell
   std::vector<double> ux_, uy_;    // per direction
+  std::vector<double> sux_, suy_;  // scale_res_ * (ux_, uy_)
   std::vector<double> d_;          // [start][goal][k]
 };
 
@@ -104,9 +78,13 @@ struct InformedHeuristicOptions {
   int directions = 16;
 };
 
-/// max(base estimate, heading bound, obstacle distance) - the planner's heuristic. `base` is the look-up
-/// table or the Euclidean bound and must outlive this object. prepare() computes the obstacle field for
-/// one (map, goal); estimate() for any other goal ignores the field. Not thread-safe across prepare().
+/// max(base estimate, heading bound, directional bound, obstacle distance) - the planner's heuristic.
+/// `base` is the look-up table or the Euclidean bound and must outlive this object. Where the table holds
+/// a value below its cost cap - the exact free-space optimum - the free-space bounds (Euclid, heading,
+/// directional) cannot add to it and are skipped (a third of the search time on the paper scenarios).
+/// prepare() computes
+/// the obstacle field for one (map, goal);
+/// estimate() for any other goal ignores the field. Not thread-safe across prepare().
 class InformedHeuristic final : public Heuristic {
  public:
   InformedHeuristic(const schema::Library& lib, const Heuristic& base, const InformedHeuristicOptions& options = {});
@@ -127,6 +105,8 @@ class InformedHeuristic final : public Heuristic {
 
  private:
   const Heuristic* base_;
+  const LookupTableHeuristic* table_ = nullptr;  // base_ when it is the look-up table
+  double exact_below_ = 0.0;  // table values below this are exact free-space optima (cap, shrunk)
   InformedHeuristicOptions options_;
   double scale_;             // min(1, backward_factor)
   double resolution_;        // lattice resolution, m
@@ -136,18 +116,11 @@ class InformedHeuristic final : public Heuristic {
   std::vector<double> heading_angles_;
   int headings_ = 0;
   std::vector<double> heading_bound_;  // [from heading][goal heading], m; empty when off
-  ObstacleDistanceField field_;
   std::unique_ptr<DirectionalBound> directional_;
-  // The field's bound (m, already x scale) sampled at the lattice points over the grid, so that an
-  // estimate is one look-up in a table k^2 times smaller than the vertex field (hot in cache).
-  std::vector<float> lattice_bound_;
-  int32_t lx0_ = 0, ly0_ = 0, lw_ = 0, lh_ = 0;
+  ObstacleDistanceField field_;
   bool field_for_goal_ = false;
-  int32_t field_gx_ = 0, field_gy_ = 0;
+  LatticeState field_goal_{};
   uint64_t field_grid_hash_ = 0;
 };
-
-/// 64-bit FNV-1a-style hash of a grid's size, resolution, origin and cells (cache keys).
-uint64_t gridHash(const OccupancyGrid& grid);
 
 }  // namespace g2t::runtime

@@ -61,4 +61,8 @@ class OccupancyGrid {
   std::vector<uint8_t> cells_;
 };
 
+/// 64-bit FNV-1a-style hash of a grid's size, resolution, origin and cells (cache keys: "is this still
+/// the map I prepared for?").
+uint64_t gridHash(const OccupancyGrid& grid);
+
 }  // namespace g2t::runtime

@@ -20,7 +20,7 @@
 namespace g2t::schema {
 
 /// Version of the file layout. Readers refuse other major versions.
-constexpr int kSchemaVersion = 1;
+constexpr int kSchemaVersion = 2;
 
 /// The discrete lattice the primitives connect.
 struct LatticeInfo {
@@ -132,10 +132,20 @@ struct HeuristicTable {
   double cost_cap_m = 0.0;
   /// Canonical start states the table is stored for (heading index, alpha index), one slab each.
   std::vector<int32_t> start_heading, start_alpha;
-  /// cost[slab][(dy + R) * W + (dx + R)][end_heading * A + end_alpha], W = 2R + 1, A = alpha count;
-  /// infinity where unreachable within the radius (the factory stores min(true cost, cost_cap_m), never
-  /// infinity). float to halve the size.
+  /// cost[slab][end_heading * A + end_alpha][(dy + R) * W + (dx + R)], W = 2R + 1, A = alpha count
+  /// (index() below); infinity where unreachable within the radius (the factory stores min(true cost,
+  /// cost_cap_m), never infinity). float to halve the size. End state outermost and the displacement
+  /// innermost because a search asks for one goal from many nearby starts: its look-ups stay in a few
+  /// W x W planes instead of touching a new cache line each.
   std::vector<float> cost;
+
+  /// Flat index into `cost` of (slab, end state end_heading * A + end_alpha, displacement (dx, dy)
+  /// cells, |dx|, |dy| <= radius_cells). `end_states` = H * A. Not range-checked (hot path).
+  std::size_t index(std::size_t slab, std::size_t end_state, std::size_t end_states, int32_t dx, int32_t dy) const {
+    const std::size_t W = 2 * static_cast<std::size_t>(radius_cells) + 1;
+    return ((slab * end_states + end_state) * W + static_cast<std::size_t>(dy + radius_cells)) * W +
+           static_cast<std::size_t>(dx + radius_cells);
+  }
 };
 
 /// One complete primitive library.

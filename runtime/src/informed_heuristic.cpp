@@ -1,0 +1,189 @@
+#include "g2t/runtime/informed_heuristic.hpp"
+
+#include "g2t/runtime/lookup_heuristic.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+
+
+namespace g2t::runtime {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+double maxHeadingRate(const schema::Library& lib) {
+  double kappa = 0.0;
+  for (const schema::Primitive& p : lib.primitives) {
+    if (p.reduced_away || p.samples() < 2) continue;
+    double turn = 0.0;
+    for (std::size_t i = 1; i < p.samples(); ++i) {
+      turn += std::remainder(p.state(i, 2) - p.state(i - 1, 2), 2 * M_PI);  // theta3 is state column 2
+    }
+    // Snap to the lattice: the change between the lattice headings plus the winding the samples show,
+    // so that the bound holds for the lattice heading differences exactly (samples match to ~1e-3 rad).
+    const double dlat = lib.lattice.heading_angles.at(p.end_heading) - lib.lattice.heading_angles.at(p.start_heading);
+    turn = std::abs(dlat + 2 * M_PI * std::round((turn - dlat) / (2 * M_PI)));
+    if (turn <= 1e-12) continue;
+    if (!(p.length_m > 1e-9)) return kInf;
+    kappa = std::max(kappa, turn / p.length_m);
+  }
+  return kappa;
+}
+
+InformedHeuristic::InformedHeuristic(const schema::Library& lib, const Heuristic& base,
+                                     const InformedHeuristicOptions& options)
+    : base_(&base), options_(options), scale_(std::min(1.0, lib.cost.backward_factor)),
+      resolution_(lib.lattice.resolution_m), heading_angles_(lib.lattice.heading_angles) {
+  kappa_ = maxHeadingRate(lib);
+  heading_factor_ = (std::isfinite(kappa_) && kappa_ > 0.0) ? scale_ / kappa_ * (1.0 - 1e-9) : 0.0;
+  headings_ = static_cast<int>(heading_angles_.size());
+  if (options_.heading_bound && heading_factor_ > 0.0) {
+    heading_bound_.resize(static_cast<std::size_t>(headings_) * headings_);
+    for (int a = 0; a < headings_; ++a) {
+      for (int b = 0; b < headings_; ++b) {
+        const double dth = std::remainder(heading_angles_[b] - heading_angles_[a], 2 * M_PI);
+        heading_bound_[static_cast<std::size_t>(a) * headings_ + b] = heading_factor_ * std::abs(dth);
+      }
+    }
+  }
+  const model::BodyRect& t = lib.vehicle.footprint.trailer;
+  axle_inside_trailer_ = t.x_min <= 0.0 && t.x_max >= 0.0 && t.width > 0.0;
+  table_ = dynamic_cast<const LookupTableHeuristic*>(&base);
+  exact_below_ = table_ ? table_->costCap() * (1.0 - 1e-6) : 0.0;
+}
+
+InformedHeuristic::InformedHeuristic(const PrimitiveSet& set, const Heuristic& base,
+                                     const InformedHeuristicOptions& options)
+    : InformedHeuristic(set.library(), base, options) {
+  if (options.directions > 0) {
+    std::vector<uint32_t> offsets;
+    for (int h = 0; h < set.headingCount(); ++h) {
+      for (int a = 0; a < set.alphaCount(); ++a) offsets.push_back(set.motionsBegin(h, a));
+    }
+    offsets.push_back(static_cast<uint32_t>(set.size()));
+    directional_ = std::make_unique<DirectionalBound>(set.library(), set.motions(), offsets, options.directions);
+  }
+}
+
+DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector<Motion>& motions,
+                                   const std::vector<uint32_t>& start_offsets, int directions)
+    : k_(directions) {
+  if (directions < 1 || directions > 1024) {
+    throw std::invalid_argument("directional bound: directions = " + std::to_string(directions) +
+                                " must be in [1, 1024]");
+  }
+  alphas_ = lib.lattice.alphaCount();
+  starts_ = static_cast<int>(start_offsets.size()) - 1;
+  const double scale = std::min(1.0, lib.cost.backward_factor);
+  scale_res_ = scale * lib.lattice.resolution_m;
+  const double sw = lib.cost.direction_switch_cost;
+  ux_.resize(k_);
+  uy_.resize(k_);
+  sux_.resize(k_);
+  suy_.resize(k_);
+  d_.assign(static_cast<std::size_t>(k_) * starts_ * starts_, kInf);
+  // Nodes: (start index, last direction 1 forward / 2 backward) = 2 * starts_, plus the source (none).
+  const int nodes = 2 * starts_;
+  std::vector<double> dist(nodes);
+  std::vector<double> w(motions.size());
+  std::vector<int> end_start(motions.size());
+  std::vector<int> motion_from(motions.size());
+  for (int s = 0; s < starts_; ++s) {
+    for (uint32_t m = start_offsets[s]; m < start_offsets[s + 1]; ++m) motion_from[m] = s;
+  }
+  for (std::size_t m = 0; m < motions.size(); ++m) end_start[m] = motions[m].end_heading * alphas_ + motions[m].end_alpha;
+  using Item = std::pair<double, int>;
+  for (int k = 0; k < k_; ++k) {
+    const double ang = 2 * M_PI * k / k_;
+    ux_[k] = std::cos(ang);
+    uy_[k] = std::sin(ang);
+    sux_[k] = scale_res_ * ux_[k];
+    suy_[k] = scale_res_ * uy_[k];
+    for (std::size_t m = 0; m < motions.size(); ++m) {
+      // >= 0 up to round-off (cost >= scale length >= scale |d|); clamped, see estimate() for the margin.
+      w[m] = std::max(0.0, motions[m].cost - scale_res_ * (motions[m].dx * ux_[k] + motions[m].dy * uy_[k]));
+    }
+    for (int src = 0; src < starts_; ++src) {
+      // Layout [start][goal][direction]: an estimate reads K contiguous values.
+      auto at = [&](int goal) -> double& { return d_[(static_cast<std::size_t>(src) * starts_ + goal) * k_ + k]; };
+      at(src) = 0.0;
+      std::fill(dist.begin(), dist.end(), kInf);
+      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+      auto relaxFrom = [&](int s, int dir, double base) {
+        for (uint32_t m = start_offsets[s]; m < start_offsets[s + 1]; ++m) {
+          const int nd = motions[m].direction > 0 ? 1 : 2;
+          const double c = base + w[m] + ((dir != 0 && dir != nd) ? sw : 0.0);
+          const int n = 2 * end_start[m] + (nd - 1);
+          if (c < dist[n]) {
+            dist[n] = c;
+            open.push({c, n});
+          }
+        }
+      };
+      relaxFrom(src, 0, 0.0);
+      while (!open.empty()) {
+        const auto [c, n] = open.top();
+        open.pop();
+        if (c != dist[n]) continue;
+        at(n / 2) = std::min(at(n / 2), c);
+        relaxFrom(n / 2, n % 2 + 1, c);
+      }
+    }
+  }
+}
+
+double DirectionalBound::estimate(const LatticeState& from, const LatticeState& goal) const {
+  const int s = from.heading * alphas_ + from.alpha, g = goal.heading * alphas_ + goal.alpha;
+  const double dx = static_cast<double>(goal.x) - from.x, dy = static_cast<double>(goal.y) - from.y;
+  const double* d = d_.data() + (static_cast<std::size_t>(s) * starts_ + g) * k_;
+  // Four independent maxima (instruction-level parallelism; ~2x faster than one chain at K = 16).
+  double b[4] = {0.0, 0.0, 0.0, 0.0};
+  int k = 0;
+  for (; k + 4 <= k_; k += 4) {
+    for (int j = 0; j < 4; ++j) b[j] = std::max(b[j], dx * sux_[k + j] + dy * suy_[k + j] + d[k + j]);
+  }
+  for (; k < k_; ++k) b[0] = std::max(b[0], dx * sux_[k] + dy * suy_[k] + d[k]);
+  const double best = std::max(std::max(b[0], b[1]), std::max(b[2], b[3]));
+  if (!std::isfinite(best)) return best;
+  // Margin for the clamped round-off in w and the float sums: far below any cost difference.
+  return best - 1e-7 * (1.0 + best);
+}
+
+bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& goal) {
+  if (!options_.obstacle_distance || !axle_inside_trailer_) {
+    field_for_goal_ = false;
+    return false;
+  }
+  const uint64_t hash = gridHash(grid);
+  if (field_for_goal_ && hash == field_grid_hash_ && goal.x == field_goal_.x && goal.y == field_goal_.y) return false;
+  field_for_goal_ = field_.compute(grid, resolution_, scale_, goal.x, goal.y);
+  field_grid_hash_ = hash;
+  field_goal_ = goal;
+  return true;
+}
+
+double InformedHeuristic::estimate(const LatticeState& from, const LatticeState& goal) const {
+  double e = 0.0;
+  const double t = table_ ? table_->tableValue(from, goal) : kInf;
+  if (t < exact_below_) {
+    e = t;  // the exact free-space optimum: no free-space bound can add to it
+  } else {
+    e = base_->estimate(from, goal);
+    if (!heading_bound_.empty()) e = std::max(e, heading_bound_[static_cast<std::size_t>(from.heading) * headings_ + goal.heading]);
+    if (directional_) e = std::max(e, directional_->estimate(from, goal));
+  }
+  if (field_for_goal_ && goal.x == field_goal_.x && goal.y == field_goal_.y) {
+    e = std::max(e, field_.lowerBound(from.x, from.y));
+  }
+  return e;
+}
+
+}  // namespace g2t::runtime

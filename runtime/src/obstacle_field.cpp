@@ -1,0 +1,184 @@
+#include "g2t/runtime/obstacle_field.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace g2t::runtime {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// max(octile / Euclidean) = sqrt(4 - 2 sqrt 2).
+const double kOctileRatio = std::sqrt(4.0 - 2.0 * std::sqrt(2.0));
+// Neighbours: 0 (+1,0) 1 (-1,0) 2 (0,+1) 3 (0,-1) 4 (+1,+1) 5 (-1,+1) 6 (+1,-1) 7 (-1,-1).
+constexpr int kDx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
+const double kStep[8] = {1, 1, 1, 1, M_SQRT2, M_SQRT2, M_SQRT2, M_SQRT2};
+}  // namespace
+
+void ObstacleDistanceField::prepareMasks(const OccupancyGrid& grid, double res) {
+  uint64_t key = gridHash(grid);
+  uint64_t rb;
+  std::memcpy(&rb, &res, sizeof rb);
+  key ^= rb * 0x9e3779b97f4a7c15ULL;
+  if (have_masks_ && key == mask_key_) return;
+  const double mres = grid.resolution(), ox = grid.originX(), oy = grid.originY();
+  const int w = grid.width(), h = grid.height();
+  // Lattice points whose coarse cells can overlap the map, plus one ring.
+  x0_ = static_cast<int32_t>(std::floor(ox / res)) - 1;
+  y0_ = static_cast<int32_t>(std::floor(oy / res)) - 1;
+  nx_ = static_cast<int32_t>(std::ceil((ox + w * mres) / res)) + 1 - x0_ + 1;
+  ny_ = static_cast<int32_t>(std::ceil((oy + h * mres) / res)) + 1 - y0_ + 1;
+  const int cx = nx_ - 1, cy = ny_ - 1;  // coarse cells: (i, j) between vertices i, i + 1 and j, j + 1
+  // Map cells overlapping coarse column i / row j (with positive area): [lo, hi).
+  auto range = [&](int i, int32_t v0, double o, int n, int& lo, int& hi) {
+    const double a = ((v0 + i) * res - o) / mres, b = ((v0 + i + 1) * res - o) / mres;
+    lo = std::max(0, static_cast<int>(std::floor(a + 1e-9)));
+    hi = std::min(n, static_cast<int>(std::ceil(b - 1e-9)));
+  };
+  // any_free[j * cx + i]: some map cell overlapping coarse cell (i, j) is free. Row by row: first per
+  // map row and coarse column, then OR over the map rows of each coarse row.
+  std::vector<int> col_lo(cx), col_hi(cx);
+  for (int i = 0; i < cx; ++i) range(i, x0_, ox, w, col_lo[i], col_hi[i]);
+  std::vector<uint8_t> row_free(static_cast<std::size_t>(h) * cx, 0);
+  const uint8_t* cells = grid.cells().data();
+  for (int y = 0; y < h; ++y) {
+    const uint8_t* row = cells + static_cast<std::size_t>(y) * w;
+    uint8_t* out = row_free.data() + static_cast<std::size_t>(y) * cx;
+    for (int i = 0; i < cx; ++i) {
+      for (int x = col_lo[i]; x < col_hi[i]; ++x) {
+        if (row[x] == 0) {
+          out[i] = 1;
+          break;
+        }
+      }
+    }
+  }
+  std::vector<uint8_t> any_free(static_cast<std::size_t>(cx) * cy, 0);
+  for (int j = 0; j < cy; ++j) {
+    int lo, hi;
+    range(j, y0_, oy, h, lo, hi);
+    uint8_t* out = any_free.data() + static_cast<std::size_t>(j) * cx;
+    for (int y = lo; y < hi; ++y) {
+      const uint8_t* in = row_free.data() + static_cast<std::size_t>(y) * cx;
+      for (int i = 0; i < cx; ++i) out[i] |= in[i];
+    }
+  }
+  auto passable = [&](int i, int j) {
+    return i >= 0 && j >= 0 && i < cx && j < cy && any_free[static_cast<std::size_t>(j) * cx + i] != 0;
+  };
+  pass_.assign(static_cast<std::size_t>(nx_) * ny_, 0);
+  for (int y = 0; y < ny_; ++y) {
+    for (int x = 0; x < nx_; ++x) {
+      // Edge (x, y) -> neighbour k: axis edges border two coarse cells, diagonals cross one.
+      const bool c[8] = {passable(x, y) || passable(x, y - 1),      passable(x - 1, y) || passable(x - 1, y - 1),
+                         passable(x, y) || passable(x - 1, y),      passable(x, y - 1) || passable(x - 1, y - 1),
+                         passable(x, y),                            passable(x - 1, y),
+                         passable(x, y - 1),                        passable(x - 1, y - 1)};
+      uint8_t m = 0;
+      for (int k = 0; k < 8; ++k) {
+        const int nx = x + kDx[k], ny = y + kDy[k];
+        if (c[k] && nx >= 0 && ny >= 0 && nx < nx_ && ny < ny_) m = static_cast<uint8_t>(m | (1u << k));
+      }
+      pass_[static_cast<std::size_t>(y) * nx_ + x] = m;
+    }
+  }
+  mask_key_ = key;
+  have_masks_ = true;
+}
+
+bool ObstacleDistanceField::compute(const OccupancyGrid& grid, double res, double scale, int32_t gx, int32_t gy) {
+  if (!(std::isfinite(res) && res > 0.0)) {
+    throw std::invalid_argument("obstacle field: lattice resolution " + std::to_string(res) + " m must be positive");
+  }
+  if (!(scale > 0.0 && scale <= 1.0)) {
+    throw std::invalid_argument("obstacle field: scale " + std::to_string(scale) + " must be in (0, 1]");
+  }
+  bound_.clear();
+  sweeps_ = 0;
+  prepareMasks(grid, res);
+  const std::size_t V = static_cast<std::size_t>(nx_) * ny_;
+  dist_.assign(V, kInf);
+  {
+    const int32_t ix = gx - x0_, iy = gy - y0_;
+    if (ix < 0 || iy < 0 || ix >= nx_ || iy >= ny_) return false;
+    dist_[static_cast<std::size_t>(iy) * nx_ + ix] = 0.0;
+  }
+  // Geodesic chamfer sweeps (Bellman-Ford in raster order): forward pulls from W, SW, S, SE, backward from
+  // E, NE, N, NW; at the fixed point the values are the exact shortest-path distances. Open
+  // maps converge in a few sweeps; a maze that needs many falls back to Dijkstra. Passability is
+  // symmetric, so pulling into v from neighbour k uses v's own bit k.
+  constexpr int kForward[4] = {1, 7, 3, 6};
+  constexpr int kBackward[4] = {0, 4, 2, 5};
+  const std::ptrdiff_t off[8] = {1, -1, nx_, -nx_, nx_ + 1, nx_ - 1, -nx_ + 1, -nx_ - 1};
+  double* d = dist_.data();
+  bool converged = false;
+  constexpr int kMaxSweeps = 16;
+  while (!converged && sweeps_ < kMaxSweeps) {
+    bool changed = false;
+    for (std::size_t v = 0; v < V; ++v) {
+      const uint8_t m = pass_[v];
+      if (!m) continue;
+      double best = d[v];
+      for (int k : kForward) {
+        if (m & (1u << k)) best = std::min(best, d[v + off[k]] + kStep[k]);
+      }
+      if (best < d[v]) {
+        d[v] = best;
+        changed = true;
+      }
+    }
+    for (std::size_t v = V; v-- > 0;) {
+      const uint8_t m = pass_[v];
+      if (!m) continue;
+      double best = d[v];
+      for (int k : kBackward) {
+        if (m & (1u << k)) best = std::min(best, d[v + off[k]] + kStep[k]);
+      }
+      if (best < d[v]) {
+        d[v] = best;
+        changed = true;
+      }
+    }
+    ++sweeps_;
+    converged = !changed;
+  }
+  if (!converged) {
+    sweeps_ = 0;
+    using Item = std::pair<double, uint32_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+    for (uint32_t v = 0; v < V; ++v) {
+      if (d[v] < kInf) open.push({d[v], v});  // the sweeps left upper bounds; Dijkstra finishes them
+    }
+    while (!open.empty()) {
+      const auto [dv, v] = open.top();
+      open.pop();
+      if (dv != d[v]) continue;
+      for (int k = 0; k < 8; ++k) {
+        if (!(pass_[v] & (1u << k))) continue;
+        const uint32_t n = static_cast<uint32_t>(v + off[k]);
+        if (dv + kStep[k] < d[n]) {
+          d[n] = dv + kStep[k];
+          open.push({d[n], n});
+        }
+      }
+    }
+  }
+  // Back to metres of cost, rounded down (1e-9 relative covers the double sums; float never rounds up).
+  const double to_m = scale * res / kOctileRatio * (1.0 - 1e-9);
+  bound_.resize(V);
+  for (std::size_t v = 0; v < V; ++v) {
+    const double b = d[v] * to_m;
+    float f = static_cast<float>(b);
+    if (b < kInf && static_cast<double>(f) > b) f = std::nextafter(f, 0.0f);
+    bound_[v] = f;
+  }
+  return true;
+}
+
+}  // namespace g2t::runtime

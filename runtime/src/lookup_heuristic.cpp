@@ -95,11 +95,12 @@ LookupTableHeuristic::LookupTableHeuristic(const schema::Library& lib)
                            EuclideanHeuristic(lib)) {}
 
 double LookupTableHeuristic::tableValue(const LatticeState& from, const LatticeState& goal) const {
-  const StartMap& sm = start_map_[static_cast<std::size_t>(from.heading) * alphas_ + from.alpha];
   const int64_t dx = static_cast<int64_t>(goal.x) - from.x, dy = static_cast<int64_t>(goal.y) - from.y;
+  // The grid symmetries keep max(|dx|, |dy|): decide "outside the window" before mapping.
+  if (dx < -radius_ || dx > radius_ || dy < -radius_ || dy > radius_) return std::numeric_limits<double>::infinity();
+  const StartMap& sm = start_map_[static_cast<std::size_t>(from.heading) * alphas_ + from.alpha];
   const int16_t* m = m_[sm.symmetry];
   const int64_t mx = m[0] * dx + m[1] * dy, my = m[2] * dx + m[3] * dy;
-  if (mx < -radius_ || mx > radius_ || my < -radius_ || my > radius_) return std::numeric_limits<double>::infinity();
   const int h = heading_map_[static_cast<std::size_t>(sm.symmetry) * headings_ + goal.heading];
   const int a = reflects_[sm.symmetry] ? alphas_ - 1 - goal.alpha : goal.alpha;
   const std::size_t idx = table_->index(static_cast<std::size_t>(sm.slab), static_cast<std::size_t>(h) * alphas_ + a,

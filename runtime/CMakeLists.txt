@@ -5,6 +5,10 @@ add_library(g2t_runtime
   src/library_validation.cpp
   src/primitive_set.cpp
   src/swept_footprint.cpp
+  src/footprint_rows.cpp
+  src/footprint_raster.cpp
+  src/footprint_blocks.cpp
+  src/footprint_symmetry.cpp
   src/collision_checker.cpp
   src/occupancy_grid.cpp
   src/heuristic.cpp

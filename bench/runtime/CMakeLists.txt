@@ -2,6 +2,11 @@
 if(TARGET g2t_runtime_testing)
   add_executable(bench_runtime bench_runtime.cpp)
   target_link_libraries(bench_runtime PRIVATE g2t_runtime g2t_runtime_testing g2t_warnings benchmark::benchmark)
+  if(TARGET g2t_runtime_io AND TARGET g2t_schema)
+    # One motionFree on the paper maps with the paper library (skipped at run time when it is absent).
+    target_link_libraries(bench_runtime PRIVATE g2t_runtime_io)
+    target_compile_definitions(bench_runtime PRIVATE G2T_BENCH_PAPER_MAPS=1 G2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endif()
 else()
   message(STATUS "bench_runtime needs the test helpers (G2T_BUILD_TESTS=ON); skipped")
 endif()

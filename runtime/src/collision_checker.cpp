@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "footprint_scan.hpp"
+
 namespace g2t::runtime {
 
 namespace {
@@ -41,7 +43,13 @@ void edt1d(const int64_t* f, int n, int64_t* d, int* v, double* z) {
 }  // namespace
 
 CollisionChecker::CollisionChecker(const SweptFootprints& footprints, const OccupancyGrid& grid)
-    : fp_(&footprints), grid_(&grid), cells_(grid.cells().data()), width_(grid.width()), height_(grid.height()) {
+    : fp_(&footprints),
+      grid_(&grid),
+      cells_(grid.cells().data()),
+      runs_(footprints.runs()),
+      width_(grid.width()),
+      height_(grid.height()),
+      block_cells_(footprints.blockCells()) {
   if (!footprints.compatibleWith(grid)) {
     throw std::invalid_argument("collision checker: the swept footprints were built for map resolution " +
                                 std::to_string(footprints.mapResolution()) + " m and another origin phase; grid has " +
@@ -49,17 +57,13 @@ CollisionChecker::CollisionChecker(const SweptFootprints& footprints, const Occu
                                 ", " + std::to_string(grid.originY()) + ")");
   }
   k_ = footprints.cellsPerLatticeStep();
-  base_x_ = footprints.cellX(0, grid);
-  base_y_ = footprints.cellY(0, grid);
-  const CellOffset* first = footprints.motionBegin(0);
-  const std::size_t n = footprints.totalCells();
-  linear_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) linear_[i] = static_cast<int32_t>(first[i].dy) * width_ + first[i].dx;
-  const auto& blocks = footprints.blocks();
-  block_centre_.resize(blocks.size());
-  for (std::size_t i = 0; i < blocks.size(); ++i) {
+  const FootprintBlock* blocks = footprints.blocks();
+  block_centre_.resize(footprints.totalBlocks());
+  for (std::size_t i = 0; i < block_centre_.size(); ++i) {
     block_centre_[i] = static_cast<int32_t>(blocks[i].cy) * width_ + blocks[i].cx;
   }
+  base_x_ = footprints.cellX(0, grid);
+  base_y_ = footprints.cellY(0, grid);
   // Exact squared EDT over the grid framed by one ring of occupied cells (off-map counts as occupied).
   const int W = width_ + 2, H = height_ + 2;
   constexpr int64_t kBig = int64_t{1} << 40;
@@ -86,39 +90,53 @@ CollisionChecker::CollisionChecker(const SweptFootprints& footprints, const Occu
   }
 }
 
+int32_t CollisionChecker::clearance2(int ix, int iy) const {
+  if (ix < 0 || iy < 0 || ix >= width_ || iy >= height_) {
+    throw std::out_of_range("collision checker: cell (" + std::to_string(ix) + ", " + std::to_string(iy) +
+                            ") is outside the " + std::to_string(width_) + " x " + std::to_string(height_) + " grid");
+  }
+  return clear2_[static_cast<std::size_t>(iy) * width_ + ix];
+}
+
 bool CollisionChecker::free(int32_t cx, int32_t cy, const FootprintBlock* bb, const FootprintBlock* be,
-                            const CellBox& box) const {
-  const CellOffset* cell0 = fp_->motionBegin(0);
+                            const FootprintRun* rb, const FootprintRun* re, const CellBox& box) const {
   if (cx + box.min_dx >= 0 && cx + box.max_dx < width_ && cy + box.min_dy >= 0 && cy + box.max_dy < height_) {
     const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(cy) * width_ + cx;
     const uint8_t* base = cells_ + at;
     const int32_t* clear = clear2_.data() + at;
-    const int32_t* centre = block_centre_.data() + (bb - fp_->blocks().data());
+    const int32_t* centre = block_centre_.data() + (bb - fp_->blocks());
     for (const FootprintBlock* b = bb; b != be; ++b, ++centre) {
-      if (clear[*centre] > b->r2) continue;  // every occupied cell is farther than all of the block's cells
-      const int32_t* o = linear_.data() + b->begin;
-      const int32_t* oe = linear_.data() + b[1].begin;
-      for (; o != oe; ++o) {
-        if (base[*o]) return false;
+      // Every occupied cell is farther from the centre than all of the block's cells.
+      if (clear[*centre] > b->r2) continue;
+      const int lo = b->dx_begin, hi = lo + block_cells_;
+      const FootprintRun* r = runs_ + b->run_begin;
+      for (const FootprintRun* e = r + b->run_count; r != e; ++r) {
+        const int x0 = std::max<int>(r->dx_begin, lo), x1 = std::min<int>(r->dx_end, hi);
+        if (x0 < x1 && detail::anyOccupied(base + static_cast<std::ptrdiff_t>(r->dy) * width_ + x0, x1 - x0)) {
+          return false;
+        }
       }
     }
     return true;
   }
-  const CellOffset* e = cell0 + be->begin;
-  for (const CellOffset* o = cell0 + bb->begin; o != e; ++o) {
-    if (grid_->occupied(cx + o->dx, cy + o->dy)) return false;
+  // Near the border: every run, with off-map cells counting as occupied.
+  for (const FootprintRun* r = rb; r != re; ++r) {
+    const int32_t y = cy + r->dy, x0 = cx + r->dx_begin, x1 = cx + r->dx_end;
+    if (y < 0 || y >= height_ || x0 < 0 || x1 > width_) return false;
+    if (detail::anyOccupied(cells_ + static_cast<std::ptrdiff_t>(y) * width_ + x0, x1 - x0)) return false;
   }
   return true;
 }
 
 bool CollisionChecker::stateFree(const LatticeState& s) const {
   return free(s.x * k_ + base_x_, s.y * k_ + base_y_, fp_->stateBlocksBegin(s.heading, s.alpha),
-              fp_->stateBlocksEnd(s.heading, s.alpha), fp_->stateBox(s.heading, s.alpha));
+              fp_->stateBlocksEnd(s.heading, s.alpha), fp_->stateRunsBegin(s.heading, s.alpha),
+              fp_->stateRunsEnd(s.heading, s.alpha), fp_->stateBox(s.heading, s.alpha));
 }
 
 bool CollisionChecker::motionFree(const LatticeState& s, uint32_t m) const {
   return free(s.x * k_ + base_x_, s.y * k_ + base_y_, fp_->motionBlocksBegin(m), fp_->motionBlocksEnd(m),
-              fp_->motionBox(m));
+              fp_->motionRunsBegin(m), fp_->motionRunsEnd(m), fp_->motionBox(m));
 }
 
 }  // namespace g2t::runtime

@@ -8,42 +8,54 @@
 
 namespace g2t::runtime::detail {
 
-/// Calls f(ix, iy) once for every cell the convex polygon (n vertices, any orientation) touches.
-/// `eps` (cells) widens each row's interval against round-off.
+/// Calls f(row, c0, c1) once per grid row the convex polygon (N vertices, any orientation) touches,
+/// with the inclusive range c0..c1 of the cells it touches in that row: row j's x-extent is the
+/// polygon's x-extent over the strip j <= y <= j + 1, i.e. over its vertices inside the strip and its
+/// edges' crossings of the strip's two lines. Each line y = j strictly inside the polygon's y-range is
+/// intersected once and shared by rows j - 1 and j; a strip clipped at the polygon's lowest or highest
+/// y takes that end from the vertices. `eps` (cells) widens the vertex test and each row's interval
+/// against round-off.
 template <int N, typename F>
-void forEachTouchedCell(const double (&px)[N], const double (&py)[N], F&& f, double eps = 1e-9) {
+void forEachRowSpan(const double (&px)[N], const double (&py)[N], F&& f, double eps = 1e-9) {
   double ymin = py[0], ymax = py[0];
   for (int k = 1; k < N; ++k) {
     ymin = std::min(ymin, py[k]);
     ymax = std::max(ymax, py[k]);
   }
+  // x of the polygon's crossings of the line y = c, for ymin < c < ymax (a convex polygon crosses it
+  // exactly twice; both edges that do are found because the test is on closed y-ranges).
+  auto lineExtent = [&](double c, double& lo, double& hi) {
+    for (int k = 0; k < N; ++k) {
+      const int k1 = k + 1 == N ? 0 : k + 1;
+      const double ay = py[k], by = py[k1];
+      if (ay == by || c < std::min(ay, by) || c > std::max(ay, by)) continue;
+      const double x = px[k] + (px[k1] - px[k]) * (c - ay) / (by - ay);
+      lo = std::min(lo, x);
+      hi = std::max(hi, x);
+    }
+  };
   const int row0 = static_cast<int>(std::floor(ymin - eps));
   const int row1 = static_cast<int>(std::floor(ymax + eps));
+  double below_lo = 1e300, below_hi = -1e300;  // extent on the current row's lower line, if inside
   for (int row = row0; row <= row1; ++row) {
     const double y0 = std::max(static_cast<double>(row), ymin), y1 = std::min(static_cast<double>(row + 1), ymax);
-    // x-extent of polygon intersected with the strip y0 <= y <= y1: vertices inside it and the edges'
-    // crossings of its two boundary lines.
-    double xmin = 1e300, xmax = -1e300;
+    double lo = below_lo, hi = below_hi;
+    below_lo = 1e300;
+    below_hi = -1e300;
+    const double top = static_cast<double>(row + 1);
+    if (top > ymin && top < ymax) {
+      lineExtent(top, below_lo, below_hi);  // the next row's lower line
+      lo = std::min(lo, below_lo);
+      hi = std::max(hi, below_hi);
+    }
     for (int k = 0; k < N; ++k) {
-      const double ax = px[k], ay = py[k], bx = px[(k + 1) % N], by = py[(k + 1) % N];
-      if (ay >= y0 - eps && ay <= y1 + eps) {
-        xmin = std::min(xmin, ax);
-        xmax = std::max(xmax, ax);
-      }
-      const double lo = std::min(ay, by), hi = std::max(ay, by);
-      if (hi - lo <= 0.0) continue;
-      for (double yc : {y0, y1}) {
-        if (yc >= lo && yc <= hi) {
-          const double x = ax + (bx - ax) * (yc - ay) / (by - ay);
-          xmin = std::min(xmin, x);
-          xmax = std::max(xmax, x);
-        }
+      if (py[k] >= y0 - eps && py[k] <= y1 + eps) {
+        lo = std::min(lo, px[k]);
+        hi = std::max(hi, px[k]);
       }
     }
-    if (xmin > xmax) continue;
-    const int c0 = static_cast<int>(std::floor(xmin - eps));
-    const int c1 = static_cast<int>(std::floor(xmax + eps));
-    for (int c = c0; c <= c1; ++c) f(c, row);
+    if (lo > hi) continue;
+    f(row, static_cast<int>(std::floor(lo - eps)), static_cast<int>(std::floor(hi + eps)));
   }
 }
 

@@ -50,6 +50,15 @@ struct Fixture {
   PrimitiveSet set{lib};
 };
 
+// The cells of a footprint's runs, one by one.
+std::set<std::pair<int, int>> cellsOf(const FootprintRun* begin, const FootprintRun* end) {
+  std::set<std::pair<int, int>> out;
+  for (const FootprintRun* r = begin; r != end; ++r) {
+    for (int dx = r->dx_begin; dx < r->dx_end; ++dx) out.insert({dx, r->dy});
+  }
+  return out;
+}
+
 }  // namespace
 
 // Every cell the exact rig overlaps anywhere along a motion (1 cm sampling) is in the precomputed swept
@@ -71,8 +80,7 @@ TEST(CollisionChecker, SweptSetCoversTheExactSweptFootprint) {
       const int cx = grid.cellX(s.x * 0.5 + 1e-9), cy = grid.cellY(s.y * 0.5 + 1e-9);
       ASSERT_EQ(cx, fp.cellX(s.x, grid));
       ASSERT_EQ(cy, fp.cellY(s.y, grid));
-      std::set<std::pair<int, int>> swept;
-      for (const CellOffset* o = fp.motionBegin(m); o != fp.motionEnd(m); ++o) swept.insert({o->dx, o->dy});
+      const std::set<std::pair<int, int>> swept = cellsOf(fp.motionRunsBegin(m), fp.motionRunsEnd(m));
       std::set<std::pair<int, int>> exact;
       for (const auto& pose : finePoses(f.lib, mo.primitive, s)) {
         for (const auto& [ix, iy] : synth::exactCells(grid, f.lib.vehicle, pose)) exact.insert({ix - cx, iy - cy});
@@ -154,8 +162,7 @@ TEST(CollisionChecker, StateFootprintAndMapBounds) {
   // Every state's cells contain the cells of its exact rectangles.
   for (int h = 0; h < 16; ++h) {
     for (int a = 0; a < 3; ++a) {
-      std::set<std::pair<int, int>> mine;
-      for (const CellOffset* o = fp.stateBegin(h, a); o != fp.stateEnd(h, a); ++o) mine.insert({o->dx, o->dy});
+      const std::set<std::pair<int, int>> mine = cellsOf(fp.stateRunsBegin(h, a), fp.stateRunsEnd(h, a));
       model::Pose<double> p;
       p << 10.0, 10.0, f.lib.lattice.heading_angles[h], f.lib.lattice.beta3e[a], f.lib.lattice.beta2e[a];
       for (const auto& [ix, iy] : synth::exactCells(grid, f.lib.vehicle, p)) {
@@ -178,8 +185,8 @@ TEST(CollisionChecker, RejectsIncompatibleMaps) {
 }
 
 // The block / clearance shortcut answers exactly what a plain scan of the footprint's cells answers, on
-// cluttered random maps (where both outcomes and both code paths occur), and the distance transform is
-// the brute-force one.
+// cluttered random maps (where both outcomes and both code paths occur, including states near and over
+// the border), and the distance transform is the brute-force one.
 TEST(CollisionChecker, BlockShortcutEqualsPlainScanAndClearanceIsExact) {
   Fixture f;
   std::mt19937 rng(17);
@@ -187,7 +194,7 @@ TEST(CollisionChecker, BlockShortcutEqualsPlainScanAndClearanceIsExact) {
     std::vector<uint8_t> cells(100 * 90, 0);
     for (int b = 0; b < density; ++b) cells[rng() % cells.size()] = 1;
     const OccupancyGrid grid(100, 90, 0.25, 0, 0, cells);
-    for (int block : {1, 8, 13}) {
+    for (int block : {1, 8, 13, 16}) {
       SweptFootprintOptions opt;
       opt.block_cells = block;
       const SweptFootprints fp(f.set, grid, opt);
@@ -211,12 +218,18 @@ TEST(CollisionChecker, BlockShortcutEqualsPlainScanAndClearanceIsExact) {
                              static_cast<int16_t>(rng() % 16), static_cast<int16_t>(rng() % 3)};
         const uint32_t b = f.set.motionsBegin(s.heading, s.alpha), n = f.set.motionsEnd(s.heading, s.alpha) - b;
         const uint32_t m = b + static_cast<uint32_t>(rng() % n);
-        bool plain = true;
-        for (const CellOffset* o = fp.motionBegin(m); o != fp.motionEnd(m); ++o) {
-          if (grid.occupied(s.x * 2 + o->dx, s.y * 2 + o->dy)) plain = false;
+        bool plain = true;  // the reference: every cell of every run, one by one
+        for (const auto& [dx, dy] : cellsOf(fp.motionRunsBegin(m), fp.motionRunsEnd(m))) {
+          if (grid.occupied(s.x * 2 + dx, s.y * 2 + dy)) plain = false;
         }
         ASSERT_EQ(c.motionFree(s, m), plain) << "block size " << block;
         (plain ? passed : blocked)++;
+        bool standing = true;
+        const auto state_cells = cellsOf(fp.stateRunsBegin(s.heading, s.alpha), fp.stateRunsEnd(s.heading, s.alpha));
+        for (const auto& [dx, dy] : state_cells) {
+          if (grid.occupied(s.x * 2 + dx, s.y * 2 + dy)) standing = false;
+        }
+        ASSERT_EQ(c.stateFree(s), standing) << "block size " << block;
       }
       EXPECT_GT(blocked, 20);  // both answers (and both code paths) exercised
       EXPECT_GT(passed, 20);

@@ -2,13 +2,21 @@
 /// @file swept_footprint.hpp
 /// Precomputed swept footprints: for every motion of a PrimitiveSet, the map cells that the whole
 /// articulated rig (trailer, dolly and truck rectangles, model::footprintPolygons) covers while driving
-/// it, as integer (dx, dy) offsets from the map cell of the motion's start lattice point; and for every
-/// (heading, alpha) the cells of the rig standing still. Primitives are position invariant, so one table
-/// serves every start position; checking an edge is then a loop over a small integer array.
-/// Offsets are deduplicated and grouped into blocks of block_cells x block_cells offsets (block
-/// (floor(dx / B), floor(dy / B))); each block stores a centre offset and the largest squared distance
-/// r2 from it to its cells, so that a checker can prove a whole block free with one clearance look-up
-/// (collision_checker.hpp). Within a block the cells are sorted by (dy, dx), i.e. memory order.
+/// it; and for every (heading, alpha) the cells of the rig standing still. Primitives are position
+/// invariant, so one table serves every start position.
+///
+/// Frame and units. Offsets are integer map cells (dx, dy) from the map cell of the motion's start
+/// lattice point (the cell containing it; SweptFootprints::cellX/cellY), x and y along the world axes.
+///
+/// Storage. Each footprint is stored once, as row runs: FootprintRun {dy, dx_begin, dx_end} is the
+/// cells dx_begin <= dx < dx_end of row dy; a footprint's runs are disjoint, non-adjacent within a
+/// row, and sorted by (dy, dx_begin). Swept footprints are compact regions (about one run per row): the
+/// paper library's 19.6 M cells are 0.75 M runs of 6 bytes. On top of the runs, a footprint is cut into
+/// blocks of B x B cells, B = block_cells (tile (floor(dx / B), floor(dy / B))): a FootprintBlock names
+/// the tile's first column and the runs of its rows that meet it (clipped to the tile's columns on
+/// use), its centre offset and the largest squared distance r2 from the centre to its cells, so that a
+/// checker can prove a whole block free with one clearance look-up (collision_checker.hpp). Every cell
+/// of a footprint lies in exactly one of its blocks.
 ///
 /// Built once per map resolution and origin phase. Requirements (std::invalid_argument otherwise):
 /// lattice resolution / map resolution must be a positive integer k (e.g. 0.5 m lattice on a 0.25 m map:
@@ -29,6 +37,20 @@
 /// each rasterised conservatively (every cell the closed rectangle touches), contains the whole swept
 /// region. The result is exact-conservative: it can only over-approximate, by at most delta / 2 plus
 /// the cell quantisation.
+///
+/// Symmetric reuse (SweptFootprintOptions::reuse_symmetries). When the lattice point sits on a cell
+/// corner (origin phase 0 in x and y, e.g. a map origin at a multiple of the map resolution, as in the
+/// paper maps), the grid's symmetries (model::gridSymmetries(): rotations by 90 degrees and reflections)
+/// about the lattice point map the map's cells onto cells: cell (i, j) = [i, i + 1] x [j, j + 1] goes to
+/// the cell covering its image square. A motion whose stored samples are, within 1e-9 m and 1e-9 rad per
+/// component, the image under such a symmetry of an earlier motion's samples (factory::forwardPrimitive
+/// makes them so) then gets that motion's cells mapped instead of being rasterised: the rig's
+/// rectangles are symmetric about their long axes, and the interpolated path, its step subdivision and
+/// the closed-cell touching test all commute with the symmetry. Every such motion is checked sample by
+/// sample at build time; any other motion is rasterised. To stay conservative despite the 1e-9
+/// tolerance, the motions' rectangles are then grown by a further margin bounding how far the tolerance
+/// can move a body point (a few 1e-8 m for a full-size rig; it changed no cell of the paper library).
+/// The paper library: 648 of 5160 motions rasterised, 4512 mapped.
 
 #include <cstdint>
 #include <vector>
@@ -41,38 +63,53 @@ namespace g2t::runtime {
 struct SweptFootprintOptions {
   /// delta above, as a fraction of the map cell size. Smaller: less over-approximation (delta / 2 per
   /// side) but more steps, i.e. slower precomputation (the table itself barely grows, cells are
-  /// deduplicated). 0.25 grows the rectangles by 1/8 cell - small against the up-to-one-cell
-  /// quantisation of conservative rasterisation. Measured: 576 motions of a 6 m test rig on a 0.25 m
-  /// map in ~0.1 s (bench_runtime); the paper library (5160 motions, full-size rig, 19.6 M cells) takes
-  /// ~10 s of CPU on a 0.25 m map (bench_paper_scenarios BM_MapPrecompute), spread over the worker
-  /// threads - once per map resolution / origin phase, not per plan. Cost grows with swept area / delta.
+  /// merged into runs). 0.25 grows the rectangles by 1/8 cell - small against the up-to-one-cell
+  /// quantisation of conservative rasterisation. Cost grows with swept area / delta.
+  /// Measured (bench_runtime BM_PaperFootprintBuild; the paper library: 5160 motions, full-size rig,
+  /// 0.25 m map at origin phase 0; 2-core shared machine): 19.6 M cells in 0.75 M runs and 0.17 M
+  /// blocks, 7.3 MB; 0.7-1.0 s on one thread with symmetric reuse, 6.4-7.3 s on one thread when every
+  /// motion is rasterised (reuse off, or a map origin off the cell corners); spread over the worker
+  /// threads. Once per map resolution / origin phase, not per plan.
   double max_point_step_cells = 0.25;
-  /// Side of the offset blocks, cells (1..64). A block costs one clearance look-up when the map is clear
-  /// within its radius (~0.7 B cells) and a scan of its cells otherwise: larger blocks need fewer
-  /// look-ups in open space but fall back to scanning more often near obstacles. 8 (2 m on a 0.25 m
-  /// map): a full-size swept footprint (~20 m x 4 m) is ~30 blocks instead of ~2000 cells, and most
-  /// parking-lot aisles are wider than a block's radius. Does not change which cells are checked.
-  int block_cells = 8;
+  /// Side of the blocks, cells (1..64). A block costs one clearance look-up when the map is clear
+  /// within its radius (~0.7 B cells) and a scan of its clipped runs otherwise: larger blocks need fewer
+  /// look-ups in open space but fall back to scanning more often near obstacles, and a scan is cheap
+  /// (8 cells per load). Does not change which cells are checked. 16 (4 m on a 0.25 m map): a
+  /// full-size swept footprint (~3800 cells) is ~33 blocks. Measured mean motionFree over random free
+  /// start states on the three paper maps (bench_runtime BM_PaperMotionFree's query mix; ranges over
+  /// maps and runs): B = 4: 570-680 ns, 8: 205-320 ns, 12: 175-255 ns, 16: 105-175 ns, 24: 90-210 ns,
+  /// 32: 95-230 ns; 16 is best on the cluttered parking lot. Memory: 8: 0.46 M blocks (12.0 MB table),
+  /// 16: 0.17 M (7.3 MB).
+  int block_cells = 16;
   /// Worker threads for the build (motions are independent; the table is identical for any count).
   /// 0: std::thread::hardware_concurrency(). Set 1 when the caller runs builds in parallel itself.
   int threads = 0;
+  /// Map the cells of a motion that is the exact grid-symmetry image of another one instead of
+  /// rasterising it (header, "Symmetric reuse"); only applies at origin phase 0. false: rasterise all
+  /// (same cells for a factory library, ~8x the build time).
+  bool reuse_symmetries = true;
 };
 
-/// A group of a footprint's offsets: cells [begin, next block's begin) of the table, all within
-/// squared distance r2 (cells^2) of the centre offset.
+/// Cells dx_begin <= dx < dx_end of row dy, offsets in map cells.
+struct FootprintRun {
+  int16_t dy = 0;
+  int16_t dx_begin = 0;
+  int16_t dx_end = 0;
+};
+
+/// One tile of a footprint: its cells are those of the runs [run_begin, run_begin + run_count) of the
+/// table clipped to columns dx_begin <= dx < dx_begin + blockCells(); all are within squared distance
+/// r2 (cells^2) of the centre offset (cx, cy). The runs are all in the tile's rows; some may miss its
+/// columns (they clip to nothing).
 struct FootprintBlock {
   int16_t cx = 0, cy = 0;
   int32_t r2 = 0;
-  uint32_t begin = 0;
+  uint32_t run_begin = 0;
+  uint16_t run_count = 0;
+  int16_t dx_begin = 0;
 };
 
-/// A map-cell offset, cells.
-struct CellOffset {
-  int16_t dx = 0;
-  int16_t dy = 0;
-};
-
-/// Extent of an offset list, cells (inclusive).
+/// Extent of a footprint, cells (inclusive).
 struct CellBox {
   int32_t min_dx = 0, max_dx = 0, min_dy = 0, max_dy = 0;
 };
@@ -95,26 +132,35 @@ class SweptFootprints {
   int32_t cellX(int32_t lattice_x, const OccupancyGrid& grid) const;
   int32_t cellY(int32_t lattice_y, const OccupancyGrid& grid) const;
 
-  /// Offsets of motion m (index into PrimitiveSet::motions()).
-  const CellOffset* motionBegin(uint32_t m) const { return cells_.data() + motion_begin_[m]; }
-  const CellOffset* motionEnd(uint32_t m) const { return cells_.data() + motion_begin_[m + 1]; }
+  /// Runs of motion m (index into PrimitiveSet::motions()).
+  const FootprintRun* motionRunsBegin(uint32_t m) const { return runs_.data() + motion_runs_[m]; }
+  const FootprintRun* motionRunsEnd(uint32_t m) const { return runs_.data() + motion_runs_[m + 1]; }
   const CellBox& motionBox(uint32_t m) const { return motion_box_[m]; }
-  /// Offsets of the rig standing at (heading, alpha).
-  const CellOffset* stateBegin(int heading, int alpha) const;
-  const CellOffset* stateEnd(int heading, int alpha) const;
+  /// Runs of the rig standing at (heading, alpha).
+  const FootprintRun* stateRunsBegin(int heading, int alpha) const;
+  const FootprintRun* stateRunsEnd(int heading, int alpha) const;
   const CellBox& stateBox(int heading, int alpha) const;
+  /// First run of the table: FootprintBlock::run_begin indexes from here.
+  const FootprintRun* runs() const { return runs_.data(); }
 
-  /// Blocks of motion m / of the standing rig; a block's cells end where the next block's begin
-  /// (blocks of one footprint are contiguous, and the last one ends at motionEnd / stateEnd).
+  /// Blocks of motion m / of the standing rig, in tile order (by rows, then columns).
   const FootprintBlock* motionBlocksBegin(uint32_t m) const { return blocks_.data() + motion_blocks_[m]; }
   const FootprintBlock* motionBlocksEnd(uint32_t m) const { return blocks_.data() + motion_blocks_[m + 1]; }
   const FootprintBlock* stateBlocksBegin(int heading, int alpha) const;
   const FootprintBlock* stateBlocksEnd(int heading, int alpha) const;
-  const std::vector<FootprintBlock>& blocks() const { return blocks_; }
+  /// First block of the table (all footprints' blocks are contiguous, motions first, in index order).
+  const FootprintBlock* blocks() const { return blocks_.data(); }
   int blockCells() const { return block_cells_; }
 
   std::size_t motionCount() const { return motion_box_.size(); }
-  std::size_t totalCells() const { return cells_.size(); }
+  /// Number of cells the table represents (all motions and standing states).
+  std::size_t totalCells() const { return total_cells_; }
+  std::size_t totalRuns() const { return runs_.size(); }
+  std::size_t totalBlocks() const { return blocks_.size(); }
+  /// Heap memory of the table, bytes.
+  std::size_t memoryBytes() const;
+  /// Motions whose cells were mapped from a symmetric motion rather than rasterised.
+  std::size_t reusedMotionCount() const { return reused_motions_; }
   const PrimitiveSet& primitiveSet() const { return *set_; }
 
  private:
@@ -124,12 +170,14 @@ class SweptFootprints {
   double map_resolution_ = 0.0;
   int k_ = 1;
   double phase_x_ = 0.0, phase_y_ = 0.0;  // lattice point's position inside its cell, cells in [0, 1)
-  std::vector<CellOffset> cells_;
-  std::vector<uint32_t> motion_begin_, state_begin_;  // sizes motions + 1, starts + 1
-  std::vector<CellBox> motion_box_, state_box_;
-  int block_cells_ = 8;
-  std::vector<FootprintBlock> blocks_;               // one sentinel at the end (begin = cells_.size())
+  int block_cells_ = 16;
+  std::vector<FootprintRun> runs_;
+  std::vector<FootprintBlock> blocks_;
+  std::vector<uint32_t> motion_runs_, state_runs_;      // sizes motions + 1, starts + 1
   std::vector<uint32_t> motion_blocks_, state_blocks_;  // sizes motions + 1, starts + 1
+  std::vector<CellBox> motion_box_, state_box_;
+  std::size_t total_cells_ = 0;
+  std::size_t reused_motions_ = 0;
 };
 
 }  // namespace g2t::runtime

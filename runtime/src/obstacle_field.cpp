@@ -117,34 +117,24 @@ bool ObstacleDistanceField::compute(const OccupancyGrid& grid, double res, doubl
   constexpr int kBackward[4] = {0, 4, 2, 5};
   const std::ptrdiff_t off[8] = {1, -1, nx_, -nx_, nx_ + 1, nx_ - 1, -nx_ + 1, -nx_ - 1};
   double* d = dist_.data();
+  // Relaxes vertex v from its neighbours in `from`; true if its value dropped.
+  auto pull = [&](std::size_t v, const int (&from)[4]) {
+    const uint8_t m = pass_[v];
+    if (!m) return false;
+    double best = d[v];
+    for (int k : from) {
+      if (m & (1u << k)) best = std::min(best, d[v + off[k]] + kStep[k]);
+    }
+    if (!(best < d[v])) return false;
+    d[v] = best;
+    return true;
+  };
   bool converged = false;
   constexpr int kMaxSweeps = 16;
   while (!converged && sweeps_ < kMaxSweeps) {
     bool changed = false;
-    for (std::size_t v = 0; v < V; ++v) {
-      const uint8_t m = pass_[v];
-      if (!m) continue;
-      double best = d[v];
-      for (int k : kForward) {
-        if (m & (1u << k)) best = std::min(best, d[v + off[k]] + kStep[k]);
-      }
-      if (best < d[v]) {
-        d[v] = best;
-        changed = true;
-      }
-    }
-    for (std::size_t v = V; v-- > 0;) {
-      const uint8_t m = pass_[v];
-      if (!m) continue;
-      double best = d[v];
-      for (int k : kBackward) {
-        if (m & (1u << k)) best = std::min(best, d[v + off[k]] + kStep[k]);
-      }
-      if (best < d[v]) {
-        d[v] = best;
-        changed = true;
-      }
-    }
+    for (std::size_t v = 0; v < V; ++v) changed |= pull(v, kForward);
+    for (std::size_t v = V; v-- > 0;) changed |= pull(v, kBackward);
     ++sweeps_;
     converged = !changed;
   }

@@ -217,16 +217,12 @@ TEST(InformedHeuristic, ObstacleDistanceIsAdmissibleOnRandomMaps) {
   ::testing::Test::RecordProperty("compared", compared);
 }
 
-// The field against a direct computation: with only the goal seeded, every lattice point's bound is
-// scale r / 1.0824 times the octile Dijkstra distance over the passable coarse cells, computed here by
-// a plain Dijkstra on the same graph; obstacles only ever lengthen it beyond the straight line.
-TEST(ObstacleDistanceField, MatchesAPlainDijkstraAndNeverBeatsTheStraightLine) {
-  const double res = 0.5, scale = 0.8;
-  const OccupancyGrid grid = blocksMap(60, 0.25, 18, 11);  // 15 m x 15 m, 0.25 m cells: 2 x 2 per coarse cell
-  ObstacleDistanceField f;
-  ASSERT_TRUE(f.compute(grid, res, scale, 10, 12));
-  // Reference: coarse cell (i, j) = map cells [2i, 2i + 2) x [2j, 2j + 2), passable if one is free.
-  const int n = 30;  // coarse cells per side; vertices 0..30
+namespace {
+// Reference for ObstacleDistanceField on a square grid of 0.25 m cells and a 0.5 m lattice: coarse cell
+// (i, j) = map cells [2i, 2i + 2) x [2j, 2j + 2), passable if one is free; a plain 8-connected Dijkstra
+// from vertex (gx, gy) over vertices 0..n, n = width / 2; metres of cost as the field reports them.
+std::vector<double> referenceField(const OccupancyGrid& grid, int gx, int gy, double res, double scale) {
+  const int n = grid.width() / 2;
   auto passable = [&](int i, int j) {
     if (i < 0 || j < 0 || i >= n || j >= n) return false;
     for (int y = 2 * j; y < 2 * j + 2; ++y)
@@ -237,8 +233,8 @@ TEST(ObstacleDistanceField, MatchesAPlainDijkstraAndNeverBeatsTheStraightLine) {
   std::vector<double> d((n + 1) * (n + 1), std::numeric_limits<double>::infinity());
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  d[12 * (n + 1) + 10] = 0.0;
-  open.push({0.0, 12 * (n + 1) + 10});
+  d[gy * (n + 1) + gx] = 0.0;
+  open.push({0.0, gy * (n + 1) + gx});
   while (!open.empty()) {
     const auto [dv, v] = open.top();
     open.pop();
@@ -262,25 +258,68 @@ TEST(ObstacleDistanceField, MatchesAPlainDijkstraAndNeverBeatsTheStraightLine) {
     }
   }
   const double to_m = scale * res / std::sqrt(4.0 - 2.0 * std::sqrt(2.0));
-  int finite = 0, longer = 0;
+  for (double& v : d) v *= to_m;
+  return d;
+}
+
+// Compares the field with the reference at every vertex; returns how many are finite.
+int expectFieldMatches(const ObstacleDistanceField& f, const std::vector<double>& want, int n) {
+  int finite = 0;
   for (int y = 0; y <= n; ++y) {
     for (int x = 0; x <= n; ++x) {
-      const double want = d[y * (n + 1) + x] * to_m, got = f.lowerBound(x, y);
-      if (std::isinf(want)) {
+      const double w = want[y * (n + 1) + x], got = f.lowerBound(x, y);
+      if (std::isinf(w)) {
         EXPECT_TRUE(std::isinf(got)) << "(" << x << ", " << y << ")";
         continue;
       }
       ++finite;
-      EXPECT_NEAR(got, want, 1e-5 * (1.0 + want)) << "(" << x << ", " << y << ")";
-      EXPECT_LE(got, want);
-      const double straight = scale * res * std::hypot(x - 10, y - 12);
-      if (got > straight + 1e-6) ++longer;
+      EXPECT_NEAR(got, w, 1e-5 * (1.0 + w)) << "(" << x << ", " << y << ")";
+      EXPECT_LE(got, w);
     }
   }
-  EXPECT_GT(finite, 500);
+  return finite;
+}
+}  // namespace
+
+// The field against a direct computation: with the goal seeded, every lattice point's bound is
+// scale r / 1.0824 times the octile Dijkstra distance over the passable coarse cells; obstacles only ever
+// lengthen it beyond the straight line.
+TEST(ObstacleDistanceField, MatchesAPlainDijkstraAndNeverBeatsTheStraightLine) {
+  const double res = 0.5, scale = 0.8;
+  const OccupancyGrid grid = blocksMap(60, 0.25, 18, 11);  // 15 m x 15 m, 0.25 m cells: 2 x 2 per coarse cell
+  ObstacleDistanceField f;
+  ASSERT_TRUE(f.compute(grid, res, scale, 10, 12));
+  EXPECT_GT(f.sweeps(), 0) << "an open map converges in sweeps";
+  const std::vector<double> want = referenceField(grid, 10, 12, res, scale);
+  EXPECT_GT(expectFieldMatches(f, want, 30), 500);
+  int longer = 0;
+  for (int y = 0; y <= 30; ++y) {
+    for (int x = 0; x <= 30; ++x) {
+      if (std::isfinite(want[y * 31 + x]) && f.lowerBound(x, y) > scale * res * std::hypot(x - 10, y - 12) + 1e-6) ++longer;
+    }
+  }
   EXPECT_GT(longer, 0) << "the blocks should lengthen some distances";
   EXPECT_EQ(f.lowerBound(-5, 3), 0.0);  // off the field: no information
   EXPECT_THROW(f.compute(grid, 0.0, scale, 0, 0), std::invalid_argument);
   EXPECT_THROW(f.compute(grid, res, 1.5, 0, 0), std::invalid_argument);
   EXPECT_FALSE(f.compute(grid, res, scale, 500, 500));  // goal off the map
+}
+
+// A serpentine corridor needs more sweeps than the field allows: the Dijkstra fallback must give the same.
+TEST(ObstacleDistanceField, SerpentineFallsBackToDijkstraWithTheSameValues) {
+  const int W = 160;  // 40 m, 0.25 m cells; 39 walls need ~26 sweeps, more than the field's 16
+  std::vector<uint8_t> cells(W * W, 0);
+  for (int wall = 0; wall < 39; ++wall) {
+    const int y = 4 * wall + 2;  // two-cell walls on even rows, i.e. whole coarse rows
+    const bool gap_left = wall % 2 == 0;
+    for (int x = 0; x < W; ++x) {
+      if ((gap_left && x < 4) || (!gap_left && x >= W - 4)) continue;
+      cells[y * W + x] = cells[(y + 1) * W + x] = 1;
+    }
+  }
+  const OccupancyGrid grid(W, W, 0.25, 0.0, 0.0, cells);
+  ObstacleDistanceField f;
+  ASSERT_TRUE(f.compute(grid, 0.5, 1.0, 40, 0));
+  EXPECT_EQ(f.sweeps(), 0) << "expected the Dijkstra fallback";
+  EXPECT_GT(expectFieldMatches(f, referenceField(grid, 40, 0, 0.5, 1.0), 80), 3000);
 }

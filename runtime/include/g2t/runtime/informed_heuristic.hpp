@@ -2,7 +2,7 @@
 /// @file informed_heuristic.hpp
 /// Cheap admissible bounds that add information the free-space look-up table lacks, combined with it
 /// by max() (a max of lower bounds is a lower bound). Units: metres of weighted trailer path, the unit
-/// of primitive costs. Both bounds below use scale = min(1, backward_factor): a primitive costs at
+/// of primitive costs. The bounds below use scale = min(1, backward_factor): a primitive costs at
 /// least scale x its trailer path length, and switch costs are >= 0.
 ///
 /// 1. Heading bound (HeadingRateBound). kappa_max = max over the primitives of |total trailer heading
@@ -81,10 +81,9 @@ struct InformedHeuristicOptions {
 /// max(base estimate, heading bound, directional bound, obstacle distance) - the planner's heuristic.
 /// `base` is the look-up table or the Euclidean bound and must outlive this object. Where the table holds
 /// a value below its cost cap - the exact free-space optimum - the free-space bounds (Euclid, heading,
-/// directional) cannot add to it and are skipped (a third of the search time on the paper scenarios).
-/// prepare() computes
-/// the obstacle field for one (map, goal);
-/// estimate() for any other goal ignores the field. Not thread-safe across prepare().
+/// directional) cannot add to it and are skipped: inside the window an estimate is one table read plus
+/// the field. prepare() computes the obstacle field for one (map, goal); estimate() for any other goal
+/// ignores the field. Not thread-safe across prepare().
 class InformedHeuristic final : public Heuristic {
  public:
   InformedHeuristic(const schema::Library& lib, const Heuristic& base, const InformedHeuristicOptions& options = {});

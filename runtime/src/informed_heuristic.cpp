@@ -1,5 +1,6 @@
 #include "g2t/runtime/informed_heuristic.hpp"
 
+#include "g2t/runtime/collision_checker.hpp"
 #include "g2t/runtime/lookup_heuristic.hpp"
 
 #include <algorithm>
@@ -71,6 +72,7 @@ InformedHeuristic::InformedHeuristic(const PrimitiveSet& set, const Heuristic& b
     offsets.push_back(static_cast<uint32_t>(set.size()));
     directional_ = std::make_unique<DirectionalBound>(set.library(), set.motions(), offsets, options.directions);
   }
+  set_ = &set;
 }
 
 DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector<Motion>& motions,
@@ -89,7 +91,7 @@ DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector
   uy_.resize(k_);
   sux_.resize(k_);
   suy_.resize(k_);
-  d_.assign(static_cast<std::size_t>(k_) * starts_ * starts_, kInf);
+  d_.assign(static_cast<std::size_t>(k_) * starts_ * starts_ * 3, kInf);
   // Nodes: (start index, last direction 1 forward / 2 backward) = 2 * starts_, plus the source (none).
   const int nodes = 2 * starts_;
   std::vector<double> dist(nodes);
@@ -112,9 +114,13 @@ DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector
       w[m] = std::max(0.0, motions[m].cost - scale_res_ * (motions[m].dx * ux_[k] + motions[m].dy * uy_[k]));
     }
     for (int src = 0; src < starts_; ++src) {
-      // Layout [start][goal][direction]: an estimate reads K contiguous values.
-      auto at = [&](int goal) -> double& { return d_[(static_cast<std::size_t>(src) * starts_ + goal) * k_ + k]; };
-      at(src) = 0.0;
+      // Layout [start][goal][arrival][direction]: an estimate reads K contiguous values. Arrival 0 (any)
+      // includes the empty path (start class = goal class); 1 / 2 (the last motion forward / backward)
+      // need at least one motion - estimate() answers 0 for from == goal itself.
+      auto at = [&](int goal, int arrival) -> double& {
+        return d_[((static_cast<std::size_t>(src) * starts_ + goal) * 3 + arrival) * k_ + k];
+      };
+      at(src, 0) = 0.0;
       std::fill(dist.begin(), dist.end(), kInf);
       std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
       auto relaxFrom = [&](int s, int dir, double base) {
@@ -133,17 +139,19 @@ DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector
         const auto [c, n] = open.top();
         open.pop();
         if (c != dist[n]) continue;
-        at(n / 2) = std::min(at(n / 2), c);
+        at(n / 2, 0) = std::min(at(n / 2, 0), c);
+        at(n / 2, n % 2 + 1) = std::min(at(n / 2, n % 2 + 1), c);
         relaxFrom(n / 2, n % 2 + 1, c);
       }
     }
   }
 }
 
-double DirectionalBound::estimate(const LatticeState& from, const LatticeState& goal) const {
+double DirectionalBound::estimate(const LatticeState& from, const LatticeState& goal, int arrival) const {
+  if (arrival != 0 && from == goal) return 0.0;
   const int s = from.heading * alphas_ + from.alpha, g = goal.heading * alphas_ + goal.alpha;
   const double dx = static_cast<double>(goal.x) - from.x, dy = static_cast<double>(goal.y) - from.y;
-  const double* d = d_.data() + (static_cast<std::size_t>(s) * starts_ + g) * k_;
+  const double* d = d_.data() + ((static_cast<std::size_t>(s) * starts_ + g) * 3 + arrival) * k_;
   // Four independent maxima (instruction-level parallelism; ~2x faster than one chain at K = 16).
   double b[4] = {0.0, 0.0, 0.0, 0.0};
   int k = 0;
@@ -157,12 +165,43 @@ double DirectionalBound::estimate(const LatticeState& from, const LatticeState& 
   return best - 1e-7 * (1.0 + best);
 }
 
-bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& goal) {
+int InformedHeuristic::goalArrival(const CollisionChecker& checker, const LatticeState& goal) const {
+  if (!set_) return 0;
+  bool forward = false, backward = false;
+  const std::vector<Motion>& motions = set_->motions();
+  for (int h = 0; h < set_->headingCount() && !(forward && backward); ++h) {
+    for (int a = 0; a < set_->alphaCount(); ++a) {
+      for (uint32_t m = set_->motionsBegin(h, a); m < set_->motionsEnd(h, a); ++m) {
+        const Motion& mo = motions[m];
+        if (mo.end_heading != goal.heading || mo.end_alpha != goal.alpha) continue;
+        bool& seen = mo.direction > 0 ? forward : backward;
+        if (seen) continue;
+        const LatticeState pred{goal.x - mo.dx, goal.y - mo.dy, static_cast<int16_t>(h), static_cast<int16_t>(a)};
+        seen = checker.motionFree(pred, m);
+      }
+    }
+  }
+  if (forward && backward) return 0;
+  if (forward) return 1;
+  if (backward) return 2;
+  return 3;
+}
+
+bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& goal, const CollisionChecker* checker) {
+  const uint64_t hash = gridHash(grid);
+  if (!checker || !options_.goal_arrival) {
+    arrival_for_goal_ = false;
+  } else if (!(arrival_for_goal_ && goal == arrival_goal_ && checker == arrival_checker_ && hash == arrival_grid_hash_)) {
+    arrival_ = goalArrival(*checker, goal);
+    arrival_goal_ = goal;
+    arrival_checker_ = checker;
+    arrival_grid_hash_ = hash;
+    arrival_for_goal_ = true;
+  }
   if (!options_.obstacle_distance || !axle_inside_trailer_) {
     field_for_goal_ = false;
     return false;
   }
-  const uint64_t hash = gridHash(grid);
   if (field_for_goal_ && hash == field_grid_hash_ && goal.x == field_goal_.x && goal.y == field_goal_.y) return false;
   field_for_goal_ = field_.compute(grid, resolution_, scale_, goal.x, goal.y);
   field_grid_hash_ = hash;
@@ -171,14 +210,17 @@ bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& g
 }
 
 double InformedHeuristic::estimate(const LatticeState& from, const LatticeState& goal) const {
+  const int arrival = (arrival_for_goal_ && goal == arrival_goal_) ? arrival_ : 0;
+  if (arrival == 3) return from == goal ? 0.0 : kInf;  // no motion into the goal is collision-free
   double e = 0.0;
   const double t = table_ ? table_->tableValue(from, goal) : kInf;
   if (t < exact_below_) {
-    e = t;  // the exact free-space optimum: no free-space bound can add to it
+    e = t;  // the exact free-space optimum: no free-space bound on any arrival can add to it
+    if (arrival != 0 && directional_) e = std::max(e, directional_->estimate(from, goal, arrival));
   } else {
     e = base_->estimate(from, goal);
     if (!heading_bound_.empty()) e = std::max(e, heading_bound_[static_cast<std::size_t>(from.heading) * headings_ + goal.heading]);
-    if (directional_) e = std::max(e, directional_->estimate(from, goal));
+    if (directional_) e = std::max(e, directional_->estimate(from, goal, arrival));
   }
   if (field_for_goal_ && goal.x == field_goal_.x && goal.y == field_goal_.y) {
     e = std::max(e, field_.lowerBound(from.x, from.y));

@@ -80,7 +80,7 @@ PlanResult Planner::plan(const OccupancyGrid& grid, const LatticeState& start, c
   r.footprint_build_s = last_build_s_;
   r.map_prepare_s = last_map_s_;
   const auto t0 = std::chrono::steady_clock::now();
-  heuristic_->prepare(grid, goal);
+  heuristic_->prepare(grid, goal, &checker);
   r.heuristic_prepare_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   SearchResult sr = search_.search(checker, start, goal);
   r.status = sr.status;

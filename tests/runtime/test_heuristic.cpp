@@ -323,3 +323,57 @@ TEST(ObstacleDistanceField, SerpentineFallsBackToDijkstraWithTheSameValues) {
   EXPECT_EQ(f.sweeps(), 0) << "expected the Dijkstra fallback";
   EXPECT_GT(expectFieldMatches(f, referenceField(grid, 40, 0, 0.5, 1.0), 80), 3000);
 }
+
+// A goal at the end of a dead-end pocket (open to the south, rig facing south, rear to the north wall) can
+// only be entered backward: prepare() with the checker sees that no forward motion into it is free, and
+// the directional bound over paths ending backward is tighter - and still below the true costs. Closing
+// the pocket makes every motion into the goal collide: +infinity from everywhere but the goal itself.
+TEST(InformedHeuristic, GoalInADeadEndIsEnteredBackwardOnly) {
+  auto& s = shared();
+  const EuclideanHeuristic eu(s.lib);
+  InformedHeuristic h(s.set, eu);
+  const int W = 80;  // 20 m x 20 m, 0.25 m cells
+  auto box = [&](std::vector<uint8_t>& c, double x0, double x1, double y0, double y1) {
+    for (int y = static_cast<int>(y0 / 0.25); y < static_cast<int>(y1 / 0.25); ++y)
+      for (int x = static_cast<int>(x0 / 0.25); x < static_cast<int>(x1 / 0.25); ++x) c[y * W + x] = 1;
+  };
+  std::vector<uint8_t> cells(W * W, 0);
+  box(cells, 8.5, 11.5, 13.0, 14.0);  // north wall
+  box(cells, 8.5, 9.0, 9.0, 14.0);    // west wall
+  box(cells, 11.0, 11.5, 9.0, 14.0);  // east wall
+  const OccupancyGrid grid(W, W, 0.25, 0.0, 0.0, cells);
+  const SweptFootprints fp(s.set, grid);
+  const CollisionChecker checker(fp, grid);
+  const LatticeState goal{20, 24, 12, 1};  // (10 m, 12 m), heading -pi/2, alpha_e = 0
+  ASSERT_TRUE(checker.stateFree(goal));
+  int compared = 0, tighter = 0;
+  for (const LatticeState start : {LatticeState{20, 6, 4, 1}, LatticeState{8, 8, 0, 1}, LatticeState{32, 10, 8, 1},
+                                   LatticeState{20, 10, 4, 1}, LatticeState{6, 30, 12, 1}, LatticeState{24, 34, 8, 1}}) {
+    if (!checker.stateFree(start)) continue;
+    const auto dist = synth::dijkstraAll(
+        s.set, start, [&](const LatticeState& f, uint32_t m) { return checker.motionFree(f, m); }, 400000);
+    const auto it = dist.find({goal.x, goal.y, goal.heading, goal.alpha});
+    ASSERT_NE(it, dist.end());
+    h.prepare(grid, goal);  // without the checker: no arrival restriction
+    const double plain = h.estimate(start, goal);
+    h.prepare(grid, goal, &checker);
+    const double restricted = h.estimate(start, goal);
+    EXPECT_LE(restricted, it->second + 1e-9) << "inadmissible from (" << start.x << ", " << start.y << ")";
+    EXPECT_GE(restricted, plain);
+    ++compared;
+    if (restricted > plain + 0.5) ++tighter;
+  }
+  EXPECT_GE(compared, 4);
+  EXPECT_GT(tighter, 0) << "entering backward only should cost more than the free-space bounds say";
+  EXPECT_EQ(h.estimate(goal, goal), 0.0);
+  box(cells, 8.5, 11.5, 4.0, 4.5);  // close the pocket well south of the parked rig
+  box(cells, 8.5, 9.0, 4.0, 9.0);
+  box(cells, 11.0, 11.5, 4.0, 9.0);
+  const OccupancyGrid closed(W, W, 0.25, 0.0, 0.0, cells);
+  const CollisionChecker closed_checker(fp, closed);
+  ASSERT_TRUE(closed_checker.stateFree(goal));
+  h.prepare(closed, goal, &closed_checker);
+  EXPECT_TRUE(std::isinf(h.estimate(LatticeState{20, 2, 4, 1}, goal)));
+  EXPECT_EQ(h.estimate(goal, goal), 0.0);
+  ::testing::Test::RecordProperty("compared", compared);
+}

@@ -27,6 +27,13 @@
 ///    distance": e.g. start facing away from a goal 146 m off gives ~146 m + the cost of a U-turn that
 ///    makes no progress, where the max of the separate bounds gives only 146 m. D_u is computed once per
 ///    library (K x starts small Dijkstras; ~ms).
+///
+/// 4. Goal arrival. Every plan ends with a collision-free motion into the goal state. prepare() checks,
+///    on the map, every motion of the library that ends in the goal's (heading, alpha) from its
+///    predecessor position; if no forward one is free, the last motion of any plan is backward (and vice
+///    versa), and the directional bound is taken over paths ending that way: D_u[s][g][backward], which
+///    charges the direction switch and the backward factor a goal in a dead-end slot forces. If none is
+///    free, no plan exists: +infinity for every state but the goal.
 
 #include <cstdint>
 #include <memory>
@@ -41,6 +48,7 @@
 
 namespace g2t::runtime {
 
+class CollisionChecker;
 class LookupTableHeuristic;
 
 /// kappa_max of the library's (non-reduced) primitives, rad per metre of trailer path; 0 when no
@@ -54,8 +62,9 @@ class DirectionalBound {
   DirectionalBound(const schema::Library& lib, const std::vector<Motion>& motions,
                    const std::vector<uint32_t>& start_offsets, int directions);
   /// Lower bound on the cost from `from` to `goal`, m (+infinity if the goal's (heading, alpha) cannot
-  /// be reached from `from`'s at all).
-  double estimate(const LatticeState& from, const LatticeState& goal) const;
+  /// be reached from `from`'s at all). `arrival`: 0 any last motion, 1 only forward, 2 only backward
+  /// (the minimum D_u over paths whose last motion has that direction).
+  double estimate(const LatticeState& from, const LatticeState& goal, int arrival = 0) const;
   int directions() const { return k_; }
 
  private:
@@ -63,7 +72,7 @@ class DirectionalBound {
   double scale_res_ = 0.0;         // scale * lattice resolution, m per cell
   std::vector<double> ux_, uy_;    // per direction
   std::vector<double> sux_, suy_;  // scale_res_ * (ux_, uy_)
-  std::vector<double> d_;          // [start][goal][k]
+  std::vector<double> d_;          // [start][goal][arrival 0 any / 1 forward / 2 backward][k]
 };
 
 /// Tunables of InformedHeuristic. Both bounds are admissible, so the defaults turn them on; turning one
@@ -76,6 +85,9 @@ struct InformedHeuristicOptions {
   /// u is the direction to the goal) for a linearly growing cost per estimate. 16 (22.5 degrees): the
   /// bound at the best of 16 is within cos(11.25 deg) = 98% of the distance term at the exact direction.
   int directions = 16;
+  /// Goal arrival restriction (item 4; needs the directional bound and a checker in prepare()): ~100
+  /// collision checks per goal, worth it whenever obstacles decide how the goal must be entered.
+  bool goal_arrival = true;
 };
 
 /// max(base estimate, heading bound, directional bound, obstacle distance) - the planner's heuristic.
@@ -91,8 +103,9 @@ class InformedHeuristic final : public Heuristic {
   InformedHeuristic(const PrimitiveSet& set, const Heuristic& base, const InformedHeuristicOptions& options = {});
 
   /// (Re)computes the obstacle field for `goal` on `grid` unless it is already the cached one (same grid
-  /// contents, geometry and goal position). Returns true if it was recomputed.
-  bool prepare(const OccupancyGrid& grid, const LatticeState& goal);
+  /// contents, geometry and goal position), and - with `checker` (for `grid`) - the goal's arrival
+  /// restriction (item 4 of the file comment). Returns true if the field was recomputed.
+  bool prepare(const OccupancyGrid& grid, const LatticeState& goal, const CollisionChecker* checker = nullptr);
 
   double estimate(const LatticeState& from, const LatticeState& goal) const override;
 
@@ -117,6 +130,14 @@ class InformedHeuristic final : public Heuristic {
   std::vector<double> heading_bound_;  // [from heading][goal heading], m; empty when off
   std::unique_ptr<DirectionalBound> directional_;
   ObstacleDistanceField field_;
+  // Goal arrival (item 4): 0 any, 1 only forward, 2 only backward, 3 none (no motion into the goal is free).
+  int goalArrival(const CollisionChecker& checker, const LatticeState& goal) const;
+  const PrimitiveSet* set_ = nullptr;  // for the arrival check; null with the Library-only constructor
+  int arrival_ = 0;
+  bool arrival_for_goal_ = false;
+  LatticeState arrival_goal_{};
+  const CollisionChecker* arrival_checker_ = nullptr;
+  uint64_t arrival_grid_hash_ = 0;
   bool field_for_goal_ = false;
   LatticeState field_goal_{};
   uint64_t field_grid_hash_ = 0;

@@ -96,20 +96,24 @@ bool AStarSearch::budgetSpent(const SearchStats& stats, std::chrono::steady_cloc
 
 SearchResult AStarSearch::search(const CollisionChecker& checker, const LatticeState& start,
                                  const LatticeState& goal) {
-  if (lazy_) return searchLazy(checker, start, goal);
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   SearchResult res;
   checkState(*set_, start, "start");
   checkState(*set_, goal, "goal");
-  auto finish = [&](PlanStatus st) {
-    res.status = st;
-    res.stats.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    return res;
-  };
-  if (!checker.stateFree(start)) return finish(PlanStatus::kInvalidStart);
-  if (!checker.stateFree(goal)) return finish(PlanStatus::kInvalidGoal);
+  if (!checker.stateFree(start)) {
+    res.status = PlanStatus::kInvalidStart;
+  } else if (!checker.stateFree(goal)) {
+    res.status = PlanStatus::kInvalidGoal;
+  } else {
+    res.status = lazy_ ? searchLazy(checker, start, goal, t0, res) : searchEager(checker, start, goal, t0, res);
+  }
+  res.stats.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
 
+PlanStatus AStarSearch::searchEager(const CollisionChecker& checker, const LatticeState& start,
+                                    const LatticeState& goal, std::chrono::steady_clock::time_point t0,
+                                    SearchResult& res) {
   nodes_.clear();
   heap_.clear();
   const std::size_t expect = std::min<std::size_t>(limits_.max_states, 1 << 16);
@@ -119,7 +123,7 @@ SearchResult AStarSearch::search(const CollisionChecker& checker, const LatticeS
 
   const std::vector<Motion>& motions = set_->motions();
   const double h0 = heuristic_->estimate(start, goal);
-  if (!std::isfinite(h0)) return finish(PlanStatus::kNoPath);  // a lower bound of +inf: unreachable
+  if (!std::isfinite(h0)) return PlanStatus::kNoPath;  // a lower bound of +inf: unreachable
   nodes_.push_back({start, 0.0, h0, StateMap::kNone, 0, 0, StateMap::kNone, 0, false});
   map_.insert(packSearchState(start, 0), 0);
   heap_.push_back({h0, 0.0, 0});
@@ -134,9 +138,9 @@ SearchResult AStarSearch::search(const CollisionChecker& checker, const LatticeS
     if (cur.closed || top.g != cur.g) continue;  // stale entry (lazy deletion)
     if (cur.s == goal) {
       tracePath(top.node, res);
-      return finish(PlanStatus::kFound);
+      return PlanStatus::kFound;
     }
-    if (budgetSpent(res.stats, t0)) return finish(PlanStatus::kLimitReached);
+    if (budgetSpent(res.stats, t0)) return PlanStatus::kLimitReached;
     cur.closed = true;
     ++res.stats.expanded;
     const LatticeState s = cur.s;  // `cur` is invalidated when nodes_ grows
@@ -154,7 +158,7 @@ SearchResult AStarSearch::search(const CollisionChecker& checker, const LatticeS
       ++res.stats.evaluated_edges;
       if (!checker.motionFree(s, m)) continue;
       if (j == StateMap::kNone) {
-        if (nodes_.size() >= limits_.max_states) return finish(PlanStatus::kLimitReached);
+        if (nodes_.size() >= limits_.max_states) return PlanStatus::kLimitReached;
         const double h = heuristic_->estimate(ns, goal);
         if (!std::isfinite(h)) continue;  // provably cannot reach the goal (e.g. obstacle-distance bound)
         const uint32_t id = static_cast<uint32_t>(nodes_.size());
@@ -176,24 +180,12 @@ SearchResult AStarSearch::search(const CollisionChecker& checker, const LatticeS
       std::push_heap(heap_.begin(), heap_.end(), later);
     }
   }
-  return finish(PlanStatus::kNoPath);
+  return PlanStatus::kNoPath;
 }
 
-SearchResult AStarSearch::searchLazy(const CollisionChecker& checker, const LatticeState& start,
-                                     const LatticeState& goal) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  SearchResult res;
-  checkState(*set_, start, "start");
-  checkState(*set_, goal, "goal");
-  auto finish = [&](PlanStatus st) {
-    res.status = st;
-    res.stats.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
-    return res;
-  };
-  if (!checker.stateFree(start)) return finish(PlanStatus::kInvalidStart);
-  if (!checker.stateFree(goal)) return finish(PlanStatus::kInvalidGoal);
-
+PlanStatus AStarSearch::searchLazy(const CollisionChecker& checker, const LatticeState& start,
+                                   const LatticeState& goal, std::chrono::steady_clock::time_point t0,
+                                   SearchResult& res) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   nodes_.clear();
   lazy_heap_.clear();
@@ -206,7 +198,7 @@ SearchResult AStarSearch::searchLazy(const CollisionChecker& checker, const Latt
 
   const std::vector<Motion>& motions = set_->motions();
   const double h0 = heuristic_->estimate(start, goal);
-  if (!std::isfinite(h0)) return finish(PlanStatus::kNoPath);
+  if (!std::isfinite(h0)) return PlanStatus::kNoPath;
   // Nodes exist only for states some candidate into them has popped; g is the best *verified* cost.
   nodes_.push_back({start, kInf, h0, StateMap::kNone, 0, 0, StateMap::kNone, 0, false});
   map_.insert(packSearchState(start, 0), 0);
@@ -291,7 +283,7 @@ SearchResult AStarSearch::searchLazy(const CollisionChecker& checker, const Latt
       ++res.stats.evaluated_edges;
       if (!checker.motionFree(p, top.motion)) continue;  // blocked: drop the candidate
       if (j == StateMap::kNone) {
-        if (nodes_.size() >= limits_.max_states) return finish(PlanStatus::kLimitReached);
+        if (nodes_.size() >= limits_.max_states) return PlanStatus::kLimitReached;
         j = static_cast<uint32_t>(nodes_.size());
         nodes_.push_back({ns, kInf, top.f - top.g, StateMap::kNone, 0, 0, StateMap::kNone, nd, false});
         map_.insert(key, j);
@@ -306,14 +298,14 @@ SearchResult AStarSearch::searchLazy(const CollisionChecker& checker, const Latt
     ++cur.epoch;  // invalidates tokens of earlier expansions at a worse g
     if (cur.s == goal) {
       tracePath(j, res);
-      return finish(PlanStatus::kFound);
+      return PlanStatus::kFound;
     }
-    if (budgetSpent(res.stats, t0)) return finish(PlanStatus::kLimitReached);
+    if (budgetSpent(res.stats, t0)) return PlanStatus::kLimitReached;
     cur.closed = true;
     ++res.stats.expanded;
     expand(j, -kInf, top.f);
   }
-  return finish(PlanStatus::kNoPath);
+  return PlanStatus::kNoPath;
 }
 
 }  // namespace g2t::runtime

@@ -159,7 +159,12 @@ class AStarSearch {
   };
   static constexpr uint32_t kToken = ~uint32_t{0};
   static constexpr uint32_t kStart = ~uint32_t{0} - 1;
-  SearchResult searchLazy(const CollisionChecker& checker, const LatticeState& start, const LatticeState& goal);
+  /// The two loops behind search(), after it has validated start and goal: fill res (path, stats but
+  /// the time) and return the status.
+  PlanStatus searchEager(const CollisionChecker& checker, const LatticeState& start, const LatticeState& goal,
+                         std::chrono::steady_clock::time_point t0, SearchResult& res);
+  PlanStatus searchLazy(const CollisionChecker& checker, const LatticeState& start, const LatticeState& goal,
+                        std::chrono::steady_clock::time_point t0, SearchResult& res);
   /// Sets res.cost and res.steps (driving order) from the parents of `node`, the goal node.
   void tracePath(uint32_t node, SearchResult& res) const;
   /// True when max_expansions or max_time_s (checked every 64 expansions) is spent.

@@ -10,7 +10,6 @@ add_library(g2t_runtime
   src/footprint_blocks.cpp
   src/footprint_symmetry.cpp
   src/collision_checker.cpp
-  src/occupancy_grid.cpp
   src/heuristic.cpp
   src/obstacle_field.cpp
   src/informed_heuristic.cpp

@@ -188,7 +188,7 @@ int InformedHeuristic::goalArrival(const CollisionChecker& checker, const Lattic
 }
 
 bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& goal, const CollisionChecker* checker) {
-  const uint64_t hash = gridHash(grid);
+  const uint64_t hash = grid.contentHash();
   if (!checker || !options_.goal_arrival) {
     arrival_for_goal_ = false;
   } else if (!(arrival_for_goal_ && goal == arrival_goal_ && checker == arrival_checker_ && hash == arrival_grid_hash_)) {

@@ -22,7 +22,7 @@ const double kStep[8] = {1, 1, 1, 1, M_SQRT2, M_SQRT2, M_SQRT2, M_SQRT2};
 }  // namespace
 
 void ObstacleDistanceField::prepareMasks(const OccupancyGrid& grid, double res) {
-  uint64_t key = gridHash(grid);
+  uint64_t key = grid.contentHash();
   uint64_t rb;
   std::memcpy(&rb, &res, sizeof rb);
   key ^= rb * 0x9e3779b97f4a7c15ULL;

@@ -50,7 +50,7 @@ const SweptFootprints& Planner::tableFor(const OccupancyGrid& grid) {
 const CollisionChecker& Planner::checkerFor(const OccupancyGrid& grid) {
   const SweptFootprints& fp = tableFor(grid);
   last_map_s_ = 0.0;
-  const uint64_t hash = gridHash(grid);
+  const uint64_t hash = grid.contentHash();
   if (!checker_ || checker_grid_ != &grid || checker_cells_ != grid.cells().data() || checker_hash_ != hash) {
     const auto t0 = std::chrono::steady_clock::now();
     checker_.reset();

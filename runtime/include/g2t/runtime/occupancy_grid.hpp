@@ -5,9 +5,11 @@
 /// Frame and units: cell (ix, iy) covers [origin_x + ix * resolution, origin_x + (ix + 1) * resolution) x
 /// [origin_y + iy * resolution, ...) in metres, world frame. Row iy = 0 is the lowest y (unlike an image,
 /// whose row 0 is the top; the map parsers flip). Everything outside the grid counts as occupied.
+/// Header-only, so that the map parsers (runtime/io) use it without linking the planning core.
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,7 +18,7 @@ namespace g2t::runtime {
 
 class OccupancyGrid {
  public:
-  OccupancyGrid() = default;
+  OccupancyGrid() : hash_(computeHash()) {}
   /// `occupied` has width * height entries, row-major from the lowest row; non-zero = occupied.
   OccupancyGrid(int width, int height, double resolution_m, double origin_x_m, double origin_y_m,
                 std::vector<uint8_t> occupied)
@@ -36,6 +38,7 @@ class OccupancyGrid {
       throw std::invalid_argument("occupancy grid has " + std::to_string(cells_.size()) + " cells, expected " +
                                   std::to_string(static_cast<std::size_t>(width) * height));
     }
+    hash_ = computeHash();
   }
 
   int width() const { return width_; }
@@ -55,14 +58,40 @@ class OccupancyGrid {
   int cellY(double y) const { return static_cast<int>(std::floor((y - origin_y_) / resolution_)); }
   bool occupiedAt(double x, double y) const { return occupied(cellX(x), cellY(y)); }
 
+  /// 64-bit FNV-1a-style hash of size, resolution, origin and cells (cache keys: "is this still the map I
+  /// prepared for?"). Computed once at construction - the grid cannot change afterwards.
+  uint64_t contentHash() const { return hash_; }
+
  private:
+  uint64_t computeHash() const {
+    uint64_t h = 1469598103934665603ULL;
+    auto mix = [&h](uint64_t v) {
+      h ^= v;
+      h *= 0x100000001b3ULL;
+      h ^= h >> 29;
+    };
+    mix(static_cast<uint64_t>(width_));
+    mix(static_cast<uint64_t>(height_));
+    for (double d : {resolution_, origin_x_, origin_y_}) {
+      uint64_t b;
+      std::memcpy(&b, &d, 8);
+      mix(b);
+    }
+    const std::vector<uint8_t>& c = cells_;
+    std::size_t i = 0;
+    for (; i + 8 <= c.size(); i += 8) {
+      uint64_t w;
+      std::memcpy(&w, c.data() + i, 8);
+      mix(w);
+    }
+    for (; i < c.size(); ++i) mix(c[i]);
+    return h;
+  }
+
   int width_ = 0, height_ = 0;
   double resolution_ = 1.0, origin_x_ = 0.0, origin_y_ = 0.0;
   std::vector<uint8_t> cells_;
+  uint64_t hash_ = 0;
 };
-
-/// 64-bit FNV-1a-style hash of a grid's size, resolution, origin and cells (cache keys: "is this still
-/// the map I prepared for?").
-uint64_t gridHash(const OccupancyGrid& grid);
 
 }  // namespace g2t::runtime

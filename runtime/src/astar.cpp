@@ -159,7 +159,7 @@ PlanStatus AStarSearch::searchEager(const CollisionChecker& checker, const Latti
       if (!checker.motionFree(s, m)) continue;
       if (j == StateMap::kNone) {
         if (nodes_.size() >= limits_.max_states) return PlanStatus::kLimitReached;
-        const double h = heuristic_->estimate(ns, goal);
+        const double h = heuristic_->estimateAfter(ns, nd, goal);
         if (!std::isfinite(h)) continue;  // provably cannot reach the goal (e.g. obstacle-distance bound)
         const uint32_t id = static_cast<uint32_t>(nodes_.size());
         nodes_.push_back({ns, g2, h, top.node, m, 0, StateMap::kNone, nd, false});
@@ -237,7 +237,7 @@ PlanStatus AStarSearch::searchLazy(const CollisionChecker& checker, const Lattic
       const LatticeState ns{s.x + mo.dx, s.y + mo.dy, mo.end_heading, mo.end_alpha};
       double f = kNaN, v;  // v: the value this node's passes decide on
       if (first || !fc) {
-        f = g2 + heuristic_->estimate(ns, goal);
+        f = g2 + heuristic_->estimateAfter(ns, nd, goal);
         v = f;
         if (fc) v = fc[m - m_begin] = floatBelow(f);
       } else {
@@ -248,7 +248,7 @@ PlanStatus AStarSearch::searchLazy(const CollisionChecker& checker, const Lattic
         next = std::min(next, v);
         continue;
       }
-      if (std::isnan(f)) f = g2 + heuristic_->estimate(ns, goal);
+      if (std::isnan(f)) f = g2 + heuristic_->estimateAfter(ns, nd, goal);
       lazy_heap_.push_back({f, g2, n, m, 0});
       std::push_heap(lazy_heap_.begin(), lazy_heap_.end(), later);
     }

@@ -18,6 +18,11 @@ namespace g2t::runtime {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The largest float <= v (+inf stays +inf): a stored bound that never exceeds the exact one.
+float floatDown(double v) {
+  const float f = static_cast<float>(v);
+  return static_cast<double>(f) > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
 }  // namespace
 
 double maxHeadingRate(const schema::Library& lib) {
@@ -91,7 +96,7 @@ DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector
   uy_.resize(k_);
   sux_.resize(k_);
   suy_.resize(k_);
-  d_.assign(static_cast<std::size_t>(k_) * starts_ * starts_ * 3, kInf);
+  d_.assign(static_cast<std::size_t>(k_) * starts_ * 3 * starts_ * 3, std::numeric_limits<float>::infinity());
   // Nodes: (start index, last direction 1 forward / 2 backward) = 2 * starts_, plus the source (none).
   const int nodes = 2 * starts_;
   std::vector<double> dist(nodes);
@@ -113,13 +118,12 @@ DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector
       // >= 0 up to round-off (cost >= scale length >= scale |d|); clamped, see estimate() for the margin.
       w[m] = std::max(0.0, motions[m].cost - scale_res_ * (motions[m].dx * ux_[k] + motions[m].dy * uy_[k]));
     }
-    for (int src = 0; src < starts_; ++src) {
-      // Layout [start][goal][arrival][direction]: an estimate reads K contiguous values. Arrival 0 (any)
-      // includes the empty path (start class = goal class); 1 / 2 (the last motion forward / backward)
-      // need at least one motion - estimate() answers 0 for from == goal itself.
-      auto at = [&](int goal, int arrival) -> double& {
-        return d_[((static_cast<std::size_t>(src) * starts_ + goal) * 3 + arrival) * k_ + k];
-      };
+    for (int src = 0; src < starts_; ++src) for (int last = 1; last < 3; ++last) {
+      // Layout [start][last][goal][arrival][direction]: an estimate reads K contiguous values. Arrival 0
+      // (any) includes the empty path (start class = goal class); 1 / 2 (the last motion forward /
+      // backward) need at least one motion - estimate() answers 0 for from == goal itself.
+      std::vector<double> best(static_cast<std::size_t>(starts_) * 3, kInf);
+      auto at = [&](int goal, int arrival) -> double& { return best[static_cast<std::size_t>(goal) * 3 + arrival]; };
       at(src, 0) = 0.0;
       std::fill(dist.begin(), dist.end(), kInf);
       std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
@@ -134,7 +138,7 @@ DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector
           }
         }
       };
-      relaxFrom(src, 0, 0.0);
+      relaxFrom(src, last, 0.0);
       while (!open.empty()) {
         const auto [c, n] = open.top();
         open.pop();
@@ -143,15 +147,31 @@ DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector
         at(n / 2, n % 2 + 1) = std::min(at(n / 2, n % 2 + 1), c);
         relaxFrom(n / 2, n % 2 + 1, c);
       }
+      for (int goal = 0; goal < starts_; ++goal) {
+        for (int arrival = 0; arrival < 3; ++arrival) {
+          d_[(((static_cast<std::size_t>(src) * 3 + last) * starts_ + goal) * 3 + arrival) * k_ + k] =
+              floatDown(at(goal, arrival));
+        }
+      }
+      if (last == 2) {  // no previous direction: the first motion is free either way, the min of the two
+        for (int goal = 0; goal < starts_; ++goal) {
+          for (int arrival = 0; arrival < 3; ++arrival) {
+            auto slot = [&](int l) -> float& {
+              return d_[(((static_cast<std::size_t>(src) * 3 + l) * starts_ + goal) * 3 + arrival) * k_ + k];
+            };
+            slot(0) = std::min(slot(1), slot(2));
+          }
+        }
+      }
     }
   }
 }
 
-double DirectionalBound::estimate(const LatticeState& from, const LatticeState& goal, int arrival) const {
-  if (arrival != 0 && from == goal) return 0.0;
+double DirectionalBound::estimate(const LatticeState& from, const LatticeState& goal, int arrival, int last) const {
+  if (from == goal) return 0.0;
   const int s = from.heading * alphas_ + from.alpha, g = goal.heading * alphas_ + goal.alpha;
   const double dx = static_cast<double>(goal.x) - from.x, dy = static_cast<double>(goal.y) - from.y;
-  const double* d = d_.data() + ((static_cast<std::size_t>(s) * starts_ + g) * 3 + arrival) * k_;
+  const float* d = d_.data() + (((static_cast<std::size_t>(s) * 3 + last) * starts_ + g) * 3 + arrival) * k_;
   // Four independent maxima (instruction-level parallelism; ~2x faster than one chain at K = 16).
   double b[4] = {0.0, 0.0, 0.0, 0.0};
   int k = 0;
@@ -210,17 +230,21 @@ bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& g
 }
 
 double InformedHeuristic::estimate(const LatticeState& from, const LatticeState& goal) const {
+  return estimateAfter(from, 0, goal);
+}
+
+double InformedHeuristic::estimateAfter(const LatticeState& from, int last, const LatticeState& goal) const {
   const int arrival = (arrival_for_goal_ && goal == arrival_goal_) ? arrival_ : 0;
   if (arrival == 3) return from == goal ? 0.0 : kInf;  // no motion into the goal is collision-free
   double e = 0.0;
   const double t = table_ ? table_->tableValue(from, goal) : kInf;
   if (t < exact_below_) {
     e = t;  // the exact free-space optimum: no free-space bound on any arrival can add to it
-    if (arrival != 0 && directional_) e = std::max(e, directional_->estimate(from, goal, arrival));
+    if ((arrival != 0 || last != 0) && directional_) e = std::max(e, directional_->estimate(from, goal, arrival, last));
   } else {
     e = base_->estimate(from, goal);
     if (!heading_bound_.empty()) e = std::max(e, heading_bound_[static_cast<std::size_t>(from.heading) * headings_ + goal.heading]);
-    if (directional_) e = std::max(e, directional_->estimate(from, goal, arrival));
+    if (directional_) e = std::max(e, directional_->estimate(from, goal, arrival, last));
   }
   if (field_for_goal_ && goal.x == field_goal_.x && goal.y == field_goal_.y) {
     e = std::max(e, field_.lowerBound(from.x, from.y));

@@ -9,13 +9,13 @@
 namespace g2t::runtime::synth {
 
 std::map<Key, double> dijkstraAll(const PrimitiveSet& set, const LatticeState& start, const EdgeOk& edge_ok,
-                                  int bound, double max_cost) {
+                                  int bound, double max_cost, int start_direction) {
   using DKey = std::tuple<int, int, int, int, int>;  // + last direction (0 none, 1 fwd, -1 bwd)
   const double sw = set.library().cost.direction_switch_cost;
   std::map<DKey, double> dist;
   using Item = std::pair<double, DKey>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
-  const DKey s0{start.x, start.y, start.heading, start.alpha, 0};
+  const DKey s0{start.x, start.y, start.heading, start.alpha, start_direction};
   dist[s0] = 0.0;
   pq.push({0.0, s0});
   while (!pq.empty()) {

@@ -19,12 +19,14 @@ namespace g2t::runtime::synth {
 using EdgeOk = std::function<bool(const LatticeState& from, uint32_t motion)>;
 using Key = std::tuple<int, int, int, int>;  // x, y, heading, alpha
 
-// One-to-all Dijkstra from `start` (no previous direction): cheapest cost to every reachable lattice
-// state, minimised over the arriving direction. Edges failing edge_ok are skipped; states whose |x| or
-// |y| exceeds `bound` are not entered, nor states costing more than max_cost (so the result is exact for
-// every state whose cost is <= max_cost, and those beyond it are absent).
+// One-to-all Dijkstra from `start`: cheapest cost to every reachable lattice state, minimised over the
+// arriving direction. `start_direction` is the direction of the motion that reached the start (0 none,
+// +1 forward, -1 backward; a first motion the other way pays the switch cost). Edges failing edge_ok are
+// skipped; states whose |x| or |y| exceeds `bound` are not entered, nor states costing more than
+// max_cost (so the result is exact for every state whose cost is <= max_cost, and those beyond it are
+// absent).
 std::map<Key, double> dijkstraAll(const PrimitiveSet& set, const LatticeState& start, const EdgeOk& edge_ok,
-                                  int bound, double max_cost = 1e300);
+                                  int bound, double max_cost = 1e300, int start_direction = 0);
 
 // Does the rig, moved along `path` (linear interpolation between samples, sub-sampled so that no body
 // point moves more than step_m), ever overlap an occupied cell's interior or leave the grid?

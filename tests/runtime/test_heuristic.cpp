@@ -147,6 +147,25 @@ TEST(InformedHeuristic, HeadingAndDirectionalBoundsAreAdmissibleInFreeSpace) {
     }
     EXPECT_GT(compared, 2000);
     EXPECT_GT(better, compared / 4) << "the bounds should beat Euclid on many states";
+    // Reached by a forward (backward) motion: a path leaving backward (forward) pays the switch, which
+    // estimateAfter may charge - still never above the exact cost from that state and direction.
+    int charged = 0;
+    for (const int last : {1, 2}) {
+      const LatticeState from{0, 0, 3, 1};
+      const auto dist = synth::dijkstraAll(set, from, [](const LatticeState&, uint32_t) { return true; }, 30, 18.0,
+                                           last == 1 ? 1 : -1);
+      for (const auto& [k, c] : dist) {
+        const LatticeState goal{std::get<0>(k), std::get<1>(k), static_cast<int16_t>(std::get<2>(k)),
+                                static_cast<int16_t>(std::get<3>(k))};
+        const double e = h.estimateAfter(from, last, goal);
+        ASSERT_LE(e, c + 1e-9) << "inadmissible after direction " << last << ", backward_factor " << bf
+                               << " goal (" << goal.x << ", " << goal.y << ", " << goal.heading << ", "
+                               << goal.alpha << ")";
+        EXPECT_GE(e, h.estimate(from, goal) - 1e-9) << "knowing the last direction cannot weaken the bound";
+        if (e > h.estimate(from, goal) + 1.0) ++charged;
+      }
+    }
+    EXPECT_GT(charged, 50) << "the switch after the last direction should be charged on many states";
   }
 }
 

@@ -16,6 +16,13 @@ class Heuristic {
   virtual ~Heuristic() = default;
   /// Lower bound on the cost of any lattice path from `from` to `goal` (>= 0).
   virtual double estimate(const LatticeState& from, const LatticeState& goal) const = 0;
+  /// Lower bound on the cost from `from`, reached by a motion of direction `last` (0: none, the start;
+  /// 1: forward; 2: backward), to `goal`: a path whose first motion goes the other way pays the direction
+  /// switch, which a bound may charge. The default ignores `last` (estimate(from, goal) is lower still).
+  virtual double estimateAfter(const LatticeState& from, int last, const LatticeState& goal) const {
+    (void)last;
+    return estimate(from, goal);
+  }
 };
 
 /// Straight-line distance of the trailer axle, times min(1, backward_factor). A primitive's cost is its

@@ -63,8 +63,10 @@ class DirectionalBound {
                    const std::vector<uint32_t>& start_offsets, int directions);
   /// Lower bound on the cost from `from` to `goal`, m (+infinity if the goal's (heading, alpha) cannot
   /// be reached from `from`'s at all). `arrival`: 0 any last motion, 1 only forward, 2 only backward
-  /// (the minimum D_u over paths whose last motion has that direction).
-  double estimate(const LatticeState& from, const LatticeState& goal, int arrival = 0) const;
+  /// (the minimum D_u over paths whose last motion has that direction). `last`: the direction of the
+  /// motion that reached `from` (0 none, 1 forward, 2 backward); a path starting the other way pays the
+  /// switch cost, which D_u then includes.
+  double estimate(const LatticeState& from, const LatticeState& goal, int arrival = 0, int last = 0) const;
   int directions() const { return k_; }
 
  private:
@@ -72,7 +74,9 @@ class DirectionalBound {
   double scale_res_ = 0.0;         // scale * lattice resolution, m per cell
   std::vector<double> ux_, uy_;    // per direction
   std::vector<double> sux_, suy_;  // scale_res_ * (ux_, uy_)
-  std::vector<double> d_;          // [start][goal][arrival 0 any / 1 forward / 2 backward][k]
+  // [start][last 0 none / 1 forward / 2 backward][goal][arrival 0 any / 1 forward / 2 backward][k],
+  // rounded down to float (half the memory of double; an estimate reads K contiguous values).
+  std::vector<float> d_;
 };
 
 /// Tunables of InformedHeuristic. Both bounds are admissible, so the defaults turn them on; turning one
@@ -108,6 +112,8 @@ class InformedHeuristic final : public Heuristic {
   bool prepare(const OccupancyGrid& grid, const LatticeState& goal, const CollisionChecker* checker = nullptr);
 
   double estimate(const LatticeState& from, const LatticeState& goal) const override;
+  /// With the direction of the motion that reached `from` (the directional bound charges the switch).
+  double estimateAfter(const LatticeState& from, int last, const LatticeState& goal) const override;
 
   /// Drops the cached obstacle field (the next prepare() recomputes it); for benchmarks.
   void forget() { field_for_goal_ = false; }

@@ -13,6 +13,7 @@ add_library(g2t_runtime
   src/heuristic.cpp
   src/obstacle_field.cpp
   src/informed_heuristic.cpp
+  src/lateral_bound.cpp
   src/lookup_heuristic.cpp
   src/astar.cpp
   src/path.cpp

@@ -77,6 +77,7 @@ InformedHeuristic::InformedHeuristic(const PrimitiveSet& set, const Heuristic& b
     offsets.push_back(static_cast<uint32_t>(set.size()));
     directional_ = std::make_unique<DirectionalBound>(set.library(), set.motions(), offsets, options.directions);
   }
+  if (options.lateral_offset_cells > 0) lateral_ = std::make_unique<LateralBound>(set, options.lateral_offset_cells);
   set_ = &set;
 }
 
@@ -245,6 +246,7 @@ double InformedHeuristic::estimateAfter(const LatticeState& from, int last, cons
     e = base_->estimate(from, goal);
     if (!heading_bound_.empty()) e = std::max(e, heading_bound_[static_cast<std::size_t>(from.heading) * headings_ + goal.heading]);
     if (directional_) e = std::max(e, directional_->estimate(from, goal, arrival, last));
+    if (lateral_) e = std::max(e, lateral_->estimate(from, last, goal));
   }
   if (field_for_goal_ && goal.x == field_goal_.x && goal.y == field_goal_.y) {
     e = std::max(e, field_.lowerBound(from.x, from.y));

@@ -350,7 +350,12 @@ TEST(ObstacleDistanceField, SerpentineFallsBackToDijkstraWithTheSameValues) {
 TEST(InformedHeuristic, GoalInADeadEndIsEnteredBackwardOnly) {
   auto& s = shared();
   const EuclideanHeuristic eu(s.lib);
-  InformedHeuristic h(s.set, eu);
+  // The lateral bound (not arrival-restricted) already sees much of this pocket; without it the test
+  // isolates what the arrival restriction adds. `full` (all bounds) is checked for admissibility too.
+  InformedHeuristicOptions no_lateral;
+  no_lateral.lateral_offset_cells = 0;
+  InformedHeuristic h(s.set, eu, no_lateral);
+  InformedHeuristic full(s.set, eu);
   const int W = 80;  // 20 m x 20 m, 0.25 m cells
   auto box = [&](std::vector<uint8_t>& c, double x0, double x1, double y0, double y1) {
     for (int y = static_cast<int>(y0 / 0.25); y < static_cast<int>(y1 / 0.25); ++y)
@@ -378,6 +383,9 @@ TEST(InformedHeuristic, GoalInADeadEndIsEnteredBackwardOnly) {
     h.prepare(grid, goal, &checker);
     const double restricted = h.estimate(start, goal);
     EXPECT_LE(restricted, it->second + 1e-9) << "inadmissible from (" << start.x << ", " << start.y << ")";
+    full.prepare(grid, goal, &checker);
+    EXPECT_LE(full.estimate(start, goal), it->second + 1e-9) << "all bounds: inadmissible from (" << start.x << ", "
+                                                              << start.y << ")";
     EXPECT_GE(restricted, plain);
     ++compared;
     if (restricted > plain + 0.5) ++tighter;

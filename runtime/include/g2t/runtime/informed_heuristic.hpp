@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "g2t/runtime/heuristic.hpp"
+#include "g2t/runtime/lateral_bound.hpp"
 #include "g2t/runtime/lattice_state.hpp"
 #include "g2t/runtime/obstacle_field.hpp"
 #include "g2t/runtime/occupancy_grid.hpp"
@@ -89,6 +90,13 @@ struct InformedHeuristicOptions {
   /// u is the direction to the goal) for a linearly growing cost per estimate. 16 (22.5 degrees): the
   /// bound at the best of 16 is within cos(11.25 deg) = 98% of the distance term at the exact direction.
   int directions = 16;
+  /// Cross offsets P (cells) of the lateral bound (lateral_bound.hpp); 0 turns it off. Trade-off: memory
+  /// (classes^2 x 3 x (2P + 1) floats) and construction time grow linearly with P; offsets beyond P get
+  /// the bound of offset P. Measured on the paper library (r = 0.5 m; expansions open area / reverse
+  /// parking / parking lot): P = 12: 143 / 235 / 5564, 32: 111 / 168 / 836, 48: 81 / 111 / 310,
+  /// 64: 53 / 77 / 122, 96: 49 / 74 / 121. 64 cells (32 m) is where it levels off: 3.4 MB, ~0.2 s of
+  /// Planner construction.
+  int lateral_offset_cells = 64;
   /// Goal arrival restriction (item 4; needs the directional bound and a checker in prepare()): ~100
   /// collision checks per goal, worth it whenever obstacles decide how the goal must be entered.
   bool goal_arrival = true;
@@ -135,6 +143,7 @@ class InformedHeuristic final : public Heuristic {
   int headings_ = 0;
   std::vector<double> heading_bound_;  // [from heading][goal heading], m; empty when off
   std::unique_ptr<DirectionalBound> directional_;
+  std::unique_ptr<LateralBound> lateral_;
   ObstacleDistanceField field_;
   // Goal arrival (item 4): 0 any, 1 only forward, 2 only backward, 3 none (no motion into the goal is free).
   int goalArrival(const CollisionChecker& checker, const LatticeState& goal) const;

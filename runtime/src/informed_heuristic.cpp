@@ -224,7 +224,7 @@ bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& g
     return false;
   }
   if (field_for_goal_ && hash == field_grid_hash_ && goal.x == field_goal_.x && goal.y == field_goal_.y) return false;
-  field_for_goal_ = field_.compute(grid, resolution_, scale_, goal.x, goal.y);
+  field_for_goal_ = field_.compute(grid, resolution_, scale_, goal.x, goal.y, options_.obstacle_coarsening);
   field_grid_hash_ = hash;
   field_goal_ = goal;
   return true;

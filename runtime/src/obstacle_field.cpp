@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <queue>
 #include <stdexcept>
 #include <string>
@@ -21,12 +22,55 @@ constexpr int kDy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
 const double kStep[8] = {1, 1, 1, 1, M_SQRT2, M_SQRT2, M_SQRT2, M_SQRT2};
 }  // namespace
 
-void ObstacleDistanceField::prepareMasks(const OccupancyGrid& grid, double res) {
-  uint64_t key = grid.contentHash();
+namespace {
+uint64_t maskKey(const OccupancyGrid& grid, double res) {
   uint64_t rb;
   std::memcpy(&rb, &res, sizeof rb);
-  key ^= rb * 0x9e3779b97f4a7c15ULL;
+  return grid.contentHash() ^ (rb * 0x9e3779b97f4a7c15ULL);
+}
+}  // namespace
+
+void ObstacleDistanceField::prepareMasks(const OccupancyGrid& grid, double res) {
+  const uint64_t key = maskKey(grid, res);
   if (have_masks_ && key == mask_key_) return;
+  buildMasks(grid, res, x0_, y0_, nx_, ny_, pass_);
+  mask_key_ = key;
+  have_masks_ = true;
+}
+
+void ObstacleDistanceField::prepareLabels(const OccupancyGrid& grid, double res) {
+  const uint64_t key = maskKey(grid, res);
+  if (have_labels_ && key == label_key_) return;
+  std::vector<uint8_t> pass;
+  buildMasks(grid, res, lx0_, ly0_, lnx_, lny_, pass);
+  // Connected components of the lattice-point graph (breadth first); 0 = isolated or not yet labelled.
+  const std::size_t V = static_cast<std::size_t>(lnx_) * lny_;
+  label_.assign(V, 0);
+  const std::ptrdiff_t off[8] = {1, -1, lnx_, -lnx_, lnx_ + 1, lnx_ - 1, -lnx_ + 1, -lnx_ - 1};
+  std::vector<uint32_t> queue;
+  uint32_t next = 0;
+  for (std::size_t v0 = 0; v0 < V; ++v0) {
+    if (label_[v0] != 0 || !pass[v0]) continue;
+    label_[v0] = ++next;
+    queue.assign(1, static_cast<uint32_t>(v0));
+    for (std::size_t i = 0; i < queue.size(); ++i) {
+      const uint32_t v = queue[i];
+      for (int k = 0; k < 8; ++k) {
+        if (!(pass[v] & (1u << k))) continue;
+        const uint32_t n = static_cast<uint32_t>(v + off[k]);
+        if (label_[n] == 0) {
+          label_[n] = next;
+          queue.push_back(n);
+        }
+      }
+    }
+  }
+  label_key_ = key;
+  have_labels_ = true;
+}
+
+void ObstacleDistanceField::buildMasks(const OccupancyGrid& grid, double res, int32_t& x0_, int32_t& y0_,
+                                       int32_t& nx_, int32_t& ny_, std::vector<uint8_t>& pass_) {
   const double mres = grid.resolution(), ox = grid.originX(), oy = grid.originY();
   const int w = grid.width(), h = grid.height();
   // Lattice points whose coarse cells can overlap the map, plus one ring.
@@ -88,26 +132,58 @@ void ObstacleDistanceField::prepareMasks(const OccupancyGrid& grid, double res) 
       pass_[static_cast<std::size_t>(y) * nx_ + x] = m;
     }
   }
-  mask_key_ = key;
-  have_masks_ = true;
 }
 
-bool ObstacleDistanceField::compute(const OccupancyGrid& grid, double res, double scale, int32_t gx, int32_t gy) {
-  if (!(std::isfinite(res) && res > 0.0)) {
-    throw std::invalid_argument("obstacle field: lattice resolution " + std::to_string(res) + " m must be positive");
+bool ObstacleDistanceField::compute(const OccupancyGrid& grid, double lattice_res, double scale, int32_t gx, int32_t gy,
+                                    int coarsening) {
+  if (!(std::isfinite(lattice_res) && lattice_res > 0.0)) {
+    throw std::invalid_argument("obstacle field: lattice resolution " + std::to_string(lattice_res) +
+                                " m must be positive");
   }
   if (!(scale > 0.0 && scale <= 1.0)) {
     throw std::invalid_argument("obstacle field: scale " + std::to_string(scale) + " must be in (0, 1]");
   }
+  if (coarsening < 1 || coarsening > 64) {
+    throw std::invalid_argument("obstacle field: coarsening " + std::to_string(coarsening) + " must be in [1, 64]");
+  }
   bound_.clear();
   sweeps_ = 0;
+  c_ = coarsening;
+  const double res = lattice_res * c_;  // vertex spacing, m
   prepareMasks(grid, res);
+  corner_.assign(static_cast<std::size_t>(c_) * c_ * 4, 0.0f);
+  for (int fy = 0; fy < c_; ++fy) {
+    for (int fx = 0; fx < c_; ++fx) {
+      for (int k = 0; k < 4; ++k) {
+        const double dm = scale * lattice_res * std::hypot(fx - (k & 1) * c_, fy - (k >> 1) * c_);
+        const double up = dm * (1.0 + 1e-9) + 1e-9;
+        float f = static_cast<float>(up);
+        if (static_cast<double>(f) < up) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+        corner_[(static_cast<std::size_t>(fy) * c_ + fx) * 4 + k] = f;
+      }
+    }
+  }
+  goal_label_ = 0;
+  if (c_ > 1) {  // connectivity at lattice resolution: what the coarse cells cannot see (thin walls)
+    prepareLabels(grid, lattice_res);
+    const int32_t ix = gx - lx0_, iy = gy - ly0_;
+    if (ix < 0 || iy < 0 || ix >= lnx_ || iy >= lny_) return false;
+    goal_label_ = label_[static_cast<std::size_t>(iy) * lnx_ + ix];
+  }
   const std::size_t V = static_cast<std::size_t>(nx_) * ny_;
   dist_.assign(V, kInf);
   {
-    const int32_t ix = gx - x0_, iy = gy - y0_;
-    if (ix < 0 || iy < 0 || ix >= nx_ || iy >= ny_) return false;
-    dist_[static_cast<std::size_t>(iy) * nx_ + ix] = 0.0;
+    // Seeds: the corners joined to the goal inside a passable cell (see the file comment), at minus
+    // their distance to it, in octile steps (the conversion below divides by kOctileRatio).
+    const int32_t i = floorDiv(gx), j = floorDiv(gy);
+    const int fx = gx - i * c_, fy = gy - j * c_;
+    for (int k = 0; k < 4; ++k) {
+      if (((k & 1) && !fx) || ((k >> 1) && !fy)) continue;
+      const int32_t ix = i + (k & 1) - x0_, iy = j + (k >> 1) - y0_;
+      if (ix < 0 || iy < 0 || ix >= nx_ || iy >= ny_) return false;
+      const double away = std::hypot(fx - (k & 1) * c_, fy - (k >> 1) * c_) / c_;  // vertex spacings
+      dist_[static_cast<std::size_t>(iy) * nx_ + ix] = -away * kOctileRatio;
+    }
   }
   // Geodesic chamfer sweeps (Bellman-Ford in raster order): forward pulls from W, SW, S, SE, backward from
   // E, NE, N, NW; at the fixed point the values are the exact shortest-path distances. Open
@@ -159,13 +235,15 @@ bool ObstacleDistanceField::compute(const OccupancyGrid& grid, double res, doubl
       }
     }
   }
-  // Back to metres of cost, rounded down (1e-9 relative covers the double sums; float never rounds up).
-  const double to_m = scale * res / kOctileRatio * (1.0 - 1e-9);
+  // Back to metres of cost, rounded down (1e-9 relative covers the double sums; float never rounds up;
+  // values near the goal can be negative with coarsening).
+  const double to_m = scale * res / kOctileRatio;
   bound_.resize(V);
   for (std::size_t v = 0; v < V; ++v) {
-    const double b = d[v] * to_m;
+    double b = d[v] * to_m;
+    if (b < kInf) b -= 1e-9 * (1.0 + std::abs(b));
     float f = static_cast<float>(b);
-    if (b < kInf && static_cast<double>(f) > b) f = std::nextafter(f, 0.0f);
+    if (b < kInf && static_cast<double>(f) > b) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
     bound_[v] = f;
   }
   return true;

@@ -188,7 +188,14 @@ TEST(InformedHeuristic, ObstacleDistanceIsAdmissibleOnRandomMaps) {
   InformedHeuristicOptions only_obs;
   only_obs.heading_bound = false;
   only_obs.directions = 0;
+  only_obs.lateral_offset_cells = 0;
+  only_obs.obstacle_coarsening = 1;
   InformedHeuristic h(s.set, eu, only_obs);
+  // Coarser fields (vertices every 2nd / 3rd lattice point): still below every exact cost.
+  only_obs.obstacle_coarsening = 2;
+  InformedHeuristic h2(s.set, eu, only_obs);
+  only_obs.obstacle_coarsening = 3;
+  InformedHeuristic h3(s.set, eu, only_obs);
   int compared = 0, better = 0;
   for (unsigned seed : {3u, 4u}) {
     const OccupancyGrid grid = blocksMap(80, 0.25, 25, seed);
@@ -215,6 +222,13 @@ TEST(InformedHeuristic, ObstacleDistanceIsAdmissibleOnRandomMaps) {
       ASSERT_LE(e, c + 1e-9) << "obstacle distance inadmissible";
       ++compared;
       if (e > eu.estimate(start, goal) + 0.25) ++better;
+      for (InformedHeuristic* hc : {&h2, &h3}) {
+        hc->prepare(grid, goal);
+        const double ec = hc->estimate(start, goal);
+        ASSERT_LE(ec, c + 1e-9) << "coarse obstacle distance inadmissible, coarsening " << hc->field().coarsening()
+                                << ", start (" << start.x << ", " << start.y << "), goal (" << goal.x << ", "
+                                << goal.y << ")";
+      }
     }
     // A goal sealed off by a ring of obstacles is +infinity away.
     // The wall is two map cells thick and aligned with the lattice's 0.5 m cells: the field works on those
@@ -343,6 +357,53 @@ TEST(ObstacleDistanceField, SerpentineFallsBackToDijkstraWithTheSameValues) {
   EXPECT_GT(expectFieldMatches(f, referenceField(grid, 40, 0, 0.5, 1.0), 80), 3000);
 }
 
+// Coarse fields: a 3 m thick wall across most of the map forces a detour that every coarsening sees; a
+// ring of walls seals its inside at coarsening 2 whether they are thick (1 m cells see them) or thin (the
+// components at lattice resolution see them). Admissibility against exact plan costs:
+// ObstacleDistanceIsAdmissibleOnRandomMaps.
+TEST(ObstacleDistanceField, CoarseFieldsSeeThickWallsAndSealedRegions) {
+  const int W = 160;  // 40 m x 40 m, 0.25 m cells
+  std::vector<uint8_t> cells(W * W, 0);
+  for (int y = 78; y < 90; ++y) {
+    for (int x = 0; x < 120; ++x) cells[y * W + x] = 1;  // y in [19.5, 22.5) m, x in [0, 30) m
+  }
+  const OccupancyGrid wall(W, W, 0.25, 0.0, 0.0, cells);
+  const int32_t gx = 20, gy = 60;  // (10 m, 30 m); the query point (10 m, 10 m) is 20 m away in a line
+  for (int c : {1, 2, 3, 4}) {
+    ObstacleDistanceField f;
+    ASSERT_TRUE(f.compute(wall, 0.5, 1.0, gx, gy, c));
+    EXPECT_EQ(f.coarsening(), c);
+    // Around the wall's end at x = 30 m: hypot(20, 9.5) + 3 + hypot(20, 7.5) = 46.5 m; the octile metric
+    // (/ 1.0824) and the coarsening (up to c r / sqrt 2 at each end) take some of it back.
+    EXPECT_GT(f.lowerBound(20, 20), 34.0) << "coarsening " << c;
+    EXPECT_LE(f.lowerBound(20, 20), 46.5) << "coarsening " << c;
+    EXPECT_NEAR(f.lowerBound(gx, gy), 0.0, 1e-6);
+  }
+  std::vector<uint8_t> ring(W * W, 0);
+  for (int i = 40; i < 120; ++i) {
+    for (int t = 0; t < 4; ++t) {  // 1 m thick, on 1 m boundaries: x, y in [10, 11) and [29, 30) m
+      ring[(40 + t) * W + i] = ring[(116 + t) * W + i] = ring[i * W + 40 + t] = ring[i * W + 116 + t] = 1;
+    }
+  }
+  const OccupancyGrid sealed(W, W, 0.25, 0.0, 0.0, ring);
+  ObstacleDistanceField f;
+  ASSERT_TRUE(f.compute(sealed, 0.5, 1.0, 40, 40, 2));  // (20 m, 20 m), inside the ring
+  EXPECT_TRUE(std::isinf(f.lowerBound(4, 4)));
+  EXPECT_TRUE(std::isinf(f.lowerBound(9, 5)));  // between vertices of the coarse grid too
+  EXPECT_FALSE(std::isinf(f.lowerBound(30, 31)));
+  // A 0.5 m ring (thinner than the 1 m cells) sealed by the lattice-resolution components instead.
+  std::vector<uint8_t> thin(W * W, 0);
+  for (int i = 40; i < 120; ++i) {
+    for (int t = 0; t < 2; ++t) thin[(40 + t) * W + i] = thin[(118 + t) * W + i] = thin[i * W + 40 + t] = thin[i * W + 118 + t] = 1;
+  }
+  const OccupancyGrid thin_ring(W, W, 0.25, 0.0, 0.0, thin);
+  ASSERT_TRUE(f.compute(thin_ring, 0.5, 1.0, 40, 40, 2));
+  EXPECT_TRUE(std::isinf(f.lowerBound(4, 4)));
+  EXPECT_FALSE(std::isinf(f.lowerBound(30, 31)));
+  EXPECT_THROW(f.compute(sealed, 0.5, 1.0, 40, 40, 0), std::invalid_argument);
+  EXPECT_THROW(f.compute(sealed, 0.5, 1.0, 40, 40, 65), std::invalid_argument);
+}
+
 // A goal at the end of a dead-end pocket (open to the south, rig facing south, rear to the north wall) can
 // only be entered backward: prepare() with the checker sees that no forward motion into it is free, and
 // the directional bound over paths ending backward is tighter - and still below the true costs. Closing
@@ -354,6 +415,7 @@ TEST(InformedHeuristic, GoalInADeadEndIsEnteredBackwardOnly) {
   // isolates what the arrival restriction adds. `full` (all bounds) is checked for admissibility too.
   InformedHeuristicOptions no_lateral;
   no_lateral.lateral_offset_cells = 0;
+  no_lateral.obstacle_coarsening = 1;  // the pocket's 0.5 m walls; coarser fields would not see them
   InformedHeuristic h(s.set, eu, no_lateral);
   InformedHeuristic full(s.set, eu);
   const int W = 80;  // 20 m x 20 m, 0.25 m cells

@@ -90,6 +90,13 @@ struct InformedHeuristicOptions {
   /// u is the direction to the goal) for a linearly growing cost per estimate. 16 (22.5 degrees): the
   /// bound at the best of 16 is within cos(11.25 deg) = 98% of the distance term at the exact direction.
   int directions = 16;
+  /// Coarsening c of the obstacle field (obstacle_field.hpp): vertices every c-th lattice point. The
+  /// per-goal cost falls by c^2, the bound loses at most c r sqrt 2 and walls thinner than c r no longer
+  /// block it (nor seal a region off). Measured on the paper maps (r = 0.5 m), per-goal field time
+  /// c = 1: 1.1-1.9 ms, 2: 0.24-0.39 ms, 4: 0.06-0.12 ms, with the same expansions (the lateral and
+  /// directional bounds carry those scenarios). 2 (1 m cells): a quarter of the time, and walls of 1 m
+  /// and more still block.
+  int obstacle_coarsening = 2;
   /// Cross offsets P (cells) of the lateral bound (lateral_bound.hpp); 0 turns it off. Trade-off: memory
   /// (classes^2 x 3 x (2P + 1) floats) and construction time grow linearly with P; offsets beyond P get
   /// the bound of offset P. Measured on the paper library (r = 0.5 m; expansions open area / reverse

@@ -4,6 +4,8 @@
 //
 // Reported separately:
 //   BM_LibraryLoad             reading + validating the HDF5 library (once per process in a real system)
+//   BM_PlannerConstruction     the Planner on a loaded library: validation, motion set and the heuristic's
+//                              per-library bounds (directional D_u, lateral bound), once per process
 //   BM_MapPrecompute/<name>    per-map work: swept-footprint table (per resolution / origin phase) and the
 //                              collision checker (linear offsets + distance transform) for that map
 //   BM_Plan/<name>             one plan with everything per-map cached, 20 repetitions (use the median);
@@ -80,6 +82,13 @@ void BM_LibraryLoad(benchmark::State& st) {
   }
 }
 
+void BM_PlannerConstruction(benchmark::State& st) {
+  for (auto _ : st) {
+    Planner p(library());
+    benchmark::DoNotOptimize(p.primitives().size());
+  }
+}
+
 void BM_MapPrecompute(benchmark::State& st, const std::string& name) {
   const Loaded& sc = scenario(name);
   for (auto _ : st) {
@@ -131,6 +140,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   benchmark::RegisterBenchmark("BM_LibraryLoad", BM_LibraryLoad)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
+  benchmark::RegisterBenchmark("BM_PlannerConstruction", BM_PlannerConstruction)
+      ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3);
   for (const char* name : {"open_area", "reverse_parking", "parking_lot"}) {
     benchmark::RegisterBenchmark((std::string("BM_MapPrecompute/") + name).c_str(), BM_MapPrecompute, std::string(name))
         ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(1);

@@ -94,7 +94,11 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
   eager_opt.informed.heading_bound = false;
   eager_opt.informed.obstacle_distance = false;
   eager_opt.informed.directions = 0;
+  eager_opt.informed.lateral_offset_cells = 0;
   Planner eager(sh.lib_lut, eager_opt);
+  PlannerOptions fine_opt;  // the obstacle field at lattice resolution (the default is coarsened)
+  fine_opt.informed.obstacle_coarsening = 1;
+  Planner fine(sh.lib_lut, fine_opt);
   PlannerOptions nocache_opt;  // partial expansion without the f cache: every rescan recomputes
   nocache_opt.limits.expansion_cache_mb = 0.0;
   Planner nocache(sh.lib_lut, nocache_opt);
@@ -109,7 +113,7 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
     for (int gi = 0; gi < goals; ++gi) {
       const LatticeState goal = randomFreeState(rng, checker, n, n);
       const auto it = dist.find({goal.x, goal.y, goal.heading, goal.alpha});
-      for (Planner* p : {&eu, &lut, &eager, &nocache}) {
+      for (Planner* p : {&eu, &lut, &eager, &nocache, &fine}) {
         const PlanResult r = p->plan(grid, start, goal);
         if (it == dist.end()) {
           EXPECT_EQ(r.status, PlanStatus::kNoPath);
@@ -117,7 +121,7 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
           continue;
         }
         ASSERT_EQ(r.status, PlanStatus::kFound) << toString(r.status);
-        EXPECT_NEAR(r.cost, it->second, 1e-6) << (p == &eu ? "Euclidean" : p == &lut ? "look-up table" : p == &eager ? "eager" : "uncached") << " A* not optimal";
+        EXPECT_NEAR(r.cost, it->second, 1e-6) << (p == &eu ? "Euclidean" : p == &lut ? "look-up table" : p == &eager ? "eager" : p == &nocache ? "uncached" : "fine field") << " A* not optimal";
         checkPlan(sh.lib, grid, r, start, goal);
         ++found;
         for (std::size_t i = 1; i < r.motions.size(); ++i) switches += r.motions[i].direction != r.motions[i - 1].direction;

@@ -25,8 +25,11 @@
 ///    Hence  cost >= scale (q - p) . u + D_u[s][g]  for every u; the estimate is the max over K fixed
 ///    directions. It captures "the trailer faces away from the goal, so it must turn around AND cover the
 ///    distance": e.g. start facing away from a goal 146 m off gives ~146 m + the cost of a U-turn that
-///    makes no progress, where the max of the separate bounds gives only 146 m. D_u is computed once per
-///    library (K x starts small Dijkstras; ~ms).
+///    makes no progress, where the max of the separate bounds gives only 146 m. The nodes of that graph
+///    carry the last direction, so D_u is kept per direction of the motion that reached `from`
+///    (estimateAfter): a state reached forward whose cheapest way on is backward is charged the switch
+///    (reverse parking: 2348 -> 746 expansions). D_u is computed once per library (K x starts x 2 small
+///    Dijkstras; ~10 ms).
 ///
 /// 4. Goal arrival. Every plan ends with a collision-free motion into the goal state. prepare() checks,
 ///    on the map, every motion of the library that ends in the goal's (heading, alpha) from its
@@ -34,6 +37,11 @@
 ///    versa), and the directional bound is taken over paths ending that way: D_u[s][g][backward], which
 ///    charges the direction switch and the backward factor a goal in a dead-end slot forces. If none is
 ///    free, no plan exists: +infinity for every state but the goal.
+///
+/// 5. Lateral bound (LateralBound, lateral_bound.hpp): item 3 for the four axis directions, exact in the
+///    displacement across u as well, so that an aligned trailer beside its goal pays for the lane change.
+///    Outside the table's window it removes the long cost plateaus of aisles (parking lot: 6883 -> 122
+///    expansions, with items 3 and 4).
 
 #include <cstdint>
 #include <memory>
@@ -109,7 +117,8 @@ struct InformedHeuristicOptions {
   bool goal_arrival = true;
 };
 
-/// max(base estimate, heading bound, directional bound, obstacle distance) - the planner's heuristic.
+/// max(base estimate, heading bound, directional bound, lateral bound, obstacle distance) - the planner's
+/// heuristic.
 /// `base` is the look-up table or the Euclidean bound and must outlive this object. Where the table holds
 /// a value below its cost cap - the exact free-space optimum - the free-space bounds (Euclid, heading,
 /// directional) cannot add to it and are skipped: inside the window an estimate is one table read plus

@@ -208,6 +208,10 @@ int InformedHeuristic::goalArrival(const CollisionChecker& checker, const Lattic
   return 3;
 }
 
+void InformedHeuristic::prepareMap(const OccupancyGrid& grid) {
+  if (options_.obstacle_distance && axle_inside_trailer_) field_.prepareMap(grid, resolution_, options_.obstacle_coarsening);
+}
+
 bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& goal, const CollisionChecker* checker) {
   const uint64_t hash = grid.contentHash();
   if (!checker || !options_.goal_arrival) {

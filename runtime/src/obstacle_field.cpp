@@ -134,17 +134,29 @@ void ObstacleDistanceField::buildMasks(const OccupancyGrid& grid, double res, in
   }
 }
 
-bool ObstacleDistanceField::compute(const OccupancyGrid& grid, double lattice_res, double scale, int32_t gx, int32_t gy,
-                                    int coarsening) {
+namespace {
+void checkArguments(double lattice_res, int coarsening) {
   if (!(std::isfinite(lattice_res) && lattice_res > 0.0)) {
     throw std::invalid_argument("obstacle field: lattice resolution " + std::to_string(lattice_res) +
                                 " m must be positive");
   }
-  if (!(scale > 0.0 && scale <= 1.0)) {
-    throw std::invalid_argument("obstacle field: scale " + std::to_string(scale) + " must be in (0, 1]");
-  }
   if (coarsening < 1 || coarsening > 64) {
     throw std::invalid_argument("obstacle field: coarsening " + std::to_string(coarsening) + " must be in [1, 64]");
+  }
+}
+}  // namespace
+
+void ObstacleDistanceField::prepareMap(const OccupancyGrid& grid, double lattice_res, int coarsening) {
+  checkArguments(lattice_res, coarsening);
+  prepareMasks(grid, lattice_res * coarsening);
+  if (coarsening > 1) prepareLabels(grid, lattice_res);
+}
+
+bool ObstacleDistanceField::compute(const OccupancyGrid& grid, double lattice_res, double scale, int32_t gx, int32_t gy,
+                                    int coarsening) {
+  checkArguments(lattice_res, coarsening);
+  if (!(scale > 0.0 && scale <= 1.0)) {
+    throw std::invalid_argument("obstacle field: scale " + std::to_string(scale) + " must be in (0, 1]");
   }
   bound_.clear();
   sweeps_ = 0;

@@ -135,6 +135,10 @@ class InformedHeuristic final : public Heuristic {
   /// restriction (item 4 of the file comment). Returns true if the field was recomputed.
   bool prepare(const OccupancyGrid& grid, const LatticeState& goal, const CollisionChecker* checker = nullptr);
 
+  /// The per-map part of prepare() (the obstacle field's masks and components) for `grid`, cached while
+  /// it is unchanged; the planner calls it with its other per-map work.
+  void prepareMap(const OccupancyGrid& grid);
+
   double estimate(const LatticeState& from, const LatticeState& goal) const override;
   /// With the direction of the motion that reached `from` (the directional bound charges the switch).
   double estimateAfter(const LatticeState& from, int last, const LatticeState& goal) const override;

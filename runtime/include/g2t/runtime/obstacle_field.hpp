@@ -58,6 +58,10 @@ class ObstacleDistanceField {
   bool compute(const OccupancyGrid& grid, double lattice_resolution_m, double scale, int32_t goal_x, int32_t goal_y,
                int coarsening = 1);
 
+  /// The per-map part of compute() (edge masks, components), so that a later compute() on the same map
+  /// pays only for the goal: cached while the map is unchanged. Same arguments and exceptions as compute().
+  void prepareMap(const OccupancyGrid& grid, double lattice_resolution_m, int coarsening = 1);
+
   bool valid() const { return !bound_.empty(); }
 
   /// Lower bound (m) on the cost from lattice point (x, y) to the goal; +inf if no free path exists; 0

@@ -48,7 +48,7 @@ struct PlanResult {
   SearchStats stats;
   SnapResult start, goal;              ///< the lattice states planned between and how far snapping moved
   double footprint_build_s = 0.0;      ///< time spent (re)building the swept-footprint table, s
-  double map_prepare_s = 0.0;          ///< time spent preparing the collision checker for a new map, s
+  double map_prepare_s = 0.0;          ///< time spent on a new map's collision checker and obstacle-field masks, s
   double heuristic_prepare_s = 0.0;    ///< time spent on the obstacle-distance field for a new (map, goal), s
 };
 
@@ -67,10 +67,11 @@ class Planner {
   /// Forgets the per-goal cache (obstacle field) so that the next plan pays for it again; benchmarks.
   void forgetGoalCache() { heuristic_->forget(); }
   /// The per-map precomputation for `grid`: the swept-footprint table (built on first use for its
-  /// resolution and phase) and the collision checker for this grid (checkerFor), so that a following
-  /// plan() on the same grid pays only for planning. Returns the table.
+  /// resolution and phase), the collision checker and the obstacle field's masks for this grid
+  /// (checkerFor), so that a following plan() on the same grid pays only for planning. Returns the table.
   const SweptFootprints& footprintsFor(const OccupancyGrid& grid);
-  /// The collision checker for `grid` (footprint table and checker built on first use / map change).
+  /// The collision checker for `grid` (footprint table, checker and the heuristic's per-map part built
+  /// on first use / map change).
   const CollisionChecker& checkerFor(const OccupancyGrid& grid);
 
  private:

@@ -2,14 +2,17 @@
 
 #include "g2t/runtime/collision_checker.hpp"
 #include "g2t/runtime/lookup_heuristic.hpp"
+#include "parallel_for.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <queue>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 
 
@@ -75,15 +78,17 @@ InformedHeuristic::InformedHeuristic(const PrimitiveSet& set, const Heuristic& b
       for (int a = 0; a < set.alphaCount(); ++a) offsets.push_back(set.motionsBegin(h, a));
     }
     offsets.push_back(static_cast<uint32_t>(set.size()));
-    directional_ = std::make_unique<DirectionalBound>(set.library(), set.motions(), offsets, options.directions);
+    directional_ = std::make_unique<DirectionalBound>(set.library(), set.motions(), offsets, options.directions,
+                                                      options.construction_threads);
   }
-  if (options.lateral_offset_cells > 0) lateral_ = std::make_unique<LateralBound>(set, options.lateral_offset_cells);
+  if (options.lateral_offset_cells > 0) lateral_ = std::make_unique<LateralBound>(set, options.lateral_offset_cells, options.construction_threads);
   set_ = &set;
 }
 
 DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector<Motion>& motions,
-                                   const std::vector<uint32_t>& start_offsets, int directions)
+                                   const std::vector<uint32_t>& start_offsets, int directions, int threads)
     : k_(directions) {
+  if (threads <= 0) threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   if (directions < 1 || directions > 1024) {
     throw std::invalid_argument("directional bound: directions = " + std::to_string(directions) +
                                 " must be in [1, 1024]");
@@ -100,13 +105,7 @@ DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector
   d_.assign(static_cast<std::size_t>(k_) * starts_ * 3 * starts_ * 3, std::numeric_limits<float>::infinity());
   // Nodes: (start index, last direction 1 forward / 2 backward) = 2 * starts_, plus the source (none).
   const int nodes = 2 * starts_;
-  std::vector<double> dist(nodes);
-  std::vector<double> w(motions.size());
   std::vector<int> end_start(motions.size());
-  std::vector<int> motion_from(motions.size());
-  for (int s = 0; s < starts_; ++s) {
-    for (uint32_t m = start_offsets[s]; m < start_offsets[s + 1]; ++m) motion_from[m] = s;
-  }
   for (std::size_t m = 0; m < motions.size(); ++m) end_start[m] = motions[m].end_heading * alphas_ + motions[m].end_alpha;
   using Item = std::pair<double, int>;
   for (int k = 0; k < k_; ++k) {
@@ -115,57 +114,67 @@ DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector
     uy_[k] = std::sin(ang);
     sux_[k] = scale_res_ * ux_[k];
     suy_[k] = scale_res_ * uy_[k];
-    for (std::size_t m = 0; m < motions.size(); ++m) {
-      // >= 0 up to round-off (cost >= scale length >= scale |d|); clamped, see estimate() for the margin.
-      w[m] = std::max(0.0, motions[m].cost - scale_res_ * (motions[m].dx * ux_[k] + motions[m].dy * uy_[k]));
-    }
-    for (int src = 0; src < starts_; ++src) for (int last = 1; last < 3; ++last) {
-      // Layout [start][last][goal][arrival][direction]: an estimate reads K contiguous values. Arrival 0
-      // (any) includes the empty path (start class = goal class); 1 / 2 (the last motion forward /
-      // backward) need at least one motion - estimate() answers 0 for from == goal itself.
-      std::vector<double> best(static_cast<std::size_t>(starts_) * 3, kInf);
-      auto at = [&](int goal, int arrival) -> double& { return best[static_cast<std::size_t>(goal) * 3 + arrival]; };
-      at(src, 0) = 0.0;
-      std::fill(dist.begin(), dist.end(), kInf);
-      std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-      auto relaxFrom = [&](int s, int dir, double base) {
-        for (uint32_t m = start_offsets[s]; m < start_offsets[s + 1]; ++m) {
-          const int nd = motions[m].direction > 0 ? 1 : 2;
-          const double c = base + w[m] + ((dir != 0 && dir != nd) ? sw : 0.0);
-          const int n = 2 * end_start[m] + (nd - 1);
-          if (c < dist[n]) {
-            dist[n] = c;
-            open.push({c, n});
+  }
+  // One job per direction (each writes only its own k in d_).
+  detail::parallelFor(static_cast<std::size_t>(k_), threads, [&] {
+    auto scratch = std::make_shared<std::pair<std::vector<double>, std::vector<double>>>(
+        std::vector<double>(nodes), std::vector<double>(motions.size()));
+    return [&, scratch](std::size_t kk) {
+      const int k = static_cast<int>(kk);
+      std::vector<double>& dist = scratch->first;
+      std::vector<double>& w = scratch->second;
+      for (std::size_t m = 0; m < motions.size(); ++m) {
+        // >= 0 up to round-off (cost >= scale length >= scale |d|); clamped, see estimate() for the margin.
+        w[m] = std::max(0.0, motions[m].cost - scale_res_ * (motions[m].dx * ux_[k] + motions[m].dy * uy_[k]));
+      }
+      for (int src = 0; src < starts_; ++src) for (int last = 1; last < 3; ++last) {
+        // Layout [start][last][goal][arrival][direction]: an estimate reads K contiguous values. Arrival 0
+        // (any) includes the empty path (start class = goal class); 1 / 2 (the last motion forward /
+        // backward) need at least one motion - estimate() answers 0 for from == goal itself.
+        std::vector<double> best(static_cast<std::size_t>(starts_) * 3, kInf);
+        auto at = [&](int goal, int arrival) -> double& { return best[static_cast<std::size_t>(goal) * 3 + arrival]; };
+        at(src, 0) = 0.0;
+        std::fill(dist.begin(), dist.end(), kInf);
+        std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+        auto relaxFrom = [&](int s, int dir, double base) {
+          for (uint32_t m = start_offsets[s]; m < start_offsets[s + 1]; ++m) {
+            const int nd = motions[m].direction > 0 ? 1 : 2;
+            const double c = base + w[m] + ((dir != 0 && dir != nd) ? sw : 0.0);
+            const int n = 2 * end_start[m] + (nd - 1);
+            if (c < dist[n]) {
+              dist[n] = c;
+              open.push({c, n});
+            }
           }
+        };
+        relaxFrom(src, last, 0.0);
+        while (!open.empty()) {
+          const auto [c, n] = open.top();
+          open.pop();
+          if (c != dist[n]) continue;
+          at(n / 2, 0) = std::min(at(n / 2, 0), c);
+          at(n / 2, n % 2 + 1) = std::min(at(n / 2, n % 2 + 1), c);
+          relaxFrom(n / 2, n % 2 + 1, c);
         }
-      };
-      relaxFrom(src, last, 0.0);
-      while (!open.empty()) {
-        const auto [c, n] = open.top();
-        open.pop();
-        if (c != dist[n]) continue;
-        at(n / 2, 0) = std::min(at(n / 2, 0), c);
-        at(n / 2, n % 2 + 1) = std::min(at(n / 2, n % 2 + 1), c);
-        relaxFrom(n / 2, n % 2 + 1, c);
-      }
-      for (int goal = 0; goal < starts_; ++goal) {
-        for (int arrival = 0; arrival < 3; ++arrival) {
-          d_[(((static_cast<std::size_t>(src) * 3 + last) * starts_ + goal) * 3 + arrival) * k_ + k] =
-              floatDown(at(goal, arrival));
-        }
-      }
-      if (last == 2) {  // no previous direction: the first motion is free either way, the min of the two
         for (int goal = 0; goal < starts_; ++goal) {
           for (int arrival = 0; arrival < 3; ++arrival) {
-            auto slot = [&](int l) -> float& {
-              return d_[(((static_cast<std::size_t>(src) * 3 + l) * starts_ + goal) * 3 + arrival) * k_ + k];
-            };
-            slot(0) = std::min(slot(1), slot(2));
+            d_[(((static_cast<std::size_t>(src) * 3 + last) * starts_ + goal) * 3 + arrival) * k_ + k] =
+                floatDown(at(goal, arrival));
+          }
+        }
+        if (last == 2) {  // no previous direction: the first motion is free either way, the min of the two
+          for (int goal = 0; goal < starts_; ++goal) {
+            for (int arrival = 0; arrival < 3; ++arrival) {
+              auto slot = [&](int l) -> float& {
+                return d_[(((static_cast<std::size_t>(src) * 3 + l) * starts_ + goal) * 3 + arrival) * k_ + k];
+              };
+              slot(0) = std::min(slot(1), slot(2));
+            }
           }
         }
       }
-    }
-  }
+    };
+  });
 }
 
 double DirectionalBound::estimate(const LatticeState& from, const LatticeState& goal, int arrival, int last) const {

@@ -5,12 +5,14 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <queue>
+#include <memory>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <utility>
 
+#include "parallel_for.hpp"
 #include "g2t/model/lattice.hpp"
 
 namespace g2t::runtime {
@@ -36,7 +38,8 @@ model::GridSymmetry rotation(int k) { return model::gridSymmetries()[static_cast
 
 }  // namespace
 
-LateralBound::LateralBound(const PrimitiveSet& set, int max_offset_cells) : p_(max_offset_cells) {
+LateralBound::LateralBound(const PrimitiveSet& set, int max_offset_cells, int threads)
+    : p_(max_offset_cells), threads_(threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {
   if (max_offset_cells < 1 || max_offset_cells > 4096) {
     throw std::invalid_argument("lateral bound: max_offset_cells = " + std::to_string(max_offset_cells) +
                                 " must be in [1, 4096]");
@@ -139,29 +142,33 @@ std::vector<float> LateralBound::build(const PrimitiveSet& set, int k) const {
   }
   std::vector<float> out(static_cast<std::size_t>(C) * 3 * C * W, kInfF);
   const std::size_t nodes = static_cast<std::size_t>(C) * 2 * W;
-  std::vector<double> dist(nodes);
+  auto node = [&](uint32_t c2, int p) { return static_cast<uint32_t>(c2 * W + (p + P)); };
+  // The searches: (start, last direction) for every start that is not the mirror image of a lower one.
+  std::vector<std::pair<int, int>> jobs;
+  for (int sc = 0; sc < C; ++sc) {
+    if (mirrored && mirror(sc) < sc) continue;
+    for (int last = 1; last <= 2; ++last) jobs.push_back({sc, last});
+  }
   // Label-correcting search over buckets of width kBucket m (Dial's algorithm, but a node improved
   // inside the bucket being scanned is appended and scanned again, so the result is exact although
   // weights below the width exist); the last bucket takes every larger cost. ~3x faster than a binary
-  // heap here.
+  // heap here. Each job writes its own rows of `out`.
   constexpr double kBucket = 0.25;
   constexpr std::size_t kBuckets = 2048;
-  std::vector<std::vector<uint32_t>> bucket(kBuckets);
-  std::vector<double> scanned(nodes);  // the cost a node was last scanned at
-  auto node = [&](uint32_t c2, int p) { return static_cast<uint32_t>(c2 * W + (p + P)); };
-  for (int sc = 0; sc < C; ++sc) {
-    if (mirrored && mirror(sc) < sc) {  // the mirror image of a start already searched
-      const int ms = mirror(sc);
-      for (int last = 0; last < 3; ++last) {
-        for (int gc = 0; gc < C; ++gc) {
-          float* row = out.data() + ((static_cast<std::size_t>(sc) * 3 + last) * C + gc) * W;
-          const float* img = out.data() + ((static_cast<std::size_t>(ms) * 3 + last) * C + mirror(gc)) * W;
-          for (int q = 0; q < W; ++q) row[q] = img[W - 1 - q];
-        }
-      }
-      continue;
-    }
-    for (int last = 1; last <= 2; ++last) {
+  detail::parallelFor(jobs.size(), threads_, [&] {
+    struct Scratch {
+      std::vector<double> dist, scanned;  // scanned: the cost a node was last scanned at
+      std::vector<std::vector<uint32_t>> bucket;
+    };
+    auto ws = std::make_shared<Scratch>();
+    ws->dist.resize(nodes);
+    ws->scanned.resize(nodes);
+    ws->bucket.resize(kBuckets);
+    return [&, ws](std::size_t j) {
+      const auto [sc, last] = jobs[j];
+      std::vector<double>& dist = ws->dist;
+      std::vector<double>& scanned = ws->scanned;
+      auto& bucket = ws->bucket;
       std::fill(dist.begin(), dist.end(), std::numeric_limits<double>::infinity());
       std::fill(scanned.begin(), scanned.end(), -1.0);
       const uint32_t s0 = node(static_cast<uint32_t>(sc * 2 + (last - 1)), 0);
@@ -198,6 +205,18 @@ std::vector<float> LateralBound::build(const PrimitiveSet& set, int k) const {
         for (int q = -P; q <= P; ++q) {
           row[q + P] = floatDown(std::min(dist[node(static_cast<uint32_t>(gc * 2), q)],
                                           dist[node(static_cast<uint32_t>(gc * 2 + 1), q)]));
+        }
+      }
+    };
+  });
+  for (int sc = 0; sc < C; ++sc) {
+    if (mirrored && mirror(sc) < sc) {  // the mirror image of a start already searched
+      const int ms = mirror(sc);
+      for (int last = 1; last < 3; ++last) {
+        for (int gc = 0; gc < C; ++gc) {
+          float* row = out.data() + ((static_cast<std::size_t>(sc) * 3 + last) * C + gc) * W;
+          const float* img = out.data() + ((static_cast<std::size_t>(ms) * 3 + last) * C + mirror(gc)) * W;
+          for (int q = 0; q < W; ++q) row[q] = img[W - 1 - q];
         }
       }
     }

@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "footprint_blocks.hpp"
-#include "footprint_parallel.hpp"
+#include "parallel_for.hpp"
 #include "footprint_raster.hpp"
 #include "footprint_symmetry.hpp"
 

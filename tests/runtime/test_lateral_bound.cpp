@@ -1,6 +1,7 @@
 // LateralBound against exact free-space Dijkstra costs, from every start direction.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -99,6 +100,35 @@ TEST(LateralBound, ChargesTheLaneChangeThatTheDirectionalBoundMisses) {
   EXPECT_GT(lat, dir + 0.2) << "lateral " << lat << " vs directional " << dir;
   // Same offset reached by a lateral-free path: no lane change, both bounds see the straight 30 m.
   EXPECT_NEAR(b.estimate(from, 0, LatticeState{60, 0, 0, 1}), 30.0, 1e-3);
+}
+
+TEST(LateralBound, SameBoundsForAnyThreadCount) {
+  const g2t::schema::Library lib = synth::makeSyntheticLibrary();
+  const PrimitiveSet set(lib);
+  const LateralBound one(set, 12, 1), two(set, 12, 2);
+  std::vector<uint32_t> offsets;  // the directional bound's construction is threaded the same way
+  for (int h = 0; h < set.headingCount(); ++h) {
+    for (int a = 0; a < set.alphaCount(); ++a) offsets.push_back(set.motionsBegin(h, a));
+  }
+  offsets.push_back(static_cast<uint32_t>(set.size()));
+  const DirectionalBound d1(lib, set.motions(), offsets, 16, 1), d2(lib, set.motions(), offsets, 16, 2);
+  int finite = 0;
+  for (int h = 0; h < set.headingCount(); h += 3) {
+    for (int gh = 0; gh < set.headingCount(); gh += 5) {
+      for (int x = -30; x <= 30; x += 7) {
+        for (int y = -30; y <= 30; y += 5) {
+          for (int last : {0, 1, 2}) {
+            const LatticeState from{0, 0, static_cast<int16_t>(h), 0}, goal{x, y, static_cast<int16_t>(gh), 2};
+            const double a = one.estimate(from, last, goal), b = two.estimate(from, last, goal);
+            ASSERT_EQ(a, b) << "heading " << h << " -> " << gh << " at (" << x << ", " << y << "), last " << last;
+            ASSERT_EQ(d1.estimate(from, goal, 0, last), d2.estimate(from, goal, 0, last));
+            finite += std::isfinite(a) ? 1 : 0;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(finite, 1000);
 }
 
 TEST(LateralBound, RejectsBadOffsetRange) {

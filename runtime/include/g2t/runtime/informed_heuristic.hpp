@@ -67,9 +67,10 @@ double maxHeadingRate(const schema::Library& lib);
 /// The directional potential bound (file comment, item 3).
 class DirectionalBound {
  public:
-  /// `directions`: K >= 1 equally spaced unit vectors u_k (angle 2 pi k / K).
+  /// `directions`: K >= 1 equally spaced unit vectors u_k (angle 2 pi k / K). `threads`: workers over
+  /// the directions (0: one per hardware thread); the bound is the same for any count.
   DirectionalBound(const schema::Library& lib, const std::vector<Motion>& motions,
-                   const std::vector<uint32_t>& start_offsets, int directions);
+                   const std::vector<uint32_t>& start_offsets, int directions, int threads = 1);
   /// Lower bound on the cost from `from` to `goal`, m (+infinity if the goal's (heading, alpha) cannot
   /// be reached from `from`'s at all). `arrival`: 0 any last motion, 1 only forward, 2 only backward
   /// (the minimum D_u over paths whose last motion has that direction). `last`: the direction of the
@@ -112,6 +113,9 @@ struct InformedHeuristicOptions {
   /// 64: 53 / 77 / 122, 96: 49 / 74 / 121. 64 cells (32 m) is where it levels off: 3.4 MB, ~0.2 s of
   /// Planner construction.
   int lateral_offset_cells = 64;
+  /// Worker threads for constructing the directional and lateral bounds (0: one per hardware thread);
+  /// the bounds are the same for any count. 1 keeps the constructor on the calling thread.
+  int construction_threads = 0;
   /// Goal arrival restriction (item 4; needs the directional bound and a checker in prepare()): ~100
   /// collision checks per goal, worth it whenever obstacles decide how the goal must be entered.
   bool goal_arrival = true;

@@ -39,7 +39,9 @@ class LateralBound {
   /// `max_offset_cells` = P >= 1 (std::invalid_argument otherwise). Trade-off: memory and construction
   /// time grow linearly with P (classes^2 x 3 x (2P + 1) floats per table); offsets beyond P get the
   /// bound of offset P, which is weaker but still valid.
-  LateralBound(const PrimitiveSet& set, int max_offset_cells);
+  /// `threads`: workers for the construction's searches (0: one per hardware thread); the table is
+  /// identical for any count.
+  LateralBound(const PrimitiveSet& set, int max_offset_cells, int threads = 0);
 
   /// Lower bound on the cost from `from` (reached by a motion of direction `last`: 0 none, 1 forward,
   /// 2 backward) to `goal`, m; +infinity if the goal's class cannot be reached at all.
@@ -51,7 +53,7 @@ class LateralBound {
   std::size_t bytes() const;
 
  private:
-  int p_ = 0, classes_ = 0, alphas_ = 0, headings_ = 0;
+  int p_ = 0, threads_ = 1, classes_ = 0, alphas_ = 0, headings_ = 0;
   double scale_res_ = 0.0;
   // Per direction k (u = rotation by k * 90 degrees of +x): heading index after rotating the query by
   // -k * 90 degrees, [k][heading].

@@ -1,7 +1,8 @@
 #pragma once
-// A minimal parallel loop for the swept-footprint build (internal): items are handed out in chunks
-// from an atomic counter; each worker makes its own scratch state; the first exception a worker
-// throws is rethrown on the calling thread after all workers have stopped.
+// A minimal parallel loop for the runtime's per-library and per-map builds (swept footprints, the
+// heuristic's bounds; internal): items are handed out in chunks from an atomic counter; each worker makes
+// its own scratch state; the first exception a worker throws is rethrown on the calling thread after all
+// workers have stopped.
 
 #include <algorithm>
 #include <atomic>

@@ -1,5 +1,7 @@
 #include "g2t/runtime/astar.hpp"
 
+#include "float_bounds.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,11 +34,6 @@ struct Later {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// The largest float <= v (+inf stays +inf): a cached f that never exceeds the exact one.
-float floatBelow(double v) {
-  const float f = static_cast<float>(v);
-  return static_cast<double>(f) > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
-}
 
 void checkState(const PrimitiveSet& set, const LatticeState& s, const char* which) {
   if (s.heading < 0 || s.heading >= set.headingCount() || s.alpha < 0 || s.alpha >= set.alphaCount() ||
@@ -239,7 +236,7 @@ PlanStatus AStarSearch::searchLazy(const CollisionChecker& checker, const Lattic
       if (first || !fc) {
         f = g2 + heuristic_->estimateAfter(ns, nd, goal);
         v = f;
-        if (fc) v = fc[m - m_begin] = floatBelow(f);
+        if (fc) v = fc[m - m_begin] = detail::floatDown(f);  // never above the exact f
       } else {
         v = fc[m - m_begin];
       }

@@ -2,6 +2,7 @@
 
 #include "g2t/runtime/collision_checker.hpp"
 #include "g2t/runtime/lookup_heuristic.hpp"
+#include "float_bounds.hpp"
 #include "parallel_for.hpp"
 
 #include <algorithm>
@@ -21,11 +22,6 @@ namespace g2t::runtime {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// The largest float <= v (+inf stays +inf): a stored bound that never exceeds the exact one.
-float floatDown(double v) {
-  const float f = static_cast<float>(v);
-  return static_cast<double>(f) > v ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
-}
 }  // namespace
 
 double maxHeadingRate(const schema::Library& lib) {
@@ -73,28 +69,24 @@ InformedHeuristic::InformedHeuristic(const PrimitiveSet& set, const Heuristic& b
                                      const InformedHeuristicOptions& options)
     : InformedHeuristic(set.library(), base, options) {
   if (options.directions > 0) {
-    std::vector<uint32_t> offsets;
-    for (int h = 0; h < set.headingCount(); ++h) {
-      for (int a = 0; a < set.alphaCount(); ++a) offsets.push_back(set.motionsBegin(h, a));
-    }
-    offsets.push_back(static_cast<uint32_t>(set.size()));
-    directional_ = std::make_unique<DirectionalBound>(set.library(), set.motions(), offsets, options.directions,
-                                                      options.construction_threads);
+    directional_ = std::make_unique<DirectionalBound>(set, options.directions, options.construction_threads);
   }
-  if (options.lateral_offset_cells > 0) lateral_ = std::make_unique<LateralBound>(set, options.lateral_offset_cells, options.construction_threads);
+  if (options.lateral_offset_cells > 0) {
+    lateral_ = std::make_unique<LateralBound>(set, options.lateral_offset_cells, options.construction_threads);
+  }
   set_ = &set;
 }
 
-DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector<Motion>& motions,
-                                   const std::vector<uint32_t>& start_offsets, int directions, int threads)
-    : k_(directions) {
+DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int threads) : k_(directions) {
   if (threads <= 0) threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   if (directions < 1 || directions > 1024) {
     throw std::invalid_argument("directional bound: directions = " + std::to_string(directions) +
                                 " must be in [1, 1024]");
   }
-  alphas_ = lib.lattice.alphaCount();
-  starts_ = static_cast<int>(start_offsets.size()) - 1;
+  const schema::Library& lib = set.library();
+  const std::vector<Motion>& motions = set.motions();
+  alphas_ = set.alphaCount();
+  starts_ = set.headingCount() * alphas_;  // start s = heading * alphas_ + alpha
   const double scale = std::min(1.0, lib.cost.backward_factor);
   scale_res_ = scale * lib.lattice.resolution_m;
   const double sw = lib.cost.direction_switch_cost;
@@ -137,7 +129,8 @@ DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector
         std::fill(dist.begin(), dist.end(), kInf);
         std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
         auto relaxFrom = [&](int s, int dir, double base) {
-          for (uint32_t m = start_offsets[s]; m < start_offsets[s + 1]; ++m) {
+          for (uint32_t m = set.motionsBegin(s / alphas_, s % alphas_); m < set.motionsEnd(s / alphas_, s % alphas_);
+               ++m) {
             const int nd = motions[m].direction > 0 ? 1 : 2;
             const double c = base + w[m] + ((dir != 0 && dir != nd) ? sw : 0.0);
             const int n = 2 * end_start[m] + (nd - 1);
@@ -159,7 +152,7 @@ DirectionalBound::DirectionalBound(const schema::Library& lib, const std::vector
         for (int goal = 0; goal < starts_; ++goal) {
           for (int arrival = 0; arrival < 3; ++arrival) {
             d_[(((static_cast<std::size_t>(src) * 3 + last) * starts_ + goal) * 3 + arrival) * k_ + k] =
-                floatDown(at(goal, arrival));
+                detail::floatDown(at(goal, arrival));
           }
         }
         if (last == 2) {  // no previous direction: the first motion is free either way, the min of the two
@@ -253,7 +246,7 @@ double InformedHeuristic::estimateAfter(const LatticeState& from, int last, cons
   double e = 0.0;
   const double t = table_ ? table_->tableValue(from, goal) : kInf;
   if (t < exact_below_) {
-    e = t;  // the exact free-space optimum: no free-space bound on any arrival can add to it
+    e = t;  // the exact free-space optimum: only the last direction or an arrival restriction can add to it
     if ((arrival != 0 || last != 0) && directional_) e = std::max(e, directional_->estimate(from, goal, arrival, last));
   } else {
     e = base_->estimate(from, goal);

@@ -12,6 +12,7 @@
 #include <tuple>
 #include <utility>
 
+#include "float_bounds.hpp"
 #include "parallel_for.hpp"
 #include "g2t/model/lattice.hpp"
 
@@ -20,12 +21,6 @@ namespace g2t::runtime {
 namespace {
 
 constexpr float kInfF = std::numeric_limits<float>::infinity();
-
-// The largest float <= v (+inf stays +inf).
-float floatDown(double v) {
-  const float f = static_cast<float>(v);
-  return static_cast<double>(f) > v ? std::nextafter(f, -kInfF) : f;
-}
 
 struct Edge {
   uint32_t end2;  // end class * 2 + (direction bit: 0 forward, 1 backward)
@@ -58,6 +53,7 @@ LateralBound::LateralBound(const PrimitiveSet& set, int max_offset_cells, int th
     hmap.clear();
   }
   if (!hmap.empty()) hflip_.assign(hmap.begin() + 4 * headings_, hmap.begin() + 5 * headings_);
+  for (int k = 0; k < 4; ++k) unrotation_[k] = rotation(4 - k);
   for (int k = 0; k < 4; ++k) {
     if (k > 0 && hmap.empty()) break;
     unrotate_[k].resize(headings_);
@@ -101,7 +97,7 @@ std::vector<float> LateralBound::build(const PrimitiveSet& set, int k) const {
   const double sw = set.library().cost.direction_switch_cost;
   // The motions seen from a frame rotated by -k * 90 degrees (u = +x there), cheapest per
   // (start, end, direction, dy) in reduced weight.
-  const model::GridSymmetry inv = rotation(4 - k);
+  const model::GridSymmetry& inv = unrotation_[k];
   std::vector<std::vector<Edge>> edges(C);
   bool mirrored = false;
   auto mirror = [&](int c) { return hflip_[c / alphas_] * alphas_ + (alphas_ - 1 - c % alphas_); };
@@ -204,7 +200,7 @@ std::vector<float> LateralBound::build(const PrimitiveSet& set, int k) const {
       for (int gc = 0; gc < C; ++gc) {
         float* row = out.data() + ((static_cast<std::size_t>(sc) * 3 + last) * C + gc) * W;
         for (int q = -P; q <= P; ++q) {
-          row[q + P] = floatDown(std::min(dist[node(static_cast<uint32_t>(gc * 2), q)],
+          row[q + P] = detail::floatDown(std::min(dist[node(static_cast<uint32_t>(gc * 2), q)],
                                           dist[node(static_cast<uint32_t>(gc * 2 + 1), q)]));
         }
       }
@@ -238,13 +234,8 @@ double LateralBound::estimate(const LatticeState& from, int last, const LatticeS
   double best = 0.0;
   for (int k = 0; k < 4 && !unrotate_[k].empty(); ++k) {
     // The query seen from the frame rotated by -k * 90 degrees: u = +x there.
-    int ux = 0, vy = 0;
-    switch (k) {
-      case 0: ux = dx; vy = dy; break;
-      case 1: ux = dy; vy = -dx; break;
-      case 2: ux = -dx; vy = -dy; break;
-      default: ux = -dy; vy = dx; break;
-    }
+    const model::GridVec d_rot = unrotation_[k].apply({dx, dy});
+    const int ux = d_rot.x, vy = d_rot.y;
     const int sc = unrotate_[k][from.heading] * alphas_ + from.alpha;
     const int gc = unrotate_[k][goal.heading] * alphas_ + goal.alpha;
     const std::vector<float>& t = tables_[tables_.size() == 1 ? 0 : static_cast<std::size_t>(k)];

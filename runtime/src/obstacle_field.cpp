@@ -1,5 +1,7 @@
 #include "g2t/runtime/obstacle_field.hpp"
 
+#include "float_bounds.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -154,30 +156,25 @@ void ObstacleDistanceField::prepareMap(const OccupancyGrid& grid, double lattice
 
 bool ObstacleDistanceField::compute(const OccupancyGrid& grid, double lattice_res, double scale, int32_t gx, int32_t gy,
                                     int coarsening) {
-  checkArguments(lattice_res, coarsening);
   if (!(scale > 0.0 && scale <= 1.0)) {
     throw std::invalid_argument("obstacle field: scale " + std::to_string(scale) + " must be in (0, 1]");
   }
+  prepareMap(grid, lattice_res, coarsening);  // validates the rest; cached while the map is unchanged
   bound_.clear();
   sweeps_ = 0;
   c_ = coarsening;
   const double res = lattice_res * c_;  // vertex spacing, m
-  prepareMasks(grid, res);
   corner_.assign(static_cast<std::size_t>(c_) * c_ * 4, 0.0f);
   for (int fy = 0; fy < c_; ++fy) {
     for (int fx = 0; fx < c_; ++fx) {
       for (int k = 0; k < 4; ++k) {
         const double dm = scale * lattice_res * std::hypot(fx - (k & 1) * c_, fy - (k >> 1) * c_);
-        const double up = dm * (1.0 + 1e-9) + 1e-9;
-        float f = static_cast<float>(up);
-        if (static_cast<double>(f) < up) f = std::nextafter(f, std::numeric_limits<float>::infinity());
-        corner_[(static_cast<std::size_t>(fy) * c_ + fx) * 4 + k] = f;
+        corner_[(static_cast<std::size_t>(fy) * c_ + fx) * 4 + k] = detail::floatUp(dm * (1.0 + 1e-9) + 1e-9);
       }
     }
   }
   goal_label_ = 0;
   if (c_ > 1) {  // connectivity at lattice resolution: what the coarse cells cannot see (thin walls)
-    prepareLabels(grid, lattice_res);
     const int32_t ix = gx - lx0_, iy = gy - ly0_;
     if (ix < 0 || iy < 0 || ix >= lnx_ || iy >= lny_) return false;
     goal_label_ = label_[static_cast<std::size_t>(iy) * lnx_ + ix];
@@ -254,9 +251,7 @@ bool ObstacleDistanceField::compute(const OccupancyGrid& grid, double lattice_re
   for (std::size_t v = 0; v < V; ++v) {
     double b = d[v] * to_m;
     if (b < kInf) b -= 1e-9 * (1.0 + std::abs(b));
-    float f = static_cast<float>(b);
-    if (b < kInf && static_cast<double>(f) > b) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-    bound_[v] = f;
+    bound_[v] = detail::floatDown(b);
   }
   return true;
 }

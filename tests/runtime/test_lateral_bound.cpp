@@ -87,12 +87,7 @@ TEST(LateralBound, ChargesTheLaneChangeThatTheDirectionalBoundMisses) {
   const g2t::schema::Library lib = synth::makeSyntheticLibrary();
   const PrimitiveSet set(lib);
   const LateralBound b(set, 40);
-  std::vector<uint32_t> offsets;
-  for (int h = 0; h < set.headingCount(); ++h) {
-    for (int a = 0; a < set.alphaCount(); ++a) offsets.push_back(set.motionsBegin(h, a));
-  }
-  offsets.push_back(static_cast<uint32_t>(set.size()));
-  const DirectionalBound d(lib, set.motions(), offsets, 16);
+  const DirectionalBound d(set, 16);
   // Heading 0 (+x), straight, 4 m beside a goal 30 m ahead with the same heading: the trailer must turn
   // away and back. Far outside any look-up table.
   const LatticeState from{0, 0, 0, 1}, goal{60, 8, 0, 1};
@@ -106,12 +101,7 @@ TEST(LateralBound, SameBoundsForAnyThreadCount) {
   const g2t::schema::Library lib = synth::makeSyntheticLibrary();
   const PrimitiveSet set(lib);
   const LateralBound one(set, 12, 1), two(set, 12, 2);
-  std::vector<uint32_t> offsets;  // the directional bound's construction is threaded the same way
-  for (int h = 0; h < set.headingCount(); ++h) {
-    for (int a = 0; a < set.alphaCount(); ++a) offsets.push_back(set.motionsBegin(h, a));
-  }
-  offsets.push_back(static_cast<uint32_t>(set.size()));
-  const DirectionalBound d1(lib, set.motions(), offsets, 16, 1), d2(lib, set.motions(), offsets, 16, 2);
+  const DirectionalBound d1(set, 16, 1), d2(set, 16, 2);  // its construction is threaded the same way
   int finite = 0;
   for (int h = 0; h < set.headingCount(); h += 3) {
     for (int gh = 0; gh < set.headingCount(); gh += 5) {

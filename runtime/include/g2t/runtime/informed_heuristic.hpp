@@ -67,10 +67,10 @@ double maxHeadingRate(const schema::Library& lib);
 /// The directional potential bound (file comment, item 3).
 class DirectionalBound {
  public:
-  /// `directions`: K >= 1 equally spaced unit vectors u_k (angle 2 pi k / K). `threads`: workers over
-  /// the directions (0: one per hardware thread); the bound is the same for any count.
-  DirectionalBound(const schema::Library& lib, const std::vector<Motion>& motions,
-                   const std::vector<uint32_t>& start_offsets, int directions, int threads = 1);
+  /// Over the motions of `set`. `directions`: K >= 1 equally spaced unit vectors u_k (angle 2 pi k / K).
+  /// `threads`: workers over the directions (0: one per hardware thread); the bound is the same for any
+  /// count.
+  DirectionalBound(const PrimitiveSet& set, int directions, int threads = 1);
   /// Lower bound on the cost from `from` to `goal`, m (+infinity if the goal's (heading, alpha) cannot
   /// be reached from `from`'s at all). `arrival`: 0 any last motion, 1 only forward, 2 only backward
   /// (the minimum D_u over paths whose last motion has that direction). `last`: the direction of the

@@ -29,6 +29,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "g2t/model/lattice.hpp"
 #include "g2t/runtime/lattice_state.hpp"
 #include "g2t/runtime/primitive_set.hpp"
 
@@ -58,6 +59,7 @@ class LateralBound {
   // Per direction k (u = rotation by k * 90 degrees of +x): heading index after rotating the query by
   // -k * 90 degrees, [k][heading].
   std::array<std::vector<int>, 4> unrotate_;
+  std::array<model::GridSymmetry, 4> unrotation_;  // [k]: rotation by -k * 90 degrees
   std::vector<int> hflip_;  // heading under the reflection y -> -y; empty if the set is not closed
   std::vector<std::vector<float>> tables_;  // [table][start][last][goal][p + P]
   std::vector<float> build(const PrimitiveSet& set, int k) const;

@@ -147,8 +147,12 @@ class InformedHeuristic final : public Heuristic {
   /// With the direction of the motion that reached `from` (the directional bound charges the switch).
   double estimateAfter(const LatticeState& from, int last, const LatticeState& goal) const override;
 
-  /// Drops the cached obstacle field (the next prepare() recomputes it); for benchmarks.
-  void forget() { field_for_goal_ = false; }
+  /// Drops the per-goal caches - obstacle field and goal-arrival check - so that the next prepare()
+  /// recomputes both; for benchmarks.
+  void forget() {
+    field_for_goal_ = false;
+    arrival_for_goal_ = false;
+  }
 
   double headingRate() const { return kappa_; }
   const ObstacleDistanceField& field() const { return field_; }

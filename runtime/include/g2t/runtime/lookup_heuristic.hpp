@@ -36,11 +36,8 @@ class LookupTableHeuristic final : public Heuristic {
   /// The table value alone (infinity outside the radius or where the table has none).
   double tableValue(const LatticeState& from, const LatticeState& goal) const;
 
-  /// Table radius R, lattice cells.
-  int32_t radius() const { return radius_; }
   /// The table's cost cut-off C, m (0 = unknown): a value below C is the exact free-space optimum.
   double costCap() const { return table_->cost_cap_m; }
-
 
  private:
   struct StartMap {

@@ -64,7 +64,8 @@ class Planner {
 
   const PrimitiveSet& primitives() const { return set_; }
   const Heuristic& heuristic() const { return *heuristic_; }
-  /// Forgets the per-goal cache (obstacle field) so that the next plan pays for it again; benchmarks.
+  /// Forgets the per-goal caches (obstacle field, goal-arrival check) so that the next plan pays for them
+  /// again; benchmarks.
   void forgetGoalCache() { heuristic_->forget(); }
   /// The per-map precomputation for `grid`: the swept-footprint table (built on first use for its
   /// resolution and phase), the collision checker and the obstacle field's masks for this grid

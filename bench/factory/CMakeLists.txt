@@ -16,3 +16,7 @@ add_dependencies(factory_speedup lattice-factory)
 # One OCP solve for typical transitions (Google Benchmark).
 add_executable(bench_ocp bench_ocp.cpp)
 target_link_libraries(bench_ocp PRIVATE g2t_ocp g2t_warnings benchmark::benchmark)
+
+# The heuristic table of a library file rebuilt and compared bit for bit with the stored one.
+add_executable(bench_heuristic_table bench_heuristic_table.cpp)
+target_link_libraries(bench_heuristic_table PRIVATE g2t_factory g2t_schema g2t_warnings)

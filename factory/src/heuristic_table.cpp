@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <queue>
 #include <sstream>
 #include <stdexcept>
@@ -206,12 +207,12 @@ struct Workspace {
   std::vector<std::vector<uint32_t>> bucket;
 };
 
-// The capped Dijkstra of one slab, written into `out` (H * A * W * W floats, [end state][dy][dx]).
-void fillSlab(const SlabShared& sh, int start, Workspace& ws,
-              float* out) {
+// The Dijkstra of one slab capped at `cap` (<= sh.cap), written into `out` (H * A * W * W floats, [end
+// state][dy][dx]) as min(cost, cap). Returns the largest value written.
+double fillSlab(const SlabShared& sh, int start, double cap, Workspace& ws, float* out) {
   const int HA = sh.HA, R = sh.R, B = sh.B, Wb = sh.Wb, S = 2 * HA;
-  const double cap = sh.cap, sw = sh.sw;
-  const double unset = cap * 2 + 1.0;
+  const double sw = sh.sw;
+  const double unset = sh.cap * 2 + 1.0;
   const std::size_t n = static_cast<std::size_t>(Wb) * Wb * HA * 2;
   if (ws.dist.size() != n) {
     ws.dist.assign(n, unset);
@@ -283,11 +284,13 @@ void fillSlab(const SlabShared& sh, int start, Workspace& ws,
   }
   // Layout of one slab (schema::HeuristicTable::index): [end state][dy][dx].
   const std::size_t W = 2 * static_cast<std::size_t>(R) + 1;
+  double largest = 0.0;
   for (int h = 0; h < HA; ++h) {
     float* plane = out + static_cast<std::size_t>(h) * W * W;
     for (int y = -R; y <= R; ++y) {
       for (int x = -R; x <= R; ++x) {
         const double d = std::min({dist[index(x, y, h, 0)], dist[index(x, y, h, 1)], cap});
+        largest = std::max(largest, d);
         plane[static_cast<std::size_t>(y + R) * W + static_cast<std::size_t>(x + R)] = static_cast<float>(d);
       }
     }
@@ -297,6 +300,24 @@ void fillSlab(const SlabShared& sh, int start, Workspace& ws,
     done[u] = 0;
   }
   ws.touched.clear();
+  return largest;
+}
+
+// One slab exactly as capped at sh.cap, through a rising sequence of trial caps c <= sh.cap. A Dijkstra
+// pruned at c finds every entry whose cost is <= c exactly (a state on its optimal path has g + lb <= its
+// cost <= c), and an entry it reports below c is a real path cost, so below c. Hence when every entry
+// comes out below c, the slab is complete: identical to the sh.cap run. Most of the work lies beyond the
+// costliest entry (the search area grows with the cap), so a cap just above it is much cheaper: the paper
+// library's entries stay below 144 m for C = 200 m. The first trial is `guess` (the costliest entry of the
+// slabs done so far with a margin, else the default cap); each failed one is raised by kCapGrowth.
+constexpr double kCapGrowth = 1.3, kGuessMargin = 1.1;
+double fillSlabAdaptive(const SlabShared& sh, int start, double guess, Workspace& ws, float* out) {
+  double c = std::min(sh.cap, guess);
+  for (;;) {
+    const double largest = fillSlab(sh, start, c, ws, out);
+    if (c >= sh.cap || largest <= c * (1.0 - 1e-9)) return largest;
+    c = std::min(sh.cap, c * kCapGrowth);
+  }
 }
 
 }  // namespace
@@ -412,14 +433,26 @@ schema::HeuristicTable buildHeuristicTable(const Library& lib, double radius_m, 
     }
   }
   tbb::enumerable_thread_specific<Workspace> spaces;
+  // The costliest entry of the slabs finished so far (their order varies with the threads; the results
+  // do not, see fillSlabAdaptive).
+  std::mutex seen_mutex;
+  double seen_largest = 0.0;
+  const double first_guess = kHeuristicCapFactor * std::sqrt(2.0) * std::max(R, 1) * L.resolution_m;
   auto work = [&] {
     tbb::parallel_for(0, 4, [&](int side) { sh.side_lb[side] = sideBound(by_start, sh.HA, sh.E, sh.sw, side); });
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, t.start_heading.size(), 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {
                         Workspace& ws = spaces.local();
                         for (std::size_t k = r.begin(); k != r.end(); ++k) {
-                          fillSlab(sh, t.start_heading[k] * A + t.start_alpha[k], ws,
-                                   t.cost.data() + k * slab);
+                          double guess = first_guess;
+                          {
+                            std::lock_guard<std::mutex> lock(seen_mutex);
+                            if (seen_largest > 0.0) guess = seen_largest * kGuessMargin;
+                          }
+                          const double largest = fillSlabAdaptive(sh, t.start_heading[k] * A + t.start_alpha[k], guess, ws,
+                                                                  t.cost.data() + k * slab);
+                          std::lock_guard<std::mutex> lock(seen_mutex);
+                          seen_largest = std::max(seen_largest, largest);
                         }
                       },
                       tbb::simple_partitioner());

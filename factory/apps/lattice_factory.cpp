@@ -2,6 +2,8 @@
 //   lattice-factory build CONFIG -o LIB.h5 [-j N]
 //   lattice-factory inspect LIB.h5
 //   lattice-factory plot LIB.h5 --heading-index I --steering-index J -o prims.svg
+//   lattice-factory sweep SWEEP.yaml -o DIR [-j N] [--shard K/N]
+//   lattice-factory index DIR         (merges the shards' partial indexes into DIR/index.csv, index.json)
 //   lattice-factory worker            (internal: one solver process, driven over stdin/stdout)
 #include <unistd.h>
 
@@ -11,6 +13,7 @@
 #include <cstdio>
 #include <iostream>
 #include <thread>
+#include <tuple>
 
 #include "g2t/factory/build.hpp"
 #include "g2t/factory/config.hpp"
@@ -89,11 +92,17 @@ int main(int argc, char** argv) {
   pl->add_option("--steering-index", steering, "start alpha_e index into Phi")->required();
   pl->add_option("-o,--output", svg_path, "SVG to write")->required();
 
-  std::string sweep_path, sweep_out;
+  std::string sweep_path, sweep_out, shard_text, index_dir;
   auto* sw = app.add_subcommand("sweep", "build one library per point of a sweep (fleets, benchmark grids) with an index");
   sw->add_option("sweep", sweep_path, "sweep file (YAML), e.g. configs/sweeps/fleet.yaml")->required()->check(CLI::ExistingFile);
   sw->add_option("-o,--output", sweep_out, "output folder: libraries, index.csv, index.json")->required();
   sw->add_option("-j,--jobs", jobs, "solver processes shared by all points (default: all cores)")->check(CLI::Range(1, 256));
+  sw->add_option("--shard", shard_text,
+                 "K/N: build only shard K (0 <= K < N) of a deterministic, work-balanced partition; writes "
+                 "DIR/index.d/shard-K-of-N.json, merged by `lattice-factory index DIR`");
+
+  auto* ix = app.add_subcommand("index", "merge the partial indexes of a sharded sweep into index.csv / index.json");
+  ix->add_option("dir", index_dir, "the sweep's output folder")->required()->check(CLI::ExistingDirectory);
 
   auto* w = app.add_subcommand("worker", "internal: a solver process reading problems on stdin");
   w->group("");  // hidden
@@ -104,14 +113,30 @@ int main(int argc, char** argv) {
     if (*b) return build(config_path, out_path, jobs);
     if (*sw) {
       g2t::factory::SweepOptions so;
+      if (!shard_text.empty()) std::tie(so.shard, so.shards) = g2t::factory::parseShard(shard_text);
       so.workers = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
       const auto t0 = std::chrono::steady_clock::now();
       const auto entries = g2t::factory::runSweep(g2t::factory::loadSweep(sweep_path), sweep_out, so);
       int failed = 0;
       for (const auto& e : entries) failed += e.status == "failed";
-      std::printf("sweep: %zu points, %d failed, %.1f s with %d workers; index in %s/index.csv\n", entries.size(), failed,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), so.workers, sweep_out.c_str());
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (so.shards == 1) {
+        std::printf("sweep: %zu points, %d failed, %.1f s with %d workers; index in %s/index.csv\n", entries.size(), failed,
+                    secs, so.workers, sweep_out.c_str());
+      } else {
+        std::printf("sweep: shard %d of %d: %zu points, %d failed, %.1f s with %d workers; partial index in "
+                    "%s/index.d/shard-%d-of-%d.json\n",
+                    so.shard, so.shards, entries.size(), failed, secs, so.workers, sweep_out.c_str(), so.shard, so.shards);
+      }
       return failed ? 3 : 0;
+    }
+    if (*ix) {
+      const auto entries = g2t::factory::mergeSweepIndex(index_dir);
+      int failed = 0;
+      for (const auto& e : entries) failed += e.status == "failed";
+      std::printf("index: %zu points (%d failed) merged into %s/index.csv and index.json\n", entries.size(), failed,
+                  index_dir.c_str());
+      return 0;
     }
     if (*in) {
       std::cout << g2t::factory::inspectText(g2t::schema::readLibrary(lib_path));

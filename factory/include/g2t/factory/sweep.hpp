@@ -17,8 +17,18 @@
 /// library and carries the same config hash. Files are written atomically, so an interrupted sweep
 /// resumes where it stopped. A failing point (e.g. an equilibrium that does not exist for a geometry) is
 /// reported in the index with its reason; the others go on.
+///
+/// Shards (one sweep over many machines, e.g. a Slurm job array, scripts/slurm/): `--shard K/N` builds only
+/// the points of shard K (0 <= K < N). The partition (shardAssignment) depends only on the sweep file and
+/// the configs it resolves to, so every machine computes the same one; points with equal configs share a
+/// shard (the first builds, the others are duplicates of it), and shards are balanced by estimatePointWork
+/// (greedy: heaviest point first onto the lightest shard). A shard writes its rows to the partial index
+/// `DIR/index.d/shard-K-of-N.json` instead of index.csv; mergeSweepIndex(DIR) (`lattice-factory index
+/// DIR`) checks the partial indexes and writes index.csv / index.json. Shards write disjoint files, so
+/// several may run at once in one shared directory; each resumes on its own (cached points are skipped).
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "g2t/factory/config.hpp"
@@ -64,10 +74,38 @@ struct SweepOptions {
   int workers = 1;                ///< solver processes shared by all points
   std::string worker_executable;  ///< empty = this executable
   bool verbose = true;            ///< one line per point on stderr
+  int shard = 0;                  ///< build only shard `shard` of `shards` (0 <= shard < shards)
+  int shards = 1;                 ///< 1 = the whole sweep, index.csv / index.json written directly
 };
 
-/// Runs the sweep into `out_dir` (created if needed) and writes `index.csv` and `index.json` there
-/// (atomically). Returns the entries in point order.
+/// Parses "K/N" (0 <= K < N, N >= 1) into {K, N}; throws std::invalid_argument naming the text otherwise.
+std::pair<int, int> parseShard(const std::string& text);
+
+/// An estimate of a point's build work in units of about 10 us of one core: the canonical OCPs times the
+/// collocation intervals (solve) plus the heuristic table's size times the primitives per start (table);
+/// calibrated on configs/paper.yaml. Integer arithmetic only, so every machine gets the same figure.
+long long estimatePointWork(const FactoryConfig& config);
+
+/// A partition of a sweep's points into shards.
+struct ShardPlan {
+  std::vector<int> shard_of;     ///< per point, 0..shards-1
+  std::vector<long long> work;   ///< per point: estimatePointWork, 0 for duplicates and unresolved configs
+};
+
+/// The partition of `spec` into `shards` (>= 1), deterministic (see the file comment). Points whose config
+/// does not resolve weigh 0 (they are only reported).
+ShardPlan shardAssignment(const SweepSpec& spec, int shards);
+
+/// Runs the sweep (or options.shard of options.shards) into `out_dir` (created if needed). Unsharded:
+/// writes `index.csv` and `index.json` there (atomically); sharded: writes the partial index
+/// `index.d/shard-K-of-N.json`. Returns the entries of the points built by this call, in point order.
 std::vector<SweepEntry> runSweep(const SweepSpec& spec, const std::string& out_dir, const SweepOptions& options);
+
+/// Merges the partial indexes `DIR/index.d/*.json` into `DIR/index.csv` and `DIR/index.json` and returns
+/// the rows in point order. Throws std::runtime_error with a message naming the point and the partial
+/// indexes when a point is missing or present twice, the partial indexes come from different sweeps, or a
+/// library file is absent, unreadable or does not match its content name (its config hash). Writes nothing
+/// then.
+std::vector<SweepEntry> mergeSweepIndex(const std::string& dir);
 
 }  // namespace g2t::factory

@@ -18,6 +18,7 @@ packages=(
   libgtest-dev libgmock-dev   # tests
   libbenchmark-dev            # benchmarks
   libompl-dev                 # benchmarks: OMPL peer (bench/ompl, optional; never linked by the runtime)
+  slurmctld slurmd slurm-client munge python3   # tests/slurm: a single-node Slurm for the sharded-sweep test
 )
 
 missing=()

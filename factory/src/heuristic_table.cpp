@@ -38,6 +38,11 @@ struct Motion {
   // regionOf()). So a motion cannot survive the pruning unless g + back(p) + slack <= C; the lists are
   // sorted by slack, so the scan of a state's motions stops at the first one that fails this.
   double slack = 0.0;
+  // Filled in the per-(region, start, last direction) lists: cost + switch cost from that last direction,
+  // the end state * 2 + direction bit, and dy * Wb + dx (the displacement in the distance arrays).
+  double step = 0.0;
+  int32_t state = 0;
+  int32_t cell_offset = 0;
 };
 
 // Images of one transition under D4 must cost the same up to this (relative, with a floor of 1 m).
@@ -209,11 +214,19 @@ struct Workspace {
 
 // The Dijkstra of one slab capped at `cap` (<= sh.cap), written into `out` (H * A * W * W floats, [end
 // state][dy][dx]) as min(cost, cap). Returns the largest value written.
+//
+// Memory layout: state id = (end state * 2 + direction bit) * cells + cell, i.e. one (2B + 1)^2 plane of
+// distances per (heading, alpha, last direction). Each bucket is sorted before it is expanded, so its states
+// come plane by plane, cell by cell: one motion's targets from neighbouring cells lie in one plane a few
+// bytes apart, and the ~100 motions' target lines stay in cache from one state to the next. (With the
+// state innermost every relaxation touched a new cache line of a ~160 MB array.) The order within a bucket
+// does not change the result: its states never improve each other, and a minimum does not depend on the
+// order of its terms.
 double fillSlab(const SlabShared& sh, int start, double cap, Workspace& ws, float* out) {
   const int HA = sh.HA, R = sh.R, B = sh.B, Wb = sh.Wb, S = 2 * HA;
-  const double sw = sh.sw;
   const double unset = sh.cap * 2 + 1.0;
-  const std::size_t n = static_cast<std::size_t>(Wb) * Wb * HA * 2;
+  const std::size_t cells = static_cast<std::size_t>(Wb) * Wb;
+  const std::size_t n = cells * S;
   if (ws.dist.size() != n) {
     ws.dist.assign(n, unset);
     ws.done.assign(n, 0);
@@ -221,47 +234,67 @@ double fillSlab(const SlabShared& sh, int start, double cap, Workspace& ws, floa
   std::vector<double>& dist = ws.dist;
   std::vector<char>& done = ws.done;
   // Buckets of width w < every edge cost: a bucket's states never improve each other (Dial/radix-style),
-  // so taking them in insertion order is exact. The margin absorbs rounding in floor(d / w).
+  // so expanding them in any order is exact. The margin absorbs rounding in floor(d / w).
   const double w = sh.min_cost * (1.0 - 1e-9);
   ws.bucket.resize(static_cast<std::size_t>(std::floor(cap / w)) + 2);
   auto& bucket = ws.bucket;
-  auto index = [&](int x, int y, int ha, int dbit) {
-    return static_cast<uint32_t>(((static_cast<std::size_t>(y + B) * Wb + (x + B)) * HA + ha) * 2 + dbit);
+  auto index = [&](int x, int y, int st) {
+    return static_cast<uint32_t>(static_cast<std::size_t>(st) * cells + static_cast<std::size_t>(y + B) * Wb + (x + B));
   };
   const double* side0 = sh.side_lb[0].data() - S;  // indexed by e * S + state, e >= 1
   const double* side1 = sh.side_lb[1].data() - S;
   const double* side2 = sh.side_lb[2].data() - S;
   const double* side3 = sh.side_lb[3].data() - S;
   for (int dbit = 0; dbit < 2; ++dbit) {  // no previous direction: either first direction is free
-    const uint32_t s = index(0, 0, start, dbit);
+    const uint32_t s = index(0, 0, start * 2 + dbit);
     dist[s] = 0.0;
     ws.touched.push_back(s);
     bucket[0].push_back(s);
   }
-  for (std::size_t b = 0; b < bucket.size(); ++b) {
-    for (std::size_t i = 0; i < bucket[b].size(); ++i) {
-      const uint32_t s = bucket[b][i];
+  // The effective cap: `cap` until every entry (window cell, end state) has a tentative cost, then the
+  // largest tentative entry U, re-taken every kRescanBuckets buckets. U bounds every final entry, so a
+  // state with g + lb > U lies on no optimal path to any entry and is pruned like one above the cap.
+  double limit = cap;
+  const std::size_t W = 2 * static_cast<std::size_t>(R) + 1;
+  long long pending = static_cast<long long>(W * W) * HA - 1;  // entries without a tentative cost; the start has one
+  auto largestTentative = [&] {
+    double u = 0.0;
+    for (int st = 0; st < S; st += 2) {
+      const double* d0 = dist.data() + static_cast<std::size_t>(st) * cells;
+      const double* d1 = d0 + cells;
+      for (int y = -R; y <= R; ++y) {
+        const std::size_t row = static_cast<std::size_t>(y + B) * Wb + static_cast<std::size_t>(B - R);
+        for (std::size_t k = row; k < row + W; ++k) u = std::max(u, std::min(d0[k], d1[k]));
+      }
+    }
+    return u;
+  };
+  constexpr std::size_t kRescanBuckets = 4;
+  std::size_t b = 0;
+  for (; b < bucket.size(); ++b) {
+    if (pending == 0 && b % kRescanBuckets == 0) limit = std::min(limit, largestTentative());
+    if (static_cast<double>(b) * w > limit) break;  // every later state costs more than any entry
+    std::vector<uint32_t>& cur = bucket[b];
+    std::sort(cur.begin(), cur.end());
+    for (std::size_t i = 0; i < cur.size(); ++i) {
+      const uint32_t s = cur[i];
       if (done[s]) continue;
       done[s] = 1;
       const double g = dist[s];
-      uint32_t rest = s;
-      const int dbit = static_cast<int>(rest % 2);
-      rest /= 2;
-      const int ha = static_cast<int>(rest % HA);
-      rest /= HA;
-      const int x = static_cast<int>(rest % Wb) - B, y = static_cast<int>(rest / Wb) - B;
-      const int last = dbit ? 1 : -1;
-      const std::size_t cell = static_cast<std::size_t>(y + B) * Wb + (x + B);
-      const double reach = cap - g - sh.back_of[cell] + sh.slack_margin;
-      for (const Motion& mo : sh.lists[(static_cast<std::size_t>(sh.region_of[cell]) * HA + ha) * 2 + dbit]) {
+      const int st0 = static_cast<int>(s / cells);
+      const std::size_t cell = s - static_cast<std::size_t>(st0) * cells;
+      const int x = static_cast<int>(cell % Wb) - B, y = static_cast<int>(cell / Wb) - B;
+      const double reach = limit - g - sh.back_of[cell] + sh.slack_margin;
+      for (const Motion& mo : sh.lists[static_cast<std::size_t>(sh.region_of[cell]) * S + st0]) {
         if (mo.slack > reach) break;
         const int nx = x + mo.dx, ny = y + mo.dy;
         if (std::abs(nx) > B || std::abs(ny) > B) continue;
-        const double ng = g + mo.cost + (mo.dir != last ? sw : 0.0);
-        if (ng > cap) continue;
-        double lb = sh.back_of[static_cast<std::size_t>(ny + B) * Wb + (nx + B)];
-        if (ng + lb > cap) continue;
-        const int st = mo.end * 2 + (mo.dir > 0 ? 1 : 0);
+        const double ng = g + mo.step;
+        if (ng > limit) continue;
+        const std::size_t tcell = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(cell) + mo.cell_offset);
+        double lb = sh.back_of[tcell];
+        if (ng + lb > limit) continue;
+        const int st = mo.state;
         if (nx > R) {
           lb = std::max(lb, side0[(nx - R) * S + st]);
         } else if (nx < -R) {
@@ -272,24 +305,28 @@ double fillSlab(const SlabShared& sh, int start, double cap, Workspace& ws, floa
         } else if (ny < -R) {
           lb = std::max(lb, side3[(-R - ny) * S + st]);
         }
-        if (ng + lb > cap) continue;
-        const uint32_t t = static_cast<uint32_t>((static_cast<std::size_t>(ny + B) * Wb + (nx + B)) * S + st);
+        if (ng + lb > limit) continue;
+        const uint32_t t = static_cast<uint32_t>(static_cast<std::size_t>(st) * cells + tcell);
         if (ng >= dist[t]) continue;
-        if (dist[t] == unset) ws.touched.push_back(t);
+        if (dist[t] == unset) {
+          ws.touched.push_back(t);
+          // A new entry when the other direction bit of (cell, end state) has no cost yet either.
+          if (std::abs(nx) <= R && std::abs(ny) <= R && dist[(st & 1) ? t - cells : t + cells] == unset) --pending;
+        }
         dist[t] = ng;
         bucket[static_cast<std::size_t>(std::floor(ng / w))].push_back(t);
       }
     }
-    bucket[b].clear();
+    cur.clear();
   }
+  for (; b < bucket.size(); ++b) bucket[b].clear();
   // Layout of one slab (schema::HeuristicTable::index): [end state][dy][dx].
-  const std::size_t W = 2 * static_cast<std::size_t>(R) + 1;
   double largest = 0.0;
   for (int h = 0; h < HA; ++h) {
     float* plane = out + static_cast<std::size_t>(h) * W * W;
     for (int y = -R; y <= R; ++y) {
       for (int x = -R; x <= R; ++x) {
-        const double d = std::min({dist[index(x, y, h, 0)], dist[index(x, y, h, 1)], cap});
+        const double d = std::min({dist[index(x, y, h * 2)], dist[index(x, y, h * 2 + 1)], cap});
         largest = std::max(largest, d);
         plane[static_cast<std::size_t>(y + R) * W + static_cast<std::size_t>(x + R)] = static_cast<float>(d);
       }
@@ -309,8 +346,11 @@ double fillSlab(const SlabShared& sh, int start, double cap, Workspace& ws, floa
 // comes out below c, the slab is complete: identical to the sh.cap run. Most of the work lies beyond the
 // costliest entry (the search area grows with the cap), so a cap just above it is much cheaper: the paper
 // library's entries stay below 144 m for C = 200 m. The first trial is `guess` (the costliest entry of the
-// slabs done so far with a margin, else the default cap); each failed one is raised by kCapGrowth.
-constexpr double kCapGrowth = 1.3, kGuessMargin = 1.1;
+// slabs done so far with a margin, else the default cap); each failed one is raised by kCapGrowth. Within a
+// pass the cap drops further to the largest tentative entry once every entry has one (see fillSlab).
+// The relaxations grow steeply with the cap (paper slab 1: 223 M at 153 m, ~100 M at 143 m), hence the
+// small margin and growth: a failed trial is cheap beside a generous one.
+constexpr double kCapGrowth = 1.15, kGuessMargin = 1.03;
 double fillSlabAdaptive(const SlabShared& sh, int start, double guess, Workspace& ws, float* out) {
   double c = std::min(sh.cap, guess);
   for (;;) {
@@ -426,7 +466,10 @@ schema::HeuristicTable buildHeuristicTable(const Library& lib, double radius_m, 
         auto& v = sh.lists[(r * by_start.size() + ha) * 2 + dbit];
         v = by_start[ha];
         for (Motion& mo : v) {
-          mo.slack = mo.cost + (mo.dir != (dbit ? 1 : -1) ? sh.sw : 0.0) + lowerDot(r, mo.dx, mo.dy) / per_metre;
+          mo.step = mo.cost + (mo.dir != (dbit ? 1 : -1) ? sh.sw : 0.0);
+          mo.slack = mo.step + lowerDot(r, mo.dx, mo.dy) / per_metre;
+          mo.state = mo.end * 2 + (mo.dir > 0 ? 1 : 0);
+          mo.cell_offset = mo.dy * sh.Wb + mo.dx;
         }
         std::stable_sort(v.begin(), v.end(), [](const Motion& a, const Motion& b) { return a.slack < b.slack; });
       }

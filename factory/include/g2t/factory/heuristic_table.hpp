@@ -17,6 +17,12 @@
 /// side of the window, the exact cost of the 1-D relaxation that keeps only the displacement across that
 /// side (it charges a state facing away for turning or switching direction).
 ///
+/// Cost: most of the search lies beyond the costliest entry when C is generous (paper library: entries
+/// < 144 m, C = 200 m). Each slab therefore first runs with a trial cap just above the costliest entry seen
+/// in the slabs done so far and is rerun with a raised one only if some entry reaches the trial cap; an
+/// entry found below the trial cap is exact, so the stored values are those of the full-C search. See
+/// factory/README.md (Heuristic table) for the argument and the measured times.
+///
 /// Units: radius in metres (converted to floor(radius_m / resolution_m) cells), costs in metres of
 /// weighted trailer path. Output is deterministic: identical for every thread count.
 

@@ -33,6 +33,7 @@ add_library(g2t_factory STATIC
   src/plot.cpp
   src/reduction.cpp
   src/heuristic_table.cpp
+  src/symmetry_closure.cpp
   src/sweep.cpp
   src/text_file.cpp)
 target_include_directories(g2t_factory PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "g2t/model/lattice.hpp"
+#include "symmetry_closure.hpp"
 
 namespace g2t::factory {
 namespace {
@@ -44,37 +45,6 @@ struct Motion {
   int32_t state = 0;
   int32_t cell_offset = 0;
 };
-
-// Images of one transition under D4 must cost the same up to this (relative, with a floor of 1 m).
-constexpr double kSymmetryCostTol = 1e-6;
-
-void requireSymmetric(const Library& lib, const std::vector<int>& hmap) {
-  const int A = lib.lattice.alphaCount(), H = lib.lattice.headingCount();
-  using Key = std::tuple<int, int, int, int, int, int, int>;
-  std::map<Key, double> cheapest;
-  for (const Primitive& p : lib.primitives) {
-    if (p.reduced_away) continue;
-    const Key k{p.start_heading, p.start_alpha, p.end_heading, p.end_alpha, p.dx, p.dy, static_cast<int>(p.direction)};
-    auto [it, fresh] = cheapest.emplace(k, p.cost);
-    if (!fresh) it->second = std::min(it->second, p.cost);
-  }
-  const auto syms = model::gridSymmetries();
-  for (const auto& [k, c] : cheapest) {
-    const auto [sh, sa, eh, ea, dx, dy, dir] = k;
-    for (int s = 0; s < 8; ++s) {
-      const bool r = syms[s].reflects();
-      const model::GridVec d = syms[s].apply({dx, dy});
-      const Key img{hmap[s * H + sh], r ? A - 1 - sa : sa, hmap[s * H + eh], r ? A - 1 - ea : ea, d.x, d.y, dir};
-      const auto it = cheapest.find(img);
-      if (it == cheapest.end() || std::abs(it->second - c) > kSymmetryCostTol * std::max(1.0, c)) {
-        std::ostringstream os;
-        os << "heuristic table: the primitive set is not closed under grid symmetry " << s << " (transition (" << sh
-           << ", " << sa << ") -> (" << dx << ", " << dy << ", " << eh << ", " << ea << "), direction " << dir << ")";
-        throw std::invalid_argument(os.str());
-      }
-    }
-  }
-}
 
 // Regions of cells by the gradient n of the distance to the window: 0 inside (back = 0, bound 0);
 // 1..4 beside a side (n = +x, -x, +y, -y); then per corner quadrant kSectors sectors of the angle of n.
@@ -383,7 +353,7 @@ schema::HeuristicTable buildHeuristicTable(const Library& lib, double radius_m, 
   if (R > 4096) throw std::invalid_argument("heuristic table: radius exceeds 4096 cells");
   const auto syms = model::gridSymmetries();
   const std::vector<int> hmap = model::headingSymmetryTable(L.headingSet());
-  requireSymmetric(lib, hmap);
+  detail::requireD4Closed(lib, "heuristic table");
 
   std::vector<std::vector<Motion>> by_start(static_cast<std::size_t>(H) * A);
   double min_cost = cap_m;

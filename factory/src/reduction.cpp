@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "g2t/model/lattice.hpp"
+#include "symmetry_closure.hpp"
 
 namespace g2t::factory {
 namespace {
@@ -31,14 +32,8 @@ using schema::Primitive;
 
 // Relative slack on the bound m * c(p): equal-cost combinations summed in a different order must count.
 constexpr double kBoundSlack = 1e-9;
-// Images of one transition under D4 must cost the same up to this (relative, with a floor of 1 m).
-constexpr double kSymmetryCostTol = 1e-6;
-
-using Key = std::tuple<int, int, int, int, int, int, int>;  // sh, sa, eh, ea, dx, dy, dir
-
-Key keyOf(const Primitive& p) {
-  return {p.start_heading, p.start_alpha, p.end_heading, p.end_alpha, p.dx, p.dy, static_cast<int>(p.direction)};
-}
+using Key = detail::TransitionKey;  // sh, sa, eh, ea, dx, dy, dir
+Key keyOf(const Primitive& p) { return detail::transitionKeyOf(p); }
 
 struct Motion {  // one transition as the search sees it
   int32_t dx, dy;
@@ -382,12 +377,6 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
   }
   const auto syms = model::gridSymmetries();
   const std::vector<int> hmap = model::headingSymmetryTable(L.headingSet());
-  auto mapKey = [&](const Key& k, int s) {
-    const auto [sh, sa, eh, ea, dx, dy, dir] = k;
-    const bool r = syms[s].reflects();
-    const model::GridVec d = syms[s].apply({dx, dy});
-    return Key{hmap[s * H + sh], r ? A - 1 - sa : sa, hmap[s * H + eh], r ? A - 1 - ea : ea, d.x, d.y, dir};
-  };
 
   auto& P = lib.primitives;
   ReductionReport rep;
@@ -427,22 +416,9 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
   auto costOf = [&](int32_t t) { return P[trans_prim[t]].cost; };
 
   // Step 2: D4 images and orbits.
-  std::vector<int32_t> image(T * 8);
-  for (std::size_t t = 0; t < T; ++t) {
-    for (int s = 0; s < 8; ++s) {
-      const auto it = trans_of.find(mapKey(trans_key[t], s));
-      const double c = costOf(static_cast<int32_t>(t));
-      if (it == trans_of.end() || std::abs(costOf(it->second) - c) > kSymmetryCostTol * std::max(1.0, c)) {
-        const auto [sh, sa, eh, ea, dx, dy, dir] = trans_key[t];
-        std::ostringstream os;
-        os << "reduction: the primitive set is not closed under grid symmetry " << s << ": transition (" << sh << ", "
-           << sa << ") -> (" << dx << ", " << dy << ", " << eh << ", " << ea << "), direction " << dir
-           << (it == trans_of.end() ? " has no image" : " has an image of a different cost");
-        throw std::invalid_argument(os.str());
-      }
-      image[t * 8 + s] = it->second;
-    }
-  }
+  std::vector<double> trans_cost(T);
+  for (std::size_t t = 0; t < T; ++t) trans_cost[t] = costOf(static_cast<int32_t>(t));
+  const std::vector<int32_t> image = detail::d4Images(trans_key, trans_cost, L, "reduction");
   // Canonical start of each start (h, a): the lowest h * A + a in its orbit.
   std::vector<int> canon_start(static_cast<std::size_t>(H) * A);
   for (int h = 0; h < H; ++h) {

@@ -20,6 +20,7 @@
 #include "g2t/factory/inspect.hpp"
 #include "g2t/factory/sweep.hpp"
 #include "g2t/factory/worker_protocol.hpp"
+#include "g2t/model/thread_count.hpp"
 #include "g2t/schema/library_io.hpp"
 
 namespace {
@@ -54,7 +55,7 @@ class Progress {
 int build(const std::string& config_path, const std::string& out, int jobs) {
   const g2t::factory::FactoryConfig config = g2t::factory::loadConfig(config_path);
   g2t::factory::BuildOptions opts;
-  opts.workers = jobs > 0 ? jobs : std::max(1u, std::thread::hardware_concurrency());
+  opts.workers = g2t::model::resolveThreadCount(jobs);
   Progress progress(::isatty(2));
   opts.on_progress = [&](const g2t::factory::BuildProgress& p) { progress(p); };
   g2t::factory::BuildReport report;
@@ -114,7 +115,7 @@ int main(int argc, char** argv) {
     if (*sw) {
       g2t::factory::SweepOptions so;
       if (!shard_text.empty()) std::tie(so.shard, so.shards) = g2t::factory::parseShard(shard_text);
-      so.workers = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      so.workers = g2t::model::resolveThreadCount(jobs);
       const auto t0 = std::chrono::steady_clock::now();
       const auto entries = g2t::factory::runSweep(g2t::factory::loadSweep(sweep_path), sweep_out, so);
       int failed = 0;

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "g2t/model/lattice.hpp"
+#include "g2t/model/thread_count.hpp"
 #include "symmetry_closure.hpp"
 
 namespace g2t::factory {
@@ -470,12 +471,8 @@ schema::HeuristicTable buildHeuristicTable(const Library& lib, double radius_m, 
                       },
                       tbb::simple_partitioner());
   };
-  if (threads == 0) {
-    work();
-  } else {
-    tbb::task_arena arena(threads);
-    arena.execute(work);
-  }
+  tbb::task_arena arena(model::resolveThreadCount(threads));
+  arena.execute(work);
   return t;
 }
 

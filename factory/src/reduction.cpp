@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "g2t/model/lattice.hpp"
+#include "g2t/model/thread_count.hpp"
 #include "symmetry_closure.hpp"
 
 namespace g2t::factory {
@@ -585,12 +586,8 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
       for (std::size_t j = 0; j < nb; ++j) batch_pos[order[b0 + j]] = -1;
     }
   };
-  if (threads == 0) {
-    pass();
-  } else {
-    tbb::task_arena arena(threads);
-    arena.execute(pass);
-  }
+  tbb::task_arena arena(model::resolveThreadCount(threads));
+  arena.execute(pass);
 
   // Write back: members' replacements are the representative's mapped by the member's symmetry.
   std::vector<std::vector<int32_t>> trans_repl(T);

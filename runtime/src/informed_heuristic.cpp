@@ -4,6 +4,7 @@
 #include "g2t/runtime/lookup_heuristic.hpp"
 #include "float_bounds.hpp"
 #include "parallel_for.hpp"
+#include "g2t/model/thread_count.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -78,7 +79,7 @@ InformedHeuristic::InformedHeuristic(const PrimitiveSet& set, const Heuristic& b
 }
 
 DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int threads) : k_(directions) {
-  if (threads <= 0) threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  threads = model::resolveThreadCount(threads);
   if (directions < 1 || directions > 1024) {
     throw std::invalid_argument("directional bound: directions = " + std::to_string(directions) +
                                 " must be in [1, 1024]");

@@ -15,6 +15,7 @@
 #include "float_bounds.hpp"
 #include "parallel_for.hpp"
 #include "g2t/model/lattice.hpp"
+#include "g2t/model/thread_count.hpp"
 
 namespace g2t::runtime {
 
@@ -35,7 +36,7 @@ model::GridSymmetry rotation(int k) { return model::gridSymmetries()[static_cast
 
 LateralBound::LateralBound(const PrimitiveSet& set, int max_offset_cells, int threads)
     : p_(max_offset_cells),
-      threads_(threads > 0 ? threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()))) {
+      threads_(model::resolveThreadCount(threads)) {
   if (max_offset_cells < 1 || max_offset_cells > 4096) {
     throw std::invalid_argument("lateral bound: max_offset_cells = " + std::to_string(max_offset_cells) +
                                 " must be in [1, 4096]");

@@ -10,6 +10,7 @@
 #include "parallel_for.hpp"
 #include "footprint_raster.hpp"
 #include "footprint_symmetry.hpp"
+#include "g2t/model/thread_count.hpp"
 
 namespace g2t::runtime {
 
@@ -79,8 +80,7 @@ void SweptFootprints::build(const SweptFootprintOptions& options) {
   const schema::Library& lib = set_->library();
   const auto& motions = set_->motions();
   block_cells_ = options.block_cells;
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::max(1, std::min(threads, 64));
+  const int threads = std::min(model::resolveThreadCount(options.threads), 64);
 
   // Which motions are mapped from a symmetric one (only with the lattice point on a cell corner).
   std::vector<detail::MotionSource> source(motions.size());

@@ -348,22 +348,9 @@ struct Orbit {
   std::vector<int32_t> replacement; // transition indices, for the representative
 };
 
-}  // namespace
-
-std::string toString(const ReductionReport& r) {
-  std::ostringstream os;
-  os.precision(4);
-  os << "reduction m = " << r.m << ": |P| = " << r.primitives_before << " -> |P'| = " << r.primitives_after << " ("
-     << r.reduction_percent << " % removed); per start " << r.min_per_start_before << "-" << r.max_per_start_before
-     << " -> " << r.min_per_start_after << "-" << r.max_per_start_after << "; " << r.duplicates << " duplicates, "
-     << r.orbits << " D4 orbits (" << r.orbits_removed << " removed, " << r.kept_by_recheck
-     << " kept to protect earlier removals), " << r.searches << " searches (" << r.speculation_reruns
-     << " speculation re-runs, " << r.expanded << " states expanded), " << r.seconds << " s";
-  return os.str();
-}
-
-ReductionReport reducePrimitives(Library& lib, double m, int threads) {
-  const auto t0 = std::chrono::steady_clock::now();
+// The arguments checked (m, threads, the lattice, every primitive's indices and cost); clears the
+// reduced_away flags and replacements.
+void checkAndClear(Library& lib, double m, int threads) {
   if (!(std::isfinite(m) && m >= 1.0)) throw std::invalid_argument("reduction: m must be >= 1, got " + std::to_string(m));
   if (threads < 0) throw std::invalid_argument("reduction: threads must be >= 0");
   const auto& L = lib.lattice;
@@ -376,13 +363,7 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
       throw std::invalid_argument("reduction: alpha_e is not symmetric about zero; reflections cannot be applied");
     }
   }
-  const auto syms = model::gridSymmetries();
-  const std::vector<int> hmap = model::headingSymmetryTable(L.headingSet());
-
   auto& P = lib.primitives;
-  ReductionReport rep;
-  rep.m = m;
-  rep.primitives_before = P.size();
   for (Primitive& p : P) {
     p.reduced_away = false;
     p.replaced_by.clear();
@@ -395,31 +376,52 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
     }
   }
 
-  // Step 1: transitions and their cheapest representative.
+}
+
+// Step 1: the distinct transitions (ascending keys) and the cheapest primitive of each; the others are
+// duplicates.
+struct Transitions {
+  std::vector<int32_t> prim;  // transition -> its primitive
+  std::vector<Key> key;       // ascending
+  std::vector<std::pair<int32_t, int32_t>> duplicates;  // (primitive, transition)
+};
+Transitions collectTransitions(const std::vector<Primitive>& P) {
+  Transitions tr;
   std::map<Key, std::vector<int32_t>> groups;
   for (std::size_t i = 0; i < P.size(); ++i) groups[keyOf(P[i])].push_back(static_cast<int32_t>(i));
-  std::vector<int32_t> trans_prim;                   // transition -> primitive index
-  std::vector<Key> trans_key;
   std::map<Key, int32_t> trans_of;
-  std::vector<std::pair<int32_t, int32_t>> duplicates;  // (primitive, transition)
   for (auto& [k, ids] : groups) {
     std::sort(ids.begin(), ids.end(), [&](int32_t a, int32_t b) {
       const Primitive &pa = P[a], &pb = P[b];
       return std::tie(pa.cost, pa.level, pa.T, pa.length_m, a) < std::tie(pb.cost, pb.level, pb.T, pb.length_m, b);
     });
-    const int32_t t = static_cast<int32_t>(trans_prim.size());
+    const int32_t t = static_cast<int32_t>(tr.prim.size());
     trans_of[k] = t;
-    trans_prim.push_back(ids[0]);
-    trans_key.push_back(k);
-    for (std::size_t j = 1; j < ids.size(); ++j) duplicates.emplace_back(ids[j], t);
+    tr.prim.push_back(ids[0]);
+    tr.key.push_back(k);
+    for (std::size_t j = 1; j < ids.size(); ++j) tr.duplicates.emplace_back(ids[j], t);
   }
-  const std::size_t T = trans_prim.size();
-  auto costOf = [&](int32_t t) { return P[trans_prim[t]].cost; };
+  return tr;
+}
 
-  // Step 2: D4 images and orbits.
+// Step 2: the D4 images of every transition (the closure check) and the orbits, each represented by its
+// first member from a canonical start.
+struct Orbits {
+  std::vector<int32_t> image;     // [t * 8 + s]: the image of transition t under symmetry s
+  std::vector<int32_t> orbit_of;  // per transition
+  std::vector<Orbit> list;
+};
+Orbits buildOrbits(const Transitions& tr, const std::vector<Primitive>& P, const schema::LatticeInfo& L) {
+  const int H = L.headingCount(), A = L.alphaCount();
+  const auto syms = model::gridSymmetries();
+  const std::vector<int> hmap = model::headingSymmetryTable(L.headingSet());
+  const std::size_t T = tr.prim.size();
+  auto costOf = [&](int32_t t) { return P[tr.prim[t]].cost; };
+  Orbits ob;
+  // Step 2: D4 images and ob.list.
   std::vector<double> trans_cost(T);
   for (std::size_t t = 0; t < T; ++t) trans_cost[t] = costOf(static_cast<int32_t>(t));
-  const std::vector<int32_t> image = detail::d4Images(trans_key, trans_cost, L, "reduction");
+  ob.image = detail::d4Images(tr.key, trans_cost, L, "reduction");
   // Canonical start of each start (h, a): the lowest h * A + a in its orbit.
   std::vector<int> canon_start(static_cast<std::size_t>(H) * A);
   for (int h = 0; h < H; ++h) {
@@ -429,38 +431,40 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
       canon_start[h * A + a] = best;
     }
   }
-  std::vector<int32_t> orbit_of(T, -1);
-  std::vector<Orbit> orbits;
-  for (std::size_t t = 0; t < T; ++t) {  // trans_key is sorted, so the first canonical-start member is the rep
-    const auto& k = trans_key[t];
+  ob.orbit_of.assign(T, -1);
+  for (std::size_t t = 0; t < T; ++t) {  // tr.key is sorted, so the first canonical-start member is the rep
+    const auto& k = tr.key[t];
     const int start = std::get<0>(k) * A + std::get<1>(k);
-    if (orbit_of[t] >= 0 || canon_start[start] != start) continue;
+    if (ob.orbit_of[t] >= 0 || canon_start[start] != start) continue;
     Orbit o;
     o.rep = static_cast<int32_t>(t);
     for (int s = 0; s < 8; ++s) {
-      const int32_t j = image[t * 8 + s];
-      if (orbit_of[j] >= 0) continue;
-      orbit_of[j] = static_cast<int32_t>(orbits.size());
+      const int32_t j = ob.image[t * 8 + s];
+      if (ob.orbit_of[j] >= 0) continue;
+      ob.orbit_of[j] = static_cast<int32_t>(ob.list.size());
       o.members.push_back(j);
       o.sym_of.push_back(static_cast<int8_t>(s));
     }
-    orbits.push_back(std::move(o));
+    ob.list.push_back(std::move(o));
   }
-  if (std::count(orbit_of.begin(), orbit_of.end(), -1) != 0) throw std::logic_error("reduction: orbit without a canonical member");
+  if (std::count(ob.orbit_of.begin(), ob.orbit_of.end(), -1) != 0) throw std::logic_error("reduction: orbit without a canonical member");
 
-  // Step 3: the greedy pass.
-  std::vector<int32_t> order(orbits.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int32_t>(i);
-  std::sort(order.begin(), order.end(), [&](int32_t a, int32_t b) {
-    const int32_t ra = orbits[a].rep, rb = orbits[b].rep;
-    return std::make_tuple(costOf(ra), trans_key[ra]) < std::make_tuple(costOf(rb), trans_key[rb]);
-  });
+  return ob;
+}
+
+// The search's motions per (start, last direction), each list by ascending slack.
+std::vector<std::vector<Motion>> motionLists(const Library& lib, const Transitions& tr, const Orbits& ob) {
+  const auto& L = lib.lattice;
+  const int H = L.headingCount(), A = L.alphaCount();
+  const std::size_t T = tr.prim.size();
+  const auto& P = lib.primitives;
+  auto costOf = [&](int32_t t) { return P[tr.prim[t]].cost; };
   std::vector<std::vector<Motion>> by_start(static_cast<std::size_t>(H) * A);
   for (std::size_t t = 0; t < T; ++t) {  // in key order: canonical, independent of the input order
-    const auto [sh, sa, eh, ea, dx, dy, dir] = trans_key[t];
+    const auto [sh, sa, eh, ea, dx, dy, dir] = tr.key[t];
     by_start[sh * A + sa].push_back({dx, dy, static_cast<int16_t>(eh), static_cast<int16_t>(ea),
                                      static_cast<int8_t>(dir), costOf(static_cast<int32_t>(t)),
-                                     static_cast<int32_t>(t), orbit_of[t], 0.0});
+                                     static_cast<int32_t>(t), ob.orbit_of[t], 0.0});
   }
   // The search scans a state's motions by ascending slack (the order of one state's motions does not
   // change the search: they reach distinct states, and the open list orders by (f, state, g)).
@@ -479,12 +483,19 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
       }
     }
   }
-  // Lower bounds for h2 over the FULL set of transitions (the searched sets are subsets of it).
-  LinearBound lb[3];  // forward only, backward only, all
+  return by_last;
+}
+
+// Lower bounds for h2 over the FULL set of transitions (the searched sets are subsets of it): forward
+// only, backward only, all.
+void linearBounds(const Library& lib, const Transitions& tr, LinearBound (&lb)[3]) {
+  const auto& L = lib.lattice;
+  const std::size_t T = tr.prim.size();
+  auto costOf = [&](int32_t t) { return lib.primitives[tr.prim[t]].cost; };
   {
     std::vector<double> e[3], th[3], c[3];
     for (std::size_t t = 0; t < T; ++t) {
-      const auto [sh, sa, eh, ea, dx, dy, dir] = trans_key[t];
+      const auto [sh, sa, eh, ea, dx, dy, dir] = tr.key[t];
       (void)sa;
       (void)ea;
       const double et = std::hypot(static_cast<double>(dx), static_cast<double>(dy)) * L.resolution_m;
@@ -497,25 +508,47 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
     }
     for (int k = 0; k < 3; ++k) lb[k] = LinearBound(e[k], th[k], c[k]);
   }
+}
+
+std::vector<double> hypotTable() {
   std::vector<double> hypot_table(static_cast<std::size_t>(kHypotTable) * kHypotTable);
   for (int a = 0; a < kHypotTable; ++a) {
     for (int b = 0; b < kHypotTable; ++b) {
       hypot_table[static_cast<std::size_t>(a) * kHypotTable + b] = std::hypot(static_cast<double>(a), static_cast<double>(b));
     }
   }
+  return hypot_table;
+}
+
+// Step 3: the greedy pass over the orbits by ascending (cost, key): an orbit is removed when its
+// representative has a replacement of cost <= m c in the set without it and every removed orbit whose
+// replacement uses it still has one. Fills the orbits' removed / replacement and rep's counters.
+void greedyPass(const Library& lib, const Transitions& tr, Orbits& ob, double m, int threads, ReductionReport& rep) {
+  const auto& P = lib.primitives;
+  auto costOf = [&](int32_t t) { return P[tr.prim[t]].cost; };
+  std::vector<int32_t> order(ob.list.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int32_t>(i);
+  std::sort(order.begin(), order.end(), [&](int32_t a, int32_t b) {
+    const int32_t ra = ob.list[a].rep, rb = ob.list[b].rep;
+    return std::make_tuple(costOf(ra), tr.key[ra]) < std::make_tuple(costOf(rb), tr.key[rb]);
+  });
+  const std::vector<std::vector<Motion>> by_last = motionLists(lib, tr, ob);
+  LinearBound lb[3];
+  linearBounds(lib, tr, lb);
+  const std::vector<double> hypot_table = hypotTable();
   const BoundedSearch proto(lib, by_last, hypot_table, lb[0], lb[1], lb[2]);
   BoundedSearch search(proto);
   tbb::enumerable_thread_specific<BoundedSearch> spec_search(proto);
-  std::vector<char> absent(orbits.size(), 0);
+  std::vector<char> absent(ob.list.size(), 0);
   std::vector<int32_t> no_touch;
   auto boundOf = [&](int32_t t) { return m * costOf(t) * (1.0 + kBoundSlack); };
   auto searchFor = [&](int32_t t, std::vector<int32_t>& seq) {
-    const auto [sh, sa, eh, ea, dx, dy, dir] = trans_key[t];
+    const auto [sh, sa, eh, ea, dx, dy, dir] = tr.key[t];
     ++rep.searches;
     return search.run(sh, sa, dx, dy, eh, ea, dir, boundOf(t), absent, -1, nullptr, 0, no_touch, seq);
   };
-  // Speculative batches: the searches of kBatch consecutive orbits run in parallel against the set as it
-  // is before the batch (each without its own orbit); then the orbits are decided in order. A result
+  // Speculative batches: the searches of kBatch consecutive ob.list run in parallel against the set as it
+  // is before the batch (each without its own orbit); then the ob.list are decided in order. A result
   // stands if the run is provably the one the sequential pass would make: it failed (removing more
   // transitions cannot create a path), or no orbit removed earlier in the batch changed it (`touched`).
   // Otherwise that search is run again on the current set. Re-checks always run on the current set.
@@ -524,7 +557,7 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
     std::vector<int32_t> seq, touched;
   };
   std::vector<Spec> spec(kBatch);
-  std::vector<int32_t> batch_pos(orbits.size(), -1);
+  std::vector<int32_t> batch_pos(ob.list.size(), -1);
   std::vector<int32_t> seq;
   std::vector<std::pair<int32_t, std::vector<int32_t>>> rechecked;
   auto pass = [&] {
@@ -534,8 +567,8 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nb, 1), [&](const tbb::blocked_range<std::size_t>& r) {
         BoundedSearch& bs = spec_search.local();
         for (std::size_t j = r.begin(); j != r.end(); ++j) {
-          const int32_t oi = order[b0 + j], t = orbits[oi].rep;
-          const auto [sh, sa, eh, ea, dx, dy, dir] = trans_key[t];
+          const int32_t oi = order[b0 + j], t = ob.list[oi].rep;
+          const auto [sh, sa, eh, ea, dx, dy, dir] = tr.key[t];
           Spec& sp = spec[j];
           sp.touched.clear();
           sp.ok = bs.run(sh, sa, dx, dy, eh, ea, dir, boundOf(t), absent, oi, batch_pos.data(), static_cast<int32_t>(j),
@@ -545,11 +578,11 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
       rep.searches += nb;
       for (std::size_t j = 0; j < nb; ++j) {
         const int32_t oi = order[b0 + j];
-        Orbit& o = orbits[oi];
+        Orbit& o = ob.list[oi];
         absent[oi] = 1;
         const Spec& sp = spec[j];
         const bool valid = !sp.ok || std::none_of(sp.touched.begin(), sp.touched.end(),
-                                                  [&](int32_t u) { return orbits[u].removed; });
+                                                  [&](int32_t u) { return ob.list[u].removed; });
         bool remove;
         if (valid) {
           remove = sp.ok;
@@ -561,11 +594,11 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
         if (remove) {
           std::vector<int32_t> new_seq = seq;
           rechecked.clear();
-          for (std::size_t ri = 0; ri < orbits.size() && remove; ++ri) {
-            const Orbit& r = orbits[ri];
+          for (std::size_t ri = 0; ri < ob.list.size() && remove; ++ri) {
+            const Orbit& r = ob.list[ri];
             if (!r.removed) continue;
             const bool uses = std::any_of(r.replacement.begin(), r.replacement.end(),
-                                          [&](int32_t t) { return orbit_of[t] == oi; });
+                                          [&](int32_t t) { return ob.orbit_of[t] == oi; });
             if (!uses) continue;
             if (searchFor(r.rep, seq)) {
               rechecked.emplace_back(static_cast<int32_t>(ri), seq);
@@ -577,7 +610,7 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
           if (remove) {
             o.removed = true;
             o.replacement = std::move(new_seq);
-            for (auto& [ri, s] : rechecked) orbits[ri].replacement = std::move(s);
+            for (auto& [ri, s] : rechecked) ob.list[ri].replacement = std::move(s);
             ++rep.orbits_removed;
           }
         }
@@ -589,25 +622,36 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
   tbb::task_arena arena(model::resolveThreadCount(threads));
   arena.execute(pass);
 
-  // Write back: members' replacements are the representative's mapped by the member's symmetry.
+  rep.expanded = search.expanded_;
+  for (const BoundedSearch& bs : spec_search) rep.expanded += bs.expanded_;
+}
+
+// Step 4: the members' replacements are the representative's mapped by the member's symmetry; a
+// duplicate is replaced by its transition's primitive (or that one's replacement).
+void writeBack(std::vector<Primitive>& P, const Transitions& tr, const Orbits& ob) {
+  const std::size_t T = tr.prim.size();
   std::vector<std::vector<int32_t>> trans_repl(T);
-  for (const Orbit& o : orbits) {
+  for (const Orbit& o : ob.list) {
     if (!o.removed) continue;
     for (std::size_t k = 0; k < o.members.size(); ++k) {
       const int32_t t = o.members[k];
       const int s = o.sym_of[k];
-      P[trans_prim[t]].reduced_away = true;
-      auto& out = P[trans_prim[t]].replaced_by;
-      for (const int32_t u : o.replacement) out.push_back(trans_prim[image[static_cast<std::size_t>(u) * 8 + s]]);
+      P[tr.prim[t]].reduced_away = true;
+      auto& out = P[tr.prim[t]].replaced_by;
+      for (const int32_t u : o.replacement) out.push_back(tr.prim[ob.image[static_cast<std::size_t>(u) * 8 + s]]);
       trans_repl[t] = out;
     }
   }
-  for (const auto& [i, t] : duplicates) {
+  for (const auto& [i, t] : tr.duplicates) {
     P[i].reduced_away = true;
-    P[i].replaced_by = P[trans_prim[t]].reduced_away ? trans_repl[t] : std::vector<int32_t>{trans_prim[t]};
+    P[i].replaced_by = P[tr.prim[t]].reduced_away ? trans_repl[t] : std::vector<int32_t>{tr.prim[t]};
   }
 
-  // Figures.
+}
+
+// The report's figures from the written-back set.
+void fillFigures(const std::vector<Primitive>& P, int H, int A, const Transitions& tr, const Orbits& ob,
+                 ReductionReport& rep) {
   std::vector<int> before(static_cast<std::size_t>(H) * A, 0), after(before);
   for (const Primitive& p : P) {
     ++before[p.start_heading * A + p.start_alpha];
@@ -622,10 +666,36 @@ ReductionReport reducePrimitives(Library& lib, double m, int threads) {
   rep.max_per_start_before = *std::max_element(before.begin(), before.end());
   rep.min_per_start_after = *std::min_element(after.begin(), after.end());
   rep.max_per_start_after = *std::max_element(after.begin(), after.end());
-  rep.duplicates = duplicates.size();
-  rep.orbits = orbits.size();
-  rep.expanded = search.expanded_;
-  for (const BoundedSearch& bs : spec_search) rep.expanded += bs.expanded_;
+  rep.duplicates = tr.duplicates.size();
+  rep.orbits = ob.list.size();
+}
+
+}  // namespace
+
+std::string toString(const ReductionReport& r) {
+  std::ostringstream os;
+  os.precision(4);
+  os << "reduction m = " << r.m << ": |P| = " << r.primitives_before << " -> |P'| = " << r.primitives_after << " ("
+     << r.reduction_percent << " % removed); per start " << r.min_per_start_before << "-" << r.max_per_start_before
+     << " -> " << r.min_per_start_after << "-" << r.max_per_start_after << "; " << r.duplicates << " duplicates, "
+     << r.orbits << " D4 orbits (" << r.orbits_removed << " removed, " << r.kept_by_recheck
+     << " kept to protect earlier removals), " << r.searches << " searches (" << r.speculation_reruns
+     << " speculation re-runs, " << r.expanded << " states expanded), " << r.seconds << " s";
+  return os.str();
+}
+
+ReductionReport reducePrimitives(Library& lib, double m, int threads) {
+  const auto t0 = std::chrono::steady_clock::now();
+  checkAndClear(lib, m, threads);
+  auto& P = lib.primitives;
+  ReductionReport rep;
+  rep.m = m;
+  rep.primitives_before = P.size();
+  const Transitions tr = collectTransitions(P);                  // step 1
+  Orbits ob = buildOrbits(tr, P, lib.lattice);                   // step 2
+  greedyPass(lib, tr, ob, m, threads, rep);                      // step 3
+  writeBack(P, tr, ob);                                          // step 4
+  fillFigures(P, lib.lattice.headingCount(), lib.lattice.alphaCount(), tr, ob, rep);
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;
 }

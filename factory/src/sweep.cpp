@@ -28,11 +28,11 @@ namespace g2t::factory {
 namespace {
 namespace fs = std::filesystem;
 
-// estimatePointWork() calibration (configs/paper.yaml, 2 cores): one OCP collocation interval ~ 1.9 ms of
-// solve = 190 units of 10 us; the heuristic table ~ kTableEntryMotionsPerUnit (entry x motion per start)
-// per unit.
+// estimatePointWork() calibration on configs/paper.yaml (units of 10 us of one core): the solve, 381 OCPs
+// x 40 intervals, takes ~29 CPU s, so ~190 units per interval; the heuristic table, 4.9 M entries x ~115
+// primitives per start, ~25 CPU s (measured 27-39 on a loaded machine), so ~250 entry-motions per unit.
 constexpr long long kSolveUnitsPerInterval = 190;
-constexpr long long kTableEntryMotionsPerUnit = 1000;
+constexpr long long kTableEntryMotionsPerUnit = 250;
 
 std::string flow(const YAML::Node& n) {
   YAML::Emitter e;

@@ -317,17 +317,20 @@ double fillSlab(const SlabShared& sh, int start, double cap, Workspace& ws, floa
 // comes out below c, the slab is complete: identical to the sh.cap run. Most of the work lies beyond the
 // costliest entry (the search area grows with the cap), so a cap just above it is much cheaper: the paper
 // library's entries stay below 144 m for C = 200 m. The first trial is `guess` (the costliest entry of the
-// slabs done so far with a margin, else the default cap); each failed one is raised by kCapGrowth. Within a
+// slabs done so far with a margin, else the default cap); each failed one is raised by kCapGrowth
+// (kCapGrowthInformed after a guess from earlier slabs). Within a
 // pass the cap drops further to the largest tentative entry once every entry has one (see fillSlab).
 // The relaxations grow steeply with the cap (paper slab 1: 223 M at 153 m, ~100 M at 143 m), hence the
 // small margin and growth: a failed trial is cheap beside a generous one.
-constexpr double kCapGrowth = 1.15, kGuessMargin = 1.03;
-double fillSlabAdaptive(const SlabShared& sh, int start, double guess, Workspace& ws, float* out) {
+// A guess from earlier slabs is close (the paper slabs' costliest entries lie within +-4 % of each other),
+// so a failed one is raised by only kCapGrowthInformed.
+constexpr double kCapGrowth = 1.15, kCapGrowthInformed = 1.05, kGuessMargin = 1.03;
+double fillSlabAdaptive(const SlabShared& sh, int start, double guess, bool informed, Workspace& ws, float* out) {
   double c = std::min(sh.cap, guess);
   for (;;) {
     const double largest = fillSlab(sh, start, c, ws, out);
     if (c >= sh.cap || largest <= c * (1.0 - 1e-9)) return largest;
-    c = std::min(sh.cap, c * kCapGrowth);
+    c = std::min(sh.cap, c * (informed ? kCapGrowthInformed : kCapGrowth));
   }
 }
 
@@ -459,12 +462,16 @@ schema::HeuristicTable buildHeuristicTable(const Library& lib, double radius_m, 
                         Workspace& ws = spaces.local();
                         for (std::size_t k = r.begin(); k != r.end(); ++k) {
                           double guess = first_guess;
+                          bool informed = false;
                           {
                             std::lock_guard<std::mutex> lock(seen_mutex);
-                            if (seen_largest > 0.0) guess = seen_largest * kGuessMargin;
+                            if (seen_largest > 0.0) {
+                              guess = seen_largest * kGuessMargin;
+                              informed = true;
+                            }
                           }
-                          const double largest = fillSlabAdaptive(sh, t.start_heading[k] * A + t.start_alpha[k], guess, ws,
-                                                                  t.cost.data() + k * slab);
+                          const double largest = fillSlabAdaptive(sh, t.start_heading[k] * A + t.start_alpha[k], guess,
+                                                                  informed, ws, t.cost.data() + k * slab);
                           std::lock_guard<std::mutex> lock(seen_mutex);
                           seen_largest = std::max(seen_largest, largest);
                         }

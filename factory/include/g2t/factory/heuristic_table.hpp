@@ -40,7 +40,7 @@ namespace g2t::factory {
 constexpr double kHeuristicCapFactor = 2.0;
 
 /// Builds the table with C = kHeuristicCapFactor * sqrt(2) * R * r. `threads` >= 1 workers over the start
-/// classes (0 = TBB's default). Throws std::invalid_argument for a negative or non-finite radius, an
+/// classes (0 = all cores, model::resolveThreadCount). Throws std::invalid_argument for a negative or non-finite radius, an
 /// alpha set not symmetric about zero, or a primitive set (not reduced_away) that is not D4-closed with
 /// equal costs (the runtime's symmetric look-up would then be wrong).
 schema::HeuristicTable buildHeuristicTable(const schema::Library& lib, double radius_m, int threads);

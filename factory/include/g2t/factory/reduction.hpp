@@ -71,7 +71,7 @@ std::string toString(const ReductionReport& r);
 /// Reduces `lib` in place: clears every reduced_away / replaced_by, then applies the procedure above.
 /// m >= 1 (the paper uses 1.2). Throws std::invalid_argument for m < 1 or non-finite, threads < 0, a library whose
 /// transitions are not D4-closed with equal costs, or an alpha set that is not symmetric about zero.
-/// `threads` >= 1 workers for the speculative batches of searches (0 = TBB's default); the result, and
+/// `threads` >= 1 workers for the speculative batches of searches (0 = all cores, model::resolveThreadCount); the result, and
 /// every figure of the report but `seconds`, is the same for every thread count.
 ReductionReport reducePrimitives(schema::Library& lib, double m, int threads = 0);
 

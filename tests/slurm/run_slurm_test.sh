@@ -13,7 +13,12 @@ root="$(pwd)"
 build="$(realpath "${1:-build}")"
 factory="$build/factory/lattice-factory"
 timeout_s="${G2T_SLURM_TIMEOUT:-240}"
-[ "$(id -u)" -eq 0 ] || { echo "slurm test: must run as root (it starts munged, slurmctld, slurmd)" >&2; exit 2; }
+if [ "$(id -u)" -ne 0 ]; then
+  # As setup.sh does: root through sudo when it needs no password, else a clear error.
+  if command -v sudo > /dev/null && sudo -n true 2> /dev/null; then exec sudo -n -E bash "$0" "$build"; fi
+  echo "slurm test: must run as root (it starts munged, slurmctld, slurmd)" >&2
+  exit 2
+fi
 [ -x "$factory" ] || { echo "slurm test: no $factory (build first)" >&2; exit 2; }
 for b in munged slurmctld slurmd sbatch squeue scontrol sinfo h5diff; do
   command -v "$b" > /dev/null || { echo "slurm test: $b not installed (bash scripts/setup.sh)" >&2; exit 2; }

@@ -2,6 +2,7 @@
 # heuristics, A*). Depends on Eigen, g2t_model and g2t_schema only. Users link g2t::runtime.
 add_library(g2t_runtime
   src/lattice_state.cpp
+  src/vehicle_state.cpp
   src/library_validation.cpp
   src/primitive_set.cpp
   src/swept_footprint.cpp

@@ -1,0 +1,25 @@
+# g2t_refine: optimal-control refinement of lattice plans (off-lattice start, exact goal). A sparse
+# interior-point method whose KKT systems are factored by SuiteSparse CHOLMOD. Links g2t::runtime and
+# CHOLMOD only (not the factory, not Ipopt); vehicle software that does not refine keeps the runtime's
+# Eigen + HDF5. Users: find_package(g2t COMPONENTS refine), link g2t::refine.
+find_path(G2T_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(G2T_CHOLMOD_LIBRARY cholmod REQUIRED)
+
+add_library(g2t_refine
+  src/footprint_check.cpp
+  src/interior_point.cpp
+  src/kkt_solver.cpp
+  src/transcription.cpp
+  src/warm_start.cpp
+  src/shooting.cpp
+  src/refiner.cpp)
+add_library(g2t::refine ALIAS g2t_refine)
+set_target_properties(g2t_refine PROPERTIES EXPORT_NAME refine)
+target_include_directories(g2t_refine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(g2t_refine PRIVATE ${G2T_CHOLMOD_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(g2t_refine PUBLIC g2t_runtime PRIVATE ${G2T_CHOLMOD_LIBRARY} $<BUILD_INTERFACE:g2t_warnings>)
+target_compile_features(g2t_refine PUBLIC cxx_std_17)
+install(TARGETS g2t_refine EXPORT g2tTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

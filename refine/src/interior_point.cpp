@@ -1,0 +1,316 @@
+#include "interior_point.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+namespace g2t::refine::detail {
+
+const char* toString(IpmStatus s) {
+  switch (s) {
+    case IpmStatus::kConverged: return "converged";
+    case IpmStatus::kIterationLimit: return "iteration limit";
+    case IpmStatus::kLineSearchFailed: return "line search failed";
+    case IpmStatus::kFactorisationFailed: return "KKT factorisation failed";
+    case IpmStatus::kNotFinite: return "non-finite values";
+  }
+  return "unknown";
+}
+
+namespace {
+using Eigen::VectorXd;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Index of `row` in column `col` of a CSC pattern.
+int position(const std::vector<int>& col_ptr, const std::vector<int>& row_idx, int row, int col) {
+  const auto b = row_idx.begin() + col_ptr[col], e = row_idx.begin() + col_ptr[col + 1];
+  return static_cast<int>(std::lower_bound(b, e, row) - row_idx.begin());
+}
+
+struct Slacks {
+  VectorXd sl, su;  // x - xl, xu - x (1 where the bound is infinite: unused)
+};
+
+Slacks slacks(const VectorXd& x, const NlpStructure& s) {
+  Slacks r{VectorXd::Ones(s.n), VectorXd::Ones(s.n)};
+  for (int i = 0; i < s.n; ++i) {
+    if (std::isfinite(s.xl[i])) r.sl[i] = x[i] - s.xl[i];
+    if (std::isfinite(s.xu[i])) r.su[i] = s.xu[i] - x[i];
+  }
+  return r;
+}
+
+double barrier(const VectorXd& x, const NlpStructure& s, double mu) {
+  double b = 0.0;
+  for (int i = 0; i < s.n; ++i) {
+    if (std::isfinite(s.xl[i])) b -= std::log(x[i] - s.xl[i]);
+    if (std::isfinite(s.xu[i])) b -= std::log(s.xu[i] - x[i]);
+  }
+  return mu * b;
+}
+
+/// Largest step in (0, 1] keeping every bounded component at least (1 - tau) of its distance away.
+double fractionToBoundary(const VectorXd& dist, const VectorXd& step_towards, double tau) {
+  double a = 1.0;
+  for (int i = 0; i < dist.size(); ++i) {
+    if (step_towards[i] > 0.0) a = std::min(a, tau * dist[i] / step_towards[i]);
+  }
+  return a;
+}
+}  // namespace
+
+void InteriorPoint::buildPattern(const NlpStructure& s) {
+  const int N = s.n + s.m;
+  std::vector<std::vector<int>> cols(N);
+  for (std::size_t k = 0; k < s.hess_row.size(); ++k) cols[s.hess_col[k]].push_back(s.hess_row[k]);
+  for (std::size_t k = 0; k < s.jac_row.size(); ++k) cols[s.n + s.jac_row[k]].push_back(s.jac_col[k]);
+  for (int i = 0; i < N; ++i) cols[i].push_back(i);
+  col_ptr_.assign(1, 0);
+  row_idx_.clear();
+  for (auto& c : cols) {
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+    row_idx_.insert(row_idx_.end(), c.begin(), c.end());
+    col_ptr_.push_back(static_cast<int>(row_idx_.size()));
+  }
+  hess_pos_.resize(s.hess_row.size());
+  for (std::size_t k = 0; k < s.hess_row.size(); ++k) hess_pos_[k] = position(col_ptr_, row_idx_, s.hess_row[k], s.hess_col[k]);
+  jac_pos_.resize(s.jac_row.size());
+  for (std::size_t k = 0; k < s.jac_row.size(); ++k) jac_pos_[k] = position(col_ptr_, row_idx_, s.jac_col[k], s.n + s.jac_row[k]);
+  diag_pos_.resize(N);
+  for (int i = 0; i < N; ++i) diag_pos_[i] = position(col_ptr_, row_idx_, i, i);
+  values_.assign(row_idx_.size(), 0.0);
+  kkt_.setPattern(N, col_ptr_, row_idx_);
+  key_n_ = s.n;
+  key_m_ = s.m;
+  key_jac_row_ = s.jac_row;
+  key_jac_col_ = s.jac_col;
+  key_hess_row_ = s.hess_row;
+  key_hess_col_ = s.hess_col;
+}
+
+void InteriorPoint::assemble(const NlpStructure& s, const std::vector<double>& hess, const std::vector<double>& jac,
+                             const VectorXd& sigma, double dw, double dc) {
+  std::fill(values_.begin(), values_.end(), 0.0);
+  for (std::size_t k = 0; k < hess.size(); ++k) values_[hess_pos_[k]] += hess[k];
+  for (std::size_t k = 0; k < jac.size(); ++k) values_[jac_pos_[k]] += jac[k];
+  for (int i = 0; i < s.n; ++i) values_[diag_pos_[i]] += sigma[i] + dw;
+  for (int i = 0; i < s.m; ++i) values_[diag_pos_[s.n + i]] -= dc;
+}
+
+IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const IpmOptions& o) {
+  const NlpStructure& s = problem.structure();
+  if (s.n != key_n_ || s.m != key_m_ || s.jac_row != key_jac_row_ || s.jac_col != key_jac_col_ ||
+      s.hess_row != key_hess_row_ || s.hess_col != key_hess_col_) {
+    buildPattern(s);
+  }
+  IpmResult res;
+  VectorXd x = x0;
+  for (int i = 0; i < s.n; ++i) {  // push inside the bounds
+    const double l = s.xl[i], u = s.xu[i];
+    if (std::isfinite(l) && std::isfinite(u)) {
+      const double p = std::min(o.bound_push * std::max(1.0, std::abs(l)), 0.5 * o.bound_push * (u - l));
+      const double q = std::min(o.bound_push * std::max(1.0, std::abs(u)), 0.5 * o.bound_push * (u - l));
+      x[i] = std::clamp(x[i], l + p, u - q);
+    } else if (std::isfinite(l)) {
+      x[i] = std::max(x[i], l + o.bound_push * std::max(1.0, std::abs(l)));
+    } else if (std::isfinite(u)) {
+      x[i] = std::min(x[i], u - o.bound_push * std::max(1.0, std::abs(u)));
+    }
+  }
+  double mu = o.mu_init;
+  const double mu_min = o.tol_compl / 10.0;
+  VectorXd y = VectorXd::Zero(s.m);
+  Slacks sl = slacks(x, s);
+  VectorXd zl = VectorXd::Zero(s.n), zu = VectorXd::Zero(s.n);
+  for (int i = 0; i < s.n; ++i) {
+    if (std::isfinite(s.xl[i])) zl[i] = mu / sl.sl[i];
+    if (std::isfinite(s.xu[i])) zu[i] = mu / sl.su[i];
+  }
+  VectorXd g(s.n), c(s.m), c_trial(s.m);
+  std::vector<double> jac(s.jac_row.size()), hess(s.hess_row.size());
+  double dw_last = 0.0, theta_max = 0.0, theta_min = 0.0;
+  std::vector<std::pair<double, double>> filter;  // (theta, phi) pairs, reset when mu changes
+  auto jacT = [&](const VectorXd& v) {
+    VectorXd r = VectorXd::Zero(s.n);
+    for (std::size_t k = 0; k < jac.size(); ++k) r[s.jac_col[k]] += jac[k] * v[s.jac_row[k]];
+    return r;
+  };
+  for (int it = 0;; ++it) {
+    res.objective = problem.objective(x, &g);
+    problem.constraints(x, c, &jac);
+    if (!std::isfinite(res.objective) || !c.allFinite() || !g.allFinite()) {
+      res.status = IpmStatus::kNotFinite;
+      break;
+    }
+    sl = slacks(x, s);
+    const VectorXd grad_lag = g + jacT(y) - zl + zu;
+    res.primal_inf = c.lpNorm<Eigen::Infinity>();
+    res.dual_inf = grad_lag.lpNorm<Eigen::Infinity>();
+    const double zsum = zl.lpNorm<1>() + zu.lpNorm<1>() + y.lpNorm<1>();
+    const double sd = std::max(100.0, zsum / std::max(1, s.n + s.m)) / 100.0;
+    auto complementarity = [&](double target) {
+      double e = 0.0;
+      for (int i = 0; i < s.n; ++i) {
+        if (std::isfinite(s.xl[i])) e = std::max(e, std::abs(sl.sl[i] * zl[i] - target));
+        if (std::isfinite(s.xu[i])) e = std::max(e, std::abs(sl.su[i] * zu[i] - target));
+      }
+      return e;
+    };
+    res.iterations = it;
+    if (res.primal_inf <= o.tol_primal && res.dual_inf / sd <= o.tol_dual && complementarity(0.0) <= o.tol_compl) {
+      res.status = IpmStatus::kConverged;
+      break;
+    }
+    if (it >= o.max_iterations) {
+      res.status = IpmStatus::kIterationLimit;
+      break;
+    }
+    // Barrier update (possibly several times when the barrier problem is already solved).
+    while (mu > mu_min &&
+           std::max({res.dual_inf / sd, res.primal_inf, complementarity(mu)}) <= 10.0 * mu) {
+      mu = std::max(mu_min, std::min(0.2 * mu, std::pow(mu, 1.5)));
+      filter.clear();
+    }
+    problem.hessian(x, y, hess);
+    VectorXd sigma(s.n);
+    for (int i = 0; i < s.n; ++i) {
+      sigma[i] = (std::isfinite(s.xl[i]) ? zl[i] / sl.sl[i] : 0.0) + (std::isfinite(s.xu[i]) ? zu[i] / sl.su[i] : 0.0);
+    }
+    // Inertia correction: the KKT matrix must have exactly m negative eigenvalues.
+    double dw = 0.0;
+    const double dc = 1e-9;
+    bool factored = false;
+    for (int attempt = 0; attempt < 40; ++attempt) {
+      assemble(s, hess, jac, sigma, dw, dc);
+      int neg = -1;
+      if (kkt_.factor(values_, &neg) && neg == s.m) {
+        factored = true;
+        break;
+      }
+      if (dw == 0.0) {
+        dw = dw_last == 0.0 ? 1e-4 : std::max(1e-20, dw_last / 3.0);
+      } else {
+        dw *= (dw_last == 0.0 ? 100.0 : 8.0);
+      }
+      if (dw > 1e20) break;
+    }
+    if (!factored) {
+      res.status = IpmStatus::kFactorisationFailed;
+      break;
+    }
+    if (dw > 0.0) dw_last = dw;
+    VectorXd rhs(s.n + s.m), sol;
+    VectorXd bgrad = g;  // gradient of the barrier objective
+    for (int i = 0; i < s.n; ++i) {
+      if (std::isfinite(s.xl[i])) bgrad[i] -= mu / sl.sl[i];
+      if (std::isfinite(s.xu[i])) bgrad[i] += mu / sl.su[i];
+    }
+    rhs.head(s.n) = -(bgrad + jacT(y));
+    rhs.tail(s.m) = -c;
+    kkt_.solve(rhs, sol);
+    const VectorXd dx = sol.head(s.n), dy = sol.tail(s.m);
+    VectorXd dzl = VectorXd::Zero(s.n), dzu = VectorXd::Zero(s.n);
+    for (int i = 0; i < s.n; ++i) {
+      if (std::isfinite(s.xl[i])) dzl[i] = mu / sl.sl[i] - zl[i] - zl[i] / sl.sl[i] * dx[i];
+      if (std::isfinite(s.xu[i])) dzu[i] = mu / sl.su[i] - zu[i] + zu[i] / sl.su[i] * dx[i];
+    }
+    const double tau = std::max(0.99, 1.0 - mu);
+    VectorXd bound_dist(2 * s.n), towards(2 * s.n);
+    for (int i = 0; i < s.n; ++i) {
+      bound_dist[i] = std::isfinite(s.xl[i]) ? sl.sl[i] : kInf;
+      towards[i] = std::isfinite(s.xl[i]) ? -dx[i] : 0.0;
+      bound_dist[s.n + i] = std::isfinite(s.xu[i]) ? sl.su[i] : kInf;
+      towards[s.n + i] = std::isfinite(s.xu[i]) ? dx[i] : 0.0;
+    }
+    const double alpha_max = fractionToBoundary(bound_dist, towards, tau);
+    VectorXd zcat(2 * s.n), dzcat(2 * s.n);
+    zcat << zl, zu;
+    dzcat << -dzl, -dzu;
+    for (int i = 0; i < s.n; ++i) {
+      if (!std::isfinite(s.xl[i])) { zcat[i] = kInf; dzcat[i] = 0.0; }
+      if (!std::isfinite(s.xu[i])) { zcat[s.n + i] = kInf; dzcat[s.n + i] = 0.0; }
+    }
+    const double alpha_z = fractionToBoundary(zcat, dzcat, tau);
+    // Filter line search (Waechter & Biegler 2006, without the restoration phase): a trial point is taken
+    // when it sufficiently reduces the constraint violation theta or the barrier objective phi and is not
+    // dominated by the filter; near feasibility with a descent direction it must satisfy Armijo on phi.
+    const double theta = c.lpNorm<1>();
+    const double phi = res.objective + barrier(x, s, mu);
+    const double dphi = bgrad.dot(dx);
+    if (filter.empty()) {
+      theta_max = 1e4 * std::max(1.0, theta);
+      theta_min = 1e-4 * std::max(1.0, theta);
+    }
+    double alpha = alpha_max;
+    bool accepted = false, f_type = false;
+    VectorXd x_trial;
+    auto acceptable = [&](const VectorXd& xt, double a, bool* f_step) {
+      const double f_trial = problem.objective(xt, nullptr);
+      problem.constraints(xt, c_trial, nullptr);
+      const double theta_t = c_trial.lpNorm<1>();
+      const double phi_t = f_trial + barrier(xt, s, mu);
+      if (!std::isfinite(phi_t) || !std::isfinite(theta_t) || theta_t > theta_max) return false;
+      for (const auto& [ft, fp] : filter) {
+        if (theta_t >= ft && phi_t >= fp) return false;
+      }
+      const bool switching = dphi < 0.0 && std::pow(-a * dphi, 2.3) * std::pow(a, 1.0 - 2.3) > std::pow(theta, 1.1);
+      if (theta <= theta_min && switching) {
+        *f_step = true;
+        return phi_t <= phi + 1e-4 * a * dphi;
+      }
+      *f_step = false;
+      return theta_t <= (1.0 - 1e-5) * theta || phi_t <= phi - 1e-8 * theta;
+    };
+    x_trial = x + alpha * dx;
+    accepted = acceptable(x_trial, alpha, &f_type);
+    if (!accepted && c_trial.lpNorm<1>() >= theta) {
+      // Second-order correction of the full step (Maratos effect): one extra solve with the same
+      // factorisation, aimed at the constraint values after the step.
+      VectorXd rhs_soc = rhs, sol_soc;
+      rhs_soc.tail(s.m) = -(alpha_max * c + c_trial);
+      kkt_.solve(rhs_soc, sol_soc);
+      const VectorXd dx_soc = sol_soc.head(s.n);
+      VectorXd towards_soc(2 * s.n);
+      for (int i = 0; i < s.n; ++i) {
+        towards_soc[i] = std::isfinite(s.xl[i]) ? -dx_soc[i] : 0.0;
+        towards_soc[s.n + i] = std::isfinite(s.xu[i]) ? dx_soc[i] : 0.0;
+      }
+      const double a_soc = fractionToBoundary(bound_dist, towards_soc, tau);
+      const VectorXd x_soc = x + a_soc * dx_soc;
+      if (acceptable(x_soc, alpha_max, &f_type)) {
+        accepted = true;
+        x_trial = x_soc;
+      }
+    }
+    for (int ls = 0; ls < 40 && !accepted; ++ls) {
+      alpha *= 0.5;
+      x_trial = x + alpha * dx;
+      accepted = acceptable(x_trial, alpha, &f_type);
+    }
+    if (accepted && !f_type) filter.emplace_back((1.0 - 1e-5) * theta, phi - 1e-8 * theta);
+    if (!accepted) {
+      res.status = IpmStatus::kLineSearchFailed;
+      break;
+    }
+    if (std::getenv("G2T_REFINE_TRACE"))
+      std::fprintf(stderr, "it %3d f %.6f pr %.2e du %.2e mu %.1e dw %.1e a %.2e amax %.2e az %.2e\n", it, res.objective,
+                   res.primal_inf, res.dual_inf / sd, mu, dw, alpha, alpha_max, alpha_z);
+    x = x_trial;
+    y += alpha * dy;
+    zl += alpha_z * dzl;
+    zu += alpha_z * dzu;
+    sl = slacks(x, s);
+    for (int i = 0; i < s.n; ++i) {  // keep the duals near the central path (Ipopt's kappa_Sigma)
+      if (std::isfinite(s.xl[i])) zl[i] = std::clamp(zl[i], mu / (1e10 * sl.sl[i]), 1e10 * mu / sl.sl[i]);
+      if (std::isfinite(s.xu[i])) zu[i] = std::clamp(zu[i], mu / (1e10 * sl.su[i]), 1e10 * mu / sl.su[i]);
+    }
+  }
+  res.x = x;
+  res.y = y;
+  return res;
+}
+
+}  // namespace g2t::refine::detail

@@ -1,0 +1,80 @@
+#pragma once
+/// @file interior_point.hpp
+/// A compact primal-dual interior-point method (after Waechter & Biegler's Ipopt, simplified) for
+///   min f(x)  s.t.  c(x) = 0,  xl <= x <= xu   (inequalities enter through bounded slack variables).
+/// Exact Lagrangian Hessian from the problem; each Newton step solves the sparse quasi-definite KKT
+/// system [W + Sigma + dw I, J^T; J, -dc I] with CHOLMOD LDL^T (kkt_solver.hpp), whose inertia drives the
+/// Hessian regularisation dw. Globalised by an l1 merit function with a non-monotone backtracking line
+/// search; monotone (Fiacco-McCormick) barrier decrease. The solver object is a workspace: it keeps the
+/// analysed KKT pattern between solves of problems with the same structure. Not thread-safe; one per thread.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "kkt_solver.hpp"
+
+namespace g2t::refine::detail {
+
+/// Sparsity and bounds of a problem. Jacobian entries (jac_row, jac_col); Hessian entries of the upper
+/// triangle (hess_row <= hess_col). Entries may repeat (their values are summed). Infinite bounds: +-inf.
+struct NlpStructure {
+  int n = 0, m = 0;
+  std::vector<int> jac_row, jac_col, hess_row, hess_col;
+  Eigen::VectorXd xl, xu;
+};
+
+class NlpProblem {
+ public:
+  virtual ~NlpProblem() = default;
+  virtual const NlpStructure& structure() const = 0;
+  /// f(x); its gradient when `grad` is not null.
+  virtual double objective(const Eigen::VectorXd& x, Eigen::VectorXd* grad) = 0;
+  /// c(x); the Jacobian's values (structure order) when `jac` is not null.
+  virtual void constraints(const Eigen::VectorXd& x, Eigen::VectorXd& c, std::vector<double>* jac) = 0;
+  /// Values (structure order) of the upper triangle of the Hessian of f + y^T c.
+  virtual void hessian(const Eigen::VectorXd& x, const Eigen::VectorXd& y, std::vector<double>& values) = 0;
+};
+
+struct IpmOptions {
+  int max_iterations = 150;
+  double tol_primal = 1e-9;    ///< ||c||_inf at convergence
+  double tol_dual = 1e-4;      ///< scaled ||grad L||_inf at convergence
+  double tol_compl = 1e-6;     ///< complementarity at convergence
+  double mu_init = 1e-2;       ///< initial barrier (warm starts start close to a solution)
+  double bound_push = 1e-3;    ///< initial point pushed this far (relative) inside its bounds
+};
+
+enum class IpmStatus { kConverged, kIterationLimit, kLineSearchFailed, kFactorisationFailed, kNotFinite };
+const char* toString(IpmStatus s);
+
+struct IpmResult {
+  IpmStatus status = IpmStatus::kIterationLimit;
+  int iterations = 0;
+  double objective = 0.0;
+  double primal_inf = 0.0;  ///< ||c||_inf at the returned point
+  double dual_inf = 0.0;    ///< ||grad L||_inf at the returned point (unscaled)
+  Eigen::VectorXd x, y;
+};
+
+class InteriorPoint {
+ public:
+  /// Solves from x0 (pushed inside its bounds). Re-analyses the KKT pattern when the problem's
+  /// structure differs from the last one solved.
+  IpmResult solve(NlpProblem& problem, const Eigen::VectorXd& x0, const IpmOptions& options = {});
+
+ private:
+  void buildPattern(const NlpStructure& s);
+  void assemble(const NlpStructure& s, const std::vector<double>& hess, const std::vector<double>& jac,
+                const Eigen::VectorXd& sigma, double dw, double dc);
+
+  KktSolver kkt_;
+  // KKT pattern (upper triangle, CSC) and where each source entry lands in it.
+  std::vector<int> col_ptr_, row_idx_;
+  std::vector<int> hess_pos_, jac_pos_, diag_pos_;
+  std::vector<double> values_;
+  std::vector<int> key_jac_row_, key_jac_col_, key_hess_row_, key_hess_col_;
+  int key_n_ = -1, key_m_ = -1;
+};
+
+}  // namespace g2t::refine::detail

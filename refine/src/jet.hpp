@@ -1,0 +1,99 @@
+#pragma once
+/// @file jet.hpp
+/// Second-order forward-mode automatic differentiation: a Jet<N> carries a value, its gradient and its
+/// Hessian with respect to N seed variables. Used to take exact first and second derivatives of the
+/// templated model (kinematics.hpp, body_poses.hpp) for the refinement's Lagrangian Hessian.
+/// Plain value type, no global state.
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace g2t::refine::detail {
+
+template <int N> struct Jet {
+  double v = 0.0;
+  double g[N] = {};
+  double H[N][N] = {};
+
+  Jet() = default;
+  Jet(double value) : v(value) {}  // NOLINT: constants mix freely with jets
+  static Jet variable(double value, int i) {
+    Jet j(value);
+    j.g[i] = 1.0;
+    return j;
+  }
+};
+
+/// f(a) with f' = d1, f'' = d2 at a.v.
+template <int N> Jet<N> chain(const Jet<N>& a, double value, double d1, double d2) {
+  Jet<N> r(value);
+  for (int i = 0; i < N; ++i) r.g[i] = d1 * a.g[i];
+  for (int i = 0; i < N; ++i)
+    for (int k = 0; k < N; ++k) r.H[i][k] = d1 * a.H[i][k] + d2 * a.g[i] * a.g[k];
+  return r;
+}
+
+template <int N> Jet<N> operator+(const Jet<N>& a, const Jet<N>& b) {
+  Jet<N> r(a.v + b.v);
+  for (int i = 0; i < N; ++i) r.g[i] = a.g[i] + b.g[i];
+  for (int i = 0; i < N; ++i)
+    for (int k = 0; k < N; ++k) r.H[i][k] = a.H[i][k] + b.H[i][k];
+  return r;
+}
+template <int N> Jet<N> operator-(const Jet<N>& a) { return chain(a, -a.v, -1.0, 0.0); }
+template <int N> Jet<N> operator-(const Jet<N>& a, const Jet<N>& b) { return a + (-b); }
+template <int N> Jet<N> operator*(const Jet<N>& a, const Jet<N>& b) {
+  Jet<N> r(a.v * b.v);
+  for (int i = 0; i < N; ++i) r.g[i] = a.g[i] * b.v + a.v * b.g[i];
+  for (int i = 0; i < N; ++i)
+    for (int k = 0; k < N; ++k)
+      r.H[i][k] = a.H[i][k] * b.v + a.v * b.H[i][k] + a.g[i] * b.g[k] + b.g[i] * a.g[k];
+  return r;
+}
+template <int N> Jet<N> operator*(double s, const Jet<N>& a) { return chain(a, s * a.v, s, 0.0); }
+template <int N> Jet<N> operator*(const Jet<N>& a, double s) { return s * a; }
+template <int N> Jet<N> operator+(const Jet<N>& a, double s) { return chain(a, a.v + s, 1.0, 0.0); }
+template <int N> Jet<N> operator+(double s, const Jet<N>& a) { return a + s; }
+template <int N> Jet<N> operator-(const Jet<N>& a, double s) { return a + (-s); }
+template <int N> Jet<N> operator-(double s, const Jet<N>& a) { return (-a) + s; }
+template <int N> Jet<N> operator/(const Jet<N>& a, double s) { return (1.0 / s) * a; }
+template <int N> Jet<N> inverse(const Jet<N>& a) {
+  const double i = 1.0 / a.v;
+  return chain(a, i, -i * i, 2.0 * i * i * i);
+}
+template <int N> Jet<N> operator/(const Jet<N>& a, const Jet<N>& b) { return a * inverse(b); }
+template <int N> Jet<N> operator/(double s, const Jet<N>& a) { return s * inverse(a); }
+template <int N> Jet<N>& operator+=(Jet<N>& a, const Jet<N>& b) { return a = a + b; }
+template <int N> Jet<N>& operator-=(Jet<N>& a, const Jet<N>& b) { return a = a - b; }
+template <int N> Jet<N>& operator*=(Jet<N>& a, const Jet<N>& b) { return a = a * b; }
+template <int N> Jet<N>& operator/=(Jet<N>& a, const Jet<N>& b) { return a = a / b; }
+
+template <int N> Jet<N> sin(const Jet<N>& a) {
+  const double s = std::sin(a.v), c = std::cos(a.v);
+  return chain(a, s, c, -s);
+}
+template <int N> Jet<N> cos(const Jet<N>& a) {
+  const double s = std::sin(a.v), c = std::cos(a.v);
+  return chain(a, c, -s, -c);
+}
+template <int N> Jet<N> tan(const Jet<N>& a) {
+  const double t = std::tan(a.v), d1 = 1.0 + t * t;
+  return chain(a, t, d1, 2.0 * t * d1);
+}
+template <int N> Jet<N> sqrt(const Jet<N>& a) {
+  const double s = std::sqrt(a.v);
+  return chain(a, s, 0.5 / s, -0.25 / (s * a.v));
+}
+
+}  // namespace g2t::refine::detail
+
+namespace Eigen {
+/// Lets Eigen's fixed-size matrices (model::Pose, model::State) hold jets.
+template <int N> struct NumTraits<g2t::refine::detail::Jet<N>> : NumTraits<double> {
+  using Real = g2t::refine::detail::Jet<N>;
+  using NonInteger = g2t::refine::detail::Jet<N>;
+  using Nested = g2t::refine::detail::Jet<N>;
+  using Literal = g2t::refine::detail::Jet<N>;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 1, AddCost = 3, MulCost = 3 };
+};
+}  // namespace Eigen

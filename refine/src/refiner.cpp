@@ -1,0 +1,423 @@
+#include "g2t/refine/refiner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+#include "footprint_check.hpp"
+#include "g2t/model/equilibrium.hpp"
+#include "g2t/model/integrate.hpp"
+#include "interior_point.hpp"
+#include "shooting.hpp"
+#include "transcription.hpp"
+#include "warm_start.hpp"
+
+namespace g2t::refine {
+
+const char* toString(RefineStatus s) {
+  switch (s) {
+    case RefineStatus::kRefined: return "refined";
+    case RefineStatus::kFailed: return "failed";
+    case RefineStatus::kOff: return "off";
+  }
+  return "unknown";
+}
+
+struct Refiner::Workspace {
+  detail::InteriorPoint ipm;
+};
+
+namespace {
+using detail::StateArray;
+using Eigen::VectorXd;
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os.precision(4);
+  os << v;
+  return os.str();
+}
+
+/// The collocation grid: intervals per segment, nominal steps and the time of every point.
+struct Grid {
+  std::vector<detail::Segment> segments;
+  std::vector<int> first_interval;  ///< per segment
+  int N = 0;
+  std::vector<int> seg_of_point;    ///< per point (2N + 1)
+  std::vector<double> tau;          ///< time within its segment
+  std::vector<double> t_from_start, t_to_goal;
+};
+
+Grid makeGrid(const std::vector<detail::LatticeSegment>& segs, double step, double backward_factor) {
+  Grid g;
+  double total = 0.0;
+  for (const auto& s : segs) total += s.duration();
+  for (const auto& s : segs) {
+    detail::Segment d;
+    d.intervals = std::max(2, static_cast<int>(std::ceil(s.duration() / step)));
+    const double h0 = s.duration() / d.intervals;
+    d.v = s.direction;
+    d.factor = s.direction < 0 ? backward_factor : 1.0;
+    d.h_lo = 0.2 * h0;
+    d.h_hi = std::max(2.0 * h0, h0 + 0.25);
+    g.first_interval.push_back(g.N);
+    g.N += d.intervals;
+    g.segments.push_back(d);
+  }
+  g.seg_of_point.resize(2 * g.N + 1);
+  g.tau.resize(2 * g.N + 1);
+  g.t_from_start.resize(2 * g.N + 1);
+  g.t_to_goal.resize(2 * g.N + 1);
+  double t0 = 0.0;
+  for (std::size_t j = 0; j < g.segments.size(); ++j) {
+    const double h0 = segs[j].duration() / g.segments[j].intervals;
+    for (int i = 0; i < g.segments[j].intervals; ++i) {
+      const int k = g.first_interval[j] + i;
+      for (int half = 0; half < 2; ++half) {
+        const int p = 2 * k + half;
+        g.seg_of_point[p] = static_cast<int>(j);
+        g.tau[p] = (i + 0.5 * half) * h0;
+        g.t_from_start[p] = t0 + g.tau[p];
+      }
+    }
+    t0 += segs[j].duration();
+  }
+  g.seg_of_point[2 * g.N] = static_cast<int>(g.segments.size()) - 1;
+  g.tau[2 * g.N] = segs.back().duration();
+  g.t_from_start[2 * g.N] = total;
+  for (int p = 0; p <= 2 * g.N; ++p) g.t_to_goal[p] = total - g.t_from_start[p];
+  return g;
+}
+
+/// The steering bound at a point: alpha_margin * alpha_max, relaxed near a start (goal) whose steering
+/// (plus the overshoot its rate implies) lies beyond it, shrinking at half the largest rate.
+double alphaBoundAt(const model::Limits& L, double alpha0, double omega0, double alpha_goal, double t_start, double t_goal) {
+  double b = L.alphaBound();
+  const double overshoot = (alpha0 * omega0 > 0.0) ? omega0 * omega0 / (2.0 * L.u_max) : 0.0;
+  const double peak0 = std::min(L.alpha_max, std::abs(alpha0) + overshoot + 1e-3);
+  if (peak0 > b) b = std::max(b, peak0 - 0.5 * L.omega_max * t_start);
+  const double peak1 = std::min(L.alpha_max, std::abs(alpha_goal) + 1e-3);
+  if (peak1 > L.alphaBound()) b = std::max(b, peak1 - 0.5 * L.omega_max * t_goal);
+  return b;
+}
+
+StateArray goalState(const model::Geometry& g, const runtime::GoalPose& goal) {
+  const model::Equilibrium e = model::equilibrium(g, goal.alpha_e);
+  return {goal.x3, goal.y3, goal.theta3, e.beta3e, e.beta2e, goal.alpha_e, 0.0};
+}
+
+double unwrapNear(double theta, double reference) { return reference + std::remainder(theta - reference, 2 * M_PI); }
+
+/// The warm start at every point: the lattice trajectory with the start offset blended out over the first
+/// segment and the goal offset blended in over the last.
+std::vector<StateArray> warmStates(const std::vector<detail::LatticeSegment>& segs, const Grid& g,
+                                   const StateArray& start, const StateArray& goal) {
+  std::vector<StateArray> w(2 * g.N + 1);
+  StateArray ds, dg;
+  for (int i = 0; i < 7; ++i) ds[i] = start[i] - segs.front().x.front()[i];
+  for (int i = 0; i < 7; ++i) dg[i] = goal[i] - segs.back().x.back()[i];
+  const double T0 = segs.front().duration(), T1 = segs.back().duration();
+  const int last = static_cast<int>(segs.size()) - 1;
+  for (int p = 0; p <= 2 * g.N; ++p) {
+    const int j = g.seg_of_point[p];
+    w[p] = segs[j].stateAt(g.tau[p]);
+    if (j == 0) {
+      const double f = 1.0 - g.tau[p] / T0;
+      for (int i = 0; i < 7; ++i) w[p][i] += f * ds[i];
+    }
+    if (j == last) {
+      const double f = g.tau[p] / T1;
+      for (int i = 0; i < 7; ++i) w[p][i] += f * dg[i];
+    }
+  }
+  return w;
+}
+
+/// Corridor rows of one point from its warm-start body rectangles.
+void addCorridorRows(const model::VehicleParams& v, const runtime::OccupancyGrid& grid, const RefineOptions& o, int point,
+                     const StateArray& w, double extra_margin, std::vector<detail::CornerRow>& rows) {
+  const model::BodyPoses<double> b = model::bodyPoses<double>(v.geometry, w[0], w[1], w[2], w[3], w[4]);
+  const model::BodyRect* rect[3] = {&v.footprint.trailer, &v.footprint.dolly, &v.footprint.truck};
+  const model::Point<double> origin[3] = {b.trailer_axle, b.dolly_axle, b.truck_rear_axle};
+  const double heading[3] = {b.theta3, b.theta2, b.theta1};
+  const double margin = o.corridor_margin_m + extra_margin;
+  for (int body = 0; body < 3; ++body) {
+    detail::SafeBox box;
+    if (!detail::growSafeBox(*rect[body], origin[body], heading[body], grid, o.box_step_m, o.box_max_growth_m, &box)) continue;
+    // The margin is taken only out of the room the box grew by: a side against an obstacle stays at the
+    // warm-start rectangle (which the lattice search found free).
+    const model::BodyRect& R = *rect[body];
+    const double lo[2] = {box.a_lo + std::min(margin, R.x_min - box.a_lo), box.b_lo + std::min(margin, -0.5 * R.width - box.b_lo)};
+    const double hi[2] = {box.a_hi - std::min(margin, box.a_hi - R.x_max), box.b_hi - std::min(margin, box.b_hi - 0.5 * R.width)};
+    for (int corner = 0; corner < 4; ++corner) {
+      for (int axis = 0; axis < 2; ++axis) {
+        if (!(lo[axis] < hi[axis])) continue;
+        rows.push_back({point, body, corner, axis, box.ox, box.oy, box.psi, lo[axis], hi[axis]});
+      }
+    }
+  }
+}
+
+/// What re-simulating the solution's controls gave.
+struct Simulation {
+  std::vector<runtime::PathSample> path;
+  StateArray end{};
+  double cost = 0.0;
+  std::string problem;                 ///< first bound violation, empty if none
+  std::vector<double> collision_times; ///< truck-travel times of colliding samples
+};
+
+Simulation simulate(const schema::Library& lib, const std::vector<ControlPiece>& controls, const StateArray& start,
+                    const RefineOptions& o, const std::function<double(double)>& alpha_bound,
+                    const runtime::OccupancyGrid& grid) {
+  Simulation sim;
+  const model::VehicleParams& veh = lib.vehicle;
+  model::State<double> x;
+  for (int i = 0; i < 7; ++i) x[i] = start[i];
+  double t = 0.0;
+  auto sample = [&](int dir) {
+    runtime::PathSample s;
+    s.x3 = x[0], s.y3 = x[1], s.theta3 = x[2], s.beta3 = x[3], s.beta2 = x[4], s.alpha = x[5];
+    s.direction = static_cast<int8_t>(dir);
+    s.s_m = sim.path.empty() ? 0.0 : sim.path.back().s_m + std::hypot(x[0] - sim.path.back().x3, x[1] - sim.path.back().y3);
+    if (!sim.path.empty()) sim.cost += (dir < 0 ? lib.cost.backward_factor : 1.0) * (s.s_m - sim.path.back().s_m);
+    sim.path.push_back(s);
+    const model::Limits& L = veh.limits;
+    if (sim.problem.empty()) {
+      const double tol = 1e-6;
+      if (std::abs(x[3]) > L.beta3_max + tol) sim.problem = "beta3 = " + fmt(x[3]) + " rad beyond its bound";
+      else if (std::abs(x[4]) > L.beta2_max + tol) sim.problem = "beta2 = " + fmt(x[4]) + " rad beyond its bound";
+      else if (std::abs(x[5]) > alpha_bound(t) + tol) sim.problem = "steering " + fmt(x[5]) + " rad beyond its bound " + fmt(alpha_bound(t));
+      else if (std::abs(x[6]) > L.omega_max + tol) sim.problem = "steering rate " + fmt(x[6]) + " rad/m beyond omega_max";
+    }
+    if (!detail::poseFree(veh, x.head<5>(), grid)) sim.collision_times.push_back(t);
+  };
+  int dir_prev = 0;
+  for (const ControlPiece& c : controls) {
+    if (c.direction != dir_prev) {
+      if (dir_prev != 0) sim.cost += lib.cost.direction_switch_cost;
+      sample(c.direction);  // the cusp appears as the last sample of one segment and the first of the next
+      dir_prev = c.direction;
+    }
+    if (std::abs(c.u) > veh.limits.u_max + 1e-6 && sim.problem.empty()) sim.problem = "steering acceleration beyond u_max";
+    const int n = std::max(1, static_cast<int>(std::ceil(c.duration_m / o.check_step_m)));
+    const double h = c.duration_m / n;
+    const double u = c.u;
+    for (int i = 0; i < n; ++i) {
+      x = model::rk4Step(veh.geometry, x, t, h, c.direction, [u](double) { return u; });
+      t += h;
+      sample(c.direction);
+    }
+  }
+  for (int i = 0; i < 7; ++i) sim.end[i] = x[i];
+  return sim;
+}
+
+void goalErrors(const StateArray& end, const StateArray& goal, double* pos, double* ang) {
+  *pos = std::hypot(end[0] - goal[0], end[1] - goal[1]);
+  *ang = std::max({std::abs(std::remainder(end[2] - goal[2], 2 * M_PI)), std::abs(end[3] - goal[3]),
+                   std::abs(end[4] - goal[4]), std::abs(end[5] - goal[5])});
+}
+}  // namespace
+
+Refiner::Refiner(const schema::Library& lib, const RefineOptions& o)
+    : lib_(&lib), options_(o), ws_(std::make_unique<Workspace>()) {
+  const std::pair<const char*, double> positive[] = {{"step_m", o.step_m},
+                                                     {"box_step_m", o.box_step_m},
+                                                     {"check_step_m", o.check_step_m},
+                                                     {"goal_tolerance_m", o.goal_tolerance_m},
+                                                     {"goal_tolerance_rad", o.goal_tolerance_rad}};
+  for (const auto& [name, v] : positive) {
+    if (!(std::isfinite(v) && v > 0.0)) throw std::invalid_argument(std::string("refine: ") + name + " = " + fmt(v) + " must be positive");
+  }
+  if (!(o.w_omega >= 0.0 && o.w_u > 0.0)) throw std::invalid_argument("refine: w_omega must be >= 0 and w_u > 0");
+  if (!(o.corridor_margin_m >= 0.0 && o.box_max_growth_m >= 0.0)) throw std::invalid_argument("refine: negative corridor margin or growth");
+}
+
+Refiner::~Refiner() = default;
+
+RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::VehicleState& start,
+                             const runtime::GoalPose& goal, const std::vector<runtime::PlannedMotion>& motions,
+                             double lattice_cost) {
+  const auto t_begin = std::chrono::steady_clock::now();
+  RefineResult res;
+  res.status = RefineStatus::kFailed;
+  res.start = start;
+  res.lattice_cost = lattice_cost;
+  const schema::Library& lib = *lib_;
+  const model::VehicleParams& veh = lib.vehicle;
+  auto finish = [&]() {
+    res.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_begin).count();
+    return res;
+  };
+  try {
+    if (std::string p = runtime::startStateProblem(start, veh); !p.empty()) return res.reason = "invalid start: " + p, finish();
+    if (std::string p = runtime::goalPoseProblem(goal, veh); !p.empty()) return res.reason = "invalid goal: " + p, finish();
+    const std::vector<detail::LatticeSegment> segs = detail::latticeSegments(lib, motions);
+    StateArray s0 = {start.x3, start.y3, start.theta3, start.beta3, start.beta2, start.alpha, start.omega};
+    StateArray g0 = goalState(veh.geometry, goal);
+    s0[2] = unwrapNear(s0[2], segs.front().x.front()[2]);
+    g0[2] = unwrapNear(g0[2], segs.back().x.back()[2]);
+    {  // offsets to the lattice path, reported if refinement fails
+      const StateArray& a = segs.front().x.front();
+      const StateArray& b = segs.back().x.back();
+      goalErrors(a, s0, &res.start_error_m, &res.start_error_rad);
+      goalErrors(b, g0, &res.goal_error_m, &res.goal_error_rad);
+    }
+    if (!detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(s0.data()), grid)) {
+      return res.reason = "the start's footprint is in collision or outside the map", finish();
+    }
+    if (!detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(g0.data()), grid)) {
+      return res.reason = "the goal's footprint is in collision or outside the map", finish();
+    }
+    const Grid g = makeGrid(segs, options_.step_m, lib.cost.backward_factor);
+    const std::vector<StateArray> warm = warmStates(segs, g, s0, g0);
+    auto alpha_bound_at_point = [&](int p) {
+      return alphaBoundAt(veh.limits, s0[5], s0[6], g0[5], g.t_from_start[p], g.t_to_goal[p]);
+    };
+    const double total = g.t_from_start.back();
+    const std::function<double(double)> alpha_bound_at_time = [&](double t) {
+      return alphaBoundAt(veh.limits, s0[5], s0[6], g0[5], t, total - t);
+    };
+    detail::OcpData d;
+    d.vehicle = veh;
+    d.segments = g.segments;
+    d.start = s0;
+    d.goal = g0;
+    d.w_omega = options_.w_omega;
+    d.w_u = options_.w_u;
+    d.beta3_bound = veh.limits.beta3_max - options_.joint_backoff_rad;
+    d.beta2_bound = veh.limits.beta2_max - options_.joint_backoff_rad;
+    for (int p = 0; p <= 2 * g.N; ++p) d.alpha_bound.push_back(alpha_bound_at_point(p) - options_.steering_backoff_rad);
+    std::vector<double> extra(2 * g.N + 1, 0.0);
+    VectorXd x_prev;  // solution of the previous (looser) solve
+    for (int round = 0; round <= options_.max_tightenings; ++round) {
+      d.corners.clear();
+      if (!std::getenv("G2T_REFINE_NOCORNERS"))
+        for (int p = 1; p < 2 * g.N; ++p) addCorridorRows(veh, grid, options_, p, warm[p], extra[p], d.corners);
+      detail::Transcription tr(d);
+      VectorXd x0 = VectorXd::Zero(tr.structure().n);
+      if (x_prev.size() >= tr.coreVariables()) {
+        x0.head(tr.coreVariables()) = x_prev.head(tr.coreVariables());
+      } else {
+        for (int p = 0; p <= 2 * g.N; ++p)
+          for (int i = 0; i < 7; ++i) x0[detail::Transcription::pointOffset(p) + i] = warm[p][i];
+        for (int k = 0; k < g.N; ++k) {
+          const int p = 2 * k + 1;
+          x0[detail::Transcription::uOffset(k)] = std::clamp(segs[g.seg_of_point[p]].controlAt(g.tau[p]), -veh.limits.u_max, veh.limits.u_max);
+        }
+        for (std::size_t j = 0; j < g.segments.size(); ++j) x0[tr.hOffset(static_cast<int>(j))] = segs[j].duration() / g.segments[j].intervals;
+      }
+      tr.fillSlacks(x0);
+      if (round == 0) res.lattice_objective = tr.objective(x0, nullptr);
+      if (std::getenv("G2T_REFINE_TRACE")) {
+        VectorXd c0;
+        tr.constraints(x0, c0, nullptr);
+        Eigen::Index worst;
+        c0.cwiseAbs().maxCoeff(&worst);
+        std::fprintf(stderr, "warm start: n %d m %d corners %zu, worst row %ld of %ld: %.3e\n", tr.structure().n,
+                     tr.structure().m, d.corners.size(), static_cast<long>(worst), static_cast<long>(c0.size()), c0[worst]);
+      }
+      detail::IpmOptions io;
+      io.max_iterations = options_.max_iterations;
+      const detail::IpmResult ir = ws_->ipm.solve(tr, x0, io);
+      res.iterations += ir.iterations;
+      if (std::getenv("G2T_REFINE_TRACE")) {
+        VectorXd c1;
+        tr.constraints(ir.x, c1, nullptr);
+        for (int r = 0; r < c1.size(); ++r)
+          if (std::abs(c1[r]) > 1e-4) std::fprintf(stderr, "  row %d (of %d, N %d): %.3e\n", r, (int)c1.size(), g.N, c1[r]);
+      }
+      res.max_violation = ir.primal_inf;
+      if (ir.status != detail::IpmStatus::kConverged) {
+        res.reason = std::string("the interior-point solver stopped: ") + detail::toString(ir.status) + " after " +
+                     std::to_string(ir.iterations) + " iterations (constraint violation " + fmt(ir.primal_inf) + ")";
+        return finish();
+      }
+      res.refined_objective = ir.objective;
+      std::vector<ControlPiece> controls;
+      for (int k = 0; k < g.N; ++k) {
+        const int j = tr.segmentOf(k);
+        controls.push_back({static_cast<int>(g.segments[j].v), ir.x[tr.hOffset(j)], ir.x[detail::Transcription::uOffset(k)]});
+      }
+      {  // remove the collocation's truncation error on the exact dynamics
+        std::vector<detail::ShootingPiece> pieces;
+        for (int k = 0; k < g.N; ++k) {
+          const bool sw = k + 1 < g.N && tr.segmentOf(k + 1) != tr.segmentOf(k);
+          pieces.push_back({controls[k].direction, controls[k].duration_m, controls[k].u, sw});
+        }
+        double residual = 0.0;
+        detail::correctByShooting(veh.geometry, s0, g0, options_.check_step_m, 8, 1e-8, pieces, &residual);
+        for (int k = 0; k < g.N; ++k) controls[k].u = pieces[k].u;
+      }
+      const Simulation sim = simulate(lib, controls, s0, options_, alpha_bound_at_time, grid);
+      goalErrors(sim.end, g0, &res.goal_error_m, &res.goal_error_rad);
+      res.start_error_m = std::hypot(ir.x[0] - s0[0], ir.x[1] - s0[1]);
+      res.start_error_rad = 0.0;
+      for (int i = 2; i < 6; ++i) res.start_error_rad = std::max(res.start_error_rad, std::abs(ir.x[i] - s0[i]));
+      if (!sim.problem.empty()) return res.reason = "re-simulated path violates a bound: " + sim.problem, finish();
+      if (res.goal_error_m > options_.goal_tolerance_m || res.goal_error_rad > options_.goal_tolerance_rad ||
+          std::abs(sim.end[6]) > options_.goal_tolerance_rad) {
+        res.reason = "re-simulated path misses the goal by " + fmt(res.goal_error_m) + " m / " + fmt(res.goal_error_rad) + " rad";
+        return finish();
+      }
+      if (!sim.collision_times.empty()) {
+        res.reason = "refined path collides at truck travel " + fmt(sim.collision_times.front()) + " m after " +
+                     std::to_string(round) + " corridor tightenings";
+        for (double tc : sim.collision_times) {
+          for (int p = 1; p < 2 * g.N; ++p) {
+            if (std::abs(g.t_from_start[p] - tc) <= 1.5) extra[p] = std::min(extra[p] + 0.1, 0.5);
+          }
+        }
+        x_prev = ir.x;
+        continue;
+      }
+      res.status = RefineStatus::kRefined;
+      res.reason.clear();
+      res.refined_cost = sim.cost;
+      res.path = sim.path;
+      res.controls = std::move(controls);
+      return finish();
+    }
+    return finish();
+  } catch (const std::exception& e) {
+    res.status = RefineStatus::kFailed;
+    res.reason = e.what();
+    return finish();
+  }
+}
+
+RefinedPlan planAndRefine(runtime::Planner& planner, Refiner* refiner, const runtime::OccupancyGrid& grid,
+                          const runtime::VehicleState& start, const runtime::GoalPose& goal) {
+  RefinedPlan out;
+  const model::VehicleParams& veh = planner.primitives().library().vehicle;
+  if (std::string p = runtime::startStateProblem(start, veh); !p.empty()) {
+    out.status = "invalid_start";
+    out.reason = p;
+    return out;
+  }
+  if (std::string p = runtime::goalPoseProblem(goal, veh); !p.empty()) {
+    out.status = "invalid_goal";
+    out.reason = p;
+    return out;
+  }
+  out.lattice = planner.plan(grid, runtime::ContinuousState{start.x3, start.y3, start.theta3, start.alpha},
+                             runtime::ContinuousState{goal.x3, goal.y3, goal.theta3, goal.alpha_e});
+  out.status = runtime::toString(out.lattice.status);
+  if (out.lattice.status != runtime::PlanStatus::kFound || !refiner) return out;
+  if (out.lattice.motions.empty()) {
+    out.refinement.status = RefineStatus::kFailed;
+    out.refinement.reason = "start and goal share a lattice state: no lattice motion to refine";
+    out.refinement.start = start;
+    return out;
+  }
+  out.refinement = refiner->refine(grid, start, goal, out.lattice.motions, out.lattice.cost);
+  return out;
+}
+
+}  // namespace g2t::refine

@@ -1,0 +1,90 @@
+#include "shooting.hpp"
+
+#include <Eigen/Dense>
+#include <unsupported/Eigen/AutoDiff>
+
+#include <algorithm>
+#include <cmath>
+
+#include "g2t/model/kinematics.hpp"
+
+namespace g2t::refine::detail {
+
+namespace {
+using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 8, 1>>;  // 7 states + u
+using Mat7 = Eigen::Matrix<double, 7, 7>;
+using Vec7 = Eigen::Matrix<double, 7, 1>;
+
+/// One interval: end state, d end / d start (A) and d end / d u (B).
+void integrateInterval(const model::Geometry& g, const Vec7& x0, const ShootingPiece& p, double substep, Vec7* x1,
+                       Mat7* A, Vec7* B) {
+  model::State<AD> x;
+  for (int i = 0; i < 7; ++i) x[i] = AD(x0[i], 8, i);
+  const AD u(p.u, 8, 7);
+  const int n = std::max(1, static_cast<int>(std::ceil(p.duration_m / substep)));
+  const double h = p.duration_m / n;
+  const double v = p.direction;
+  auto axpy = [](const model::State<AD>& a, double f, const model::State<AD>& b) {
+    model::State<AD> r;
+    for (int i = 0; i < 7; ++i) r[i] = a[i] + f * b[i];
+    return r;
+  };
+  for (int s = 0; s < n; ++s) {
+    const model::State<AD> k1 = model::stateRate<AD>(g, x, u, v);
+    const model::State<AD> k2 = model::stateRate<AD>(g, axpy(x, 0.5 * h, k1), u, v);
+    const model::State<AD> k3 = model::stateRate<AD>(g, axpy(x, 0.5 * h, k2), u, v);
+    const model::State<AD> k4 = model::stateRate<AD>(g, axpy(x, h, k3), u, v);
+    for (int i = 0; i < 7; ++i) x[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  }
+  for (int i = 0; i < 7; ++i) {
+    (*x1)[i] = x[i].value();
+    for (int j = 0; j < 7; ++j) (*A)(i, j) = x[i].derivatives()[j];
+    (*B)[i] = x[i].derivatives()[7];
+  }
+}
+}  // namespace
+
+int correctByShooting(const model::Geometry& g, const std::array<double, 7>& start, const std::array<double, 7>& goal,
+                      double substep_m, int max_steps, double tolerance, std::vector<ShootingPiece>& pieces,
+                      double* residual) {
+  const int N = static_cast<int>(pieces.size());
+  std::vector<int> switch_at;  // piece index after which omega must vanish
+  for (int k = 0; k < N; ++k)
+    if (pieces[k].switch_after) switch_at.push_back(k);
+  const int rows = 7 + static_cast<int>(switch_at.size());
+  std::vector<Mat7> A(N);
+  std::vector<Vec7> B(N);
+  int steps = 0;
+  for (;; ++steps) {
+    Vec7 x = Eigen::Map<const Vec7>(start.data());
+    Eigen::VectorXd r(rows);
+    int sw = 0;
+    for (int k = 0; k < N; ++k) {
+      Vec7 x1;
+      integrateInterval(g, x, pieces[k], substep_m, &x1, &A[k], &B[k]);
+      x = x1;
+      if (pieces[k].switch_after) r[7 + sw++] = x[6];
+    }
+    for (int i = 0; i < 7; ++i) r[i] = x[i] - goal[i];
+    r[2] = std::remainder(r[2], 2 * M_PI);
+    *residual = r.lpNorm<Eigen::Infinity>();
+    if (*residual <= tolerance || steps >= max_steps) break;
+    // Jacobian of r w.r.t. u: end rows by the backward product of the interval sensitivities; omega at a
+    // switch is linear in u (omega' = u): d omega / d u_k = duration_k for the pieces before it.
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(rows, N);
+    Mat7 P = Mat7::Identity();
+    for (int k = N - 1; k >= 0; --k) {
+      J.block<7, 1>(0, k) = P * B[k];
+      P = P * A[k];
+    }
+    for (std::size_t s = 0; s < switch_at.size(); ++s)
+      for (int k = 0; k <= switch_at[s]; ++k) J(7 + static_cast<int>(s), k) = pieces[k].duration_m;
+    const Eigen::VectorXd lambda = (J * J.transpose()).ldlt().solve(r);
+    const Eigen::VectorXd du = -J.transpose() * lambda;
+    if (!du.allFinite()) break;
+    for (int k = 0; k < N; ++k) pieces[k].u += du[k];
+  }
+  return steps;
+}
+
+}  // namespace g2t::refine::detail

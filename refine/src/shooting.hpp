@@ -1,0 +1,29 @@
+#pragma once
+/// @file shooting.hpp
+/// Final correction of a refined steering profile on the exact dynamics: the collocation solution's
+/// piecewise-constant steering accelerations u_k are re-integrated with RK4 from the start and corrected
+/// by Gauss-Newton (minimum-norm steps) until the end state meets the goal and omega stays 0 at every
+/// switch. Backward driving is unstable, so the collocation's small truncation error grows along a
+/// reversing segment; this step removes it. Sensitivities by forward-mode AD through RK4.
+
+#include <array>
+#include <vector>
+
+#include "g2t/model/vehicle.hpp"
+
+namespace g2t::refine::detail {
+
+struct ShootingPiece {
+  int direction = 1;
+  double duration_m = 0.0;
+  double u = 0.0;
+  bool switch_after = false;  ///< omega must be 0 at its end (a change of direction follows)
+};
+
+/// Corrects `pieces[].u` in place. Returns the number of Gauss-Newton steps taken; `residual` gets the
+/// final largest end error (m or rad) including omega at the switches.
+int correctByShooting(const model::Geometry& g, const std::array<double, 7>& start, const std::array<double, 7>& goal,
+                      double substep_m, int max_steps, double tolerance, std::vector<ShootingPiece>& pieces,
+                      double* residual);
+
+}  // namespace g2t::refine::detail

@@ -1,0 +1,322 @@
+#include "transcription.hpp"
+
+#include <unsupported/Eigen/AutoDiff>
+
+#include <stdexcept>
+
+#include "g2t/model/body_poses.hpp"
+#include "g2t/model/kinematics.hpp"
+#include "jet.hpp"
+
+namespace g2t::refine::detail {
+
+namespace {
+using Eigen::VectorXd;
+using AD6 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
+using AD7 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 7, 1>>;
+using AD5 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 5, 1>>;
+
+/// Trailer axle speed per unit truck speed, signed (eq. 1a-b without |.|; positive inside the bounds).
+template <typename T> T trailerSpeedSigned(const model::Geometry& g, const T& beta3, const T& beta2, const T& alpha) {
+  using std::cos;
+  using std::tan;
+  return cos(beta3) * cos(beta2) * (T(1.0) + g.M1 / g.L1 * tan(beta2) * tan(alpha));
+}
+
+/// F = stateRate at a point: z = (theta3, beta3, beta2, alpha, omega), u, speed v. x3, y3 do not enter.
+template <typename T> model::State<T> rates(const model::Geometry& g, const T* z, const T& u, double v) {
+  model::State<T> x;
+  x << T(0.0), T(0.0), z[0], z[1], z[2], z[3], z[4];
+  return model::stateRate<T>(g, x, u, v);
+}
+
+/// The Lagrangian's part at one collocation point: h (w^T F + c phi) (+ h w_u u^2 at midpoints), with
+/// vars = (theta3, beta3, beta2, alpha, omega, u, h).
+template <typename T>
+T pointLagrangian(const model::Geometry& g, const T* vars, double v, const double* w, double c, double factor,
+                  double w_omega, double w_u_here) {
+  const model::State<T> F = rates<T>(g, vars, vars[5], v);
+  T sum = c * (factor * trailerSpeedSigned<T>(g, vars[1], vars[2], vars[3]) + w_omega * vars[4] * vars[4]) +
+          w_u_here * vars[5] * vars[5];
+  if (w) {
+    for (int i = 0; i < 7; ++i) {
+      if (w[i] != 0.0) sum = sum + w[i] * F(i);
+    }
+  }
+  return vars[6] * sum;
+}
+
+/// A body corner's coordinate in a box frame, pose = (x3, y3, theta3, beta3, beta2).
+template <typename T>
+T cornerCoordinate(const model::VehicleParams& veh, const CornerRow& r, const T& x3, const T& y3, const T& th,
+                   const T& b3, const T& b2) {
+  using std::cos;
+  using std::sin;
+  const model::BodyPoses<T> b = model::bodyPoses<T>(veh.geometry, x3, y3, th, b3, b2);
+  const model::BodyRect* rect[3] = {&veh.footprint.trailer, &veh.footprint.dolly, &veh.footprint.truck};
+  const model::Point<T>* origin[3] = {&b.trailer_axle, &b.dolly_axle, &b.truck_rear_axle};
+  const T* heading[3] = {&b.theta3, &b.theta2, &b.theta1};
+  const model::BodyRect& R = *rect[r.body];
+  const double hw = 0.5 * R.width;
+  const double lx = (r.corner == 1 || r.corner == 2) ? R.x_max : R.x_min;
+  const double ly = (r.corner >= 2) ? hw : -hw;
+  const T c = cos(*heading[r.body]), s = sin(*heading[r.body]);
+  const T wx = origin[r.body]->x + c * lx - s * ly - r.ox;
+  const T wy = origin[r.body]->y + s * lx + c * ly - r.oy;
+  const double cp = std::cos(r.psi), sp = std::sin(r.psi);
+  return r.axis == 0 ? T(cp * wx + sp * wy) : T(-sp * wx + cp * wy);
+}
+
+constexpr double kSimpson[3] = {1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0};
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+Transcription::Transcription(OcpData data) : d_(std::move(data)) {
+  for (std::size_t j = 0; j < d_.segments.size(); ++j) {
+    if (d_.segments[j].intervals < 1) throw std::invalid_argument("refine: a segment needs at least one interval");
+    for (int k = 0; k < d_.segments[j].intervals; ++k) seg_of_.push_back(static_cast<int>(j));
+    N_ += d_.segments[j].intervals;
+    if (j + 1 < d_.segments.size()) switch_nodes_.push_back(N_);
+  }
+  if (static_cast<int>(d_.alpha_bound.size()) != 2 * N_ + 1) throw std::invalid_argument("refine: alpha bounds per point");
+  corners_at_.assign(2 * N_ + 1, {});
+  for (std::size_t r = 0; r < d_.corners.size(); ++r) corners_at_.at(d_.corners[r].point).push_back(static_cast<int>(r));
+  buildStructure();
+}
+
+void Transcription::buildStructure() {
+  NlpStructure& s = s_;
+  const int nseg = static_cast<int>(d_.segments.size());
+  s.n = 15 * N_ + 7 + nseg + static_cast<int>(d_.corners.size());
+  corner_row0_ = 7 + 14 * N_ + 7 + static_cast<int>(switch_nodes_.size());
+  s.m = corner_row0_ + static_cast<int>(d_.corners.size());
+  s.xl = VectorXd::Constant(s.n, -kInf);
+  s.xu = VectorXd::Constant(s.n, kInf);
+  const model::Limits& L = d_.vehicle.limits;
+  for (int p = 1; p < 2 * N_; ++p) {  // nodes 0 and N are fixed by equalities
+    const int o = pointOffset(p);
+    s.xl[o + 3] = -d_.beta3_bound, s.xu[o + 3] = d_.beta3_bound;
+    s.xl[o + 4] = -d_.beta2_bound, s.xu[o + 4] = d_.beta2_bound;
+    s.xl[o + 5] = -d_.alpha_bound[p], s.xu[o + 5] = d_.alpha_bound[p];
+    s.xl[o + 6] = -L.omega_max, s.xu[o + 6] = L.omega_max;
+  }
+  for (int k = 0; k < N_; ++k) s.xl[uOffset(k)] = -L.u_max, s.xu[uOffset(k)] = L.u_max;
+  for (int j = 0; j < nseg; ++j) s.xl[hOffset(j)] = d_.segments[j].h_lo, s.xu[hOffset(j)] = d_.segments[j].h_hi;
+  for (std::size_t r = 0; r < d_.corners.size(); ++r) {
+    s.xl[slackOffset(static_cast<int>(r))] = d_.corners[r].lo;
+    s.xu[slackOffset(static_cast<int>(r))] = d_.corners[r].hi;
+  }
+  auto J = [&](int r, int c) { s.jac_row.push_back(r), s.jac_col.push_back(c); };
+  for (int i = 0; i < 7; ++i) J(i, i);
+  for (int k = 0; k < N_; ++k) {
+    const int o0 = 15 * k, om = 15 * k + 7, o1 = 15 * (k + 1), ou = uOffset(k), oh = hOffset(seg_of_[k]);
+    for (int blk = 0; blk < 2; ++blk) {
+      for (int i = 0; i < 7; ++i) {
+        const int r = 7 + 14 * k + 7 * blk + i;
+        for (int j = 0; j < 7; ++j) J(r, o0 + j);
+        for (int j = 0; j < 7; ++j) J(r, om + j);
+        for (int j = 0; j < 7; ++j) J(r, o1 + j);
+        J(r, ou);
+        J(r, oh);
+      }
+    }
+  }
+  for (int i = 0; i < 7; ++i) J(7 + 14 * N_ + i, 15 * N_ + i);
+  for (std::size_t q = 0; q < switch_nodes_.size(); ++q) J(7 + 14 * N_ + 7 + static_cast<int>(q), 15 * switch_nodes_[q] + 6);
+  for (std::size_t r = 0; r < d_.corners.size(); ++r) {
+    const int o = pointOffset(d_.corners[r].point);
+    for (int j = 0; j < 5; ++j) J(corner_row0_ + static_cast<int>(r), o + j);
+    J(corner_row0_ + static_cast<int>(r), slackOffset(static_cast<int>(r)));
+  }
+  auto H = [&](int a, int b) { s.hess_row.push_back(std::min(a, b)), s.hess_col.push_back(std::max(a, b)); };
+  for (int k = 0; k < N_; ++k) {
+    for (int P = 0; P < 3; ++P) {
+      const int o = P == 0 ? 15 * k : P == 1 ? 15 * k + 7 : 15 * (k + 1);
+      const int idx[7] = {o + 2, o + 3, o + 4, o + 5, o + 6, uOffset(k), hOffset(seg_of_[k])};
+      for (int a = 0; a < 7; ++a)
+        for (int b = a; b < 7; ++b) H(idx[a], idx[b]);
+    }
+  }
+  for (int p = 0; p <= 2 * N_; ++p) {
+    if (corners_at_[p].empty()) continue;
+    const int o = pointOffset(p);
+    for (int a = 2; a < 5; ++a)
+      for (int b = a; b < 5; ++b) H(o + a, o + b);
+  }
+}
+
+double Transcription::objective(const VectorXd& x, VectorXd* grad) {
+  double f = 0.0;
+  if (grad) grad->setZero(s_.n);
+  const model::Geometry& g = d_.vehicle.geometry;
+  for (int k = 0; k < N_; ++k) {
+    const Segment& sg = d_.segments[seg_of_[k]];
+    const int oh = hOffset(seg_of_[k]);
+    for (int P = 0; P < 3; ++P) {
+      const int o = P == 0 ? 15 * k : P == 1 ? 15 * k + 7 : 15 * (k + 1);
+      const int idx[7] = {o + 2, o + 3, o + 4, o + 5, o + 6, uOffset(k), oh};
+      const double wu = P == 1 ? d_.w_u : 0.0;
+      if (grad) {
+        AD7 vars[7];
+        for (int a = 0; a < 7; ++a) vars[a] = AD7(x[idx[a]], 7, a);
+        const AD7 val = pointLagrangian<AD7>(g, vars, sg.v, nullptr, kSimpson[P], sg.factor, d_.w_omega, wu);
+        f += val.value();
+        for (int a = 0; a < 7; ++a) (*grad)[idx[a]] += val.derivatives()[a];
+      } else {
+        double vars[7];
+        for (int a = 0; a < 7; ++a) vars[a] = x[idx[a]];
+        f += pointLagrangian<double>(g, vars, sg.v, nullptr, kSimpson[P], sg.factor, d_.w_omega, wu);
+      }
+    }
+  }
+  return f;
+}
+
+double Transcription::plannerCost(const VectorXd& x) const {
+  double cost = 0.0;
+  const model::Geometry& g = d_.vehicle.geometry;
+  for (int k = 0; k < N_; ++k) {
+    const Segment& sg = d_.segments[seg_of_[k]];
+    const double h = x[hOffset(seg_of_[k])];
+    for (int P = 0; P < 3; ++P) {
+      const int o = P == 0 ? 15 * k : P == 1 ? 15 * k + 7 : 15 * (k + 1);
+      cost += sg.factor * h * kSimpson[P] * std::abs(trailerSpeedSigned<double>(g, x[o + 3], x[o + 4], x[o + 5]));
+    }
+  }
+  return cost;
+}
+
+void Transcription::constraints(const VectorXd& x, VectorXd& c, std::vector<double>* jac) {
+  c.setZero(s_.m);
+  std::size_t q = 0;
+  auto put = [&](double v) {
+    if (jac) (*jac)[q++] = v;
+  };
+  for (int i = 0; i < 7; ++i) {
+    c[i] = x[i] - d_.start[i];
+    put(1.0);
+  }
+  const model::Geometry& g = d_.vehicle.geometry;
+  for (int k = 0; k < N_; ++k) {
+    const Segment& sg = d_.segments[seg_of_[k]];
+    const int o[3] = {15 * k, 15 * k + 7, 15 * (k + 1)};
+    const double h = x[hOffset(seg_of_[k])], u = x[uOffset(k)];
+    double F[3][7], dF[3][7][7] = {};  // dF[P][row][state column]; column 6 of the u derivative below
+    double dFu[3][7] = {};
+    for (int P = 0; P < 3; ++P) {
+      if (jac) {
+        AD6 z[5];
+        for (int a = 0; a < 5; ++a) z[a] = AD6(x[o[P] + 2 + a], 6, a);
+        const AD6 ua(u, 6, 5);
+        const model::State<AD6> r = rates<AD6>(g, z, ua, sg.v);
+        for (int i = 0; i < 7; ++i) {
+          F[P][i] = r(i).value();
+          for (int a = 0; a < 5; ++a) dF[P][i][2 + a] = r(i).derivatives()[a];
+          dFu[P][i] = r(i).derivatives()[5];
+        }
+      } else {
+        double z[5];
+        for (int a = 0; a < 5; ++a) z[a] = x[o[P] + 2 + a];
+        const model::State<double> r = rates<double>(g, z, u, sg.v);
+        for (int i = 0; i < 7; ++i) F[P][i] = r(i);
+      }
+    }
+    const int rc = 7 + 14 * k, rm = rc + 7;
+    for (int i = 0; i < 7; ++i) {
+      const double Fs = F[0][i] + 4.0 * F[1][i] + F[2][i];
+      c[rc + i] = x[o[2] + i] - x[o[0] + i] - h / 6.0 * Fs;
+      if (jac) {
+        for (int j = 0; j < 7; ++j) put((i == j ? -1.0 : 0.0) - h / 6.0 * dF[0][i][j]);
+        for (int j = 0; j < 7; ++j) put(-4.0 * h / 6.0 * dF[1][i][j]);
+        for (int j = 0; j < 7; ++j) put((i == j ? 1.0 : 0.0) - h / 6.0 * dF[2][i][j]);
+        put(-h / 6.0 * (dFu[0][i] + 4.0 * dFu[1][i] + dFu[2][i]));
+        put(-Fs / 6.0);
+      }
+    }
+    for (int i = 0; i < 7; ++i) {
+      const double Fd = F[0][i] - F[2][i];
+      c[rm + i] = x[o[1] + i] - 0.5 * (x[o[0] + i] + x[o[2] + i]) - h / 8.0 * Fd;
+      if (jac) {
+        for (int j = 0; j < 7; ++j) put((i == j ? -0.5 : 0.0) - h / 8.0 * dF[0][i][j]);
+        for (int j = 0; j < 7; ++j) put(i == j ? 1.0 : 0.0);
+        for (int j = 0; j < 7; ++j) put((i == j ? -0.5 : 0.0) + h / 8.0 * dF[2][i][j]);
+        put(-h / 8.0 * (dFu[0][i] - dFu[2][i]));
+        put(-Fd / 8.0);
+      }
+    }
+  }
+  const int rg = 7 + 14 * N_;
+  for (int i = 0; i < 7; ++i) {
+    c[rg + i] = x[15 * N_ + i] - d_.goal[i];
+    put(1.0);
+  }
+  for (std::size_t w = 0; w < switch_nodes_.size(); ++w) {
+    c[rg + 7 + static_cast<int>(w)] = x[15 * switch_nodes_[w] + 6];
+    put(1.0);
+  }
+  for (std::size_t r = 0; r < d_.corners.size(); ++r) {
+    const CornerRow& row = d_.corners[r];
+    const int o = pointOffset(row.point);
+    const int ri = corner_row0_ + static_cast<int>(r);
+    if (jac) {
+      AD5 p[5];
+      for (int a = 0; a < 5; ++a) p[a] = AD5(x[o + a], 5, a);
+      const AD5 v = cornerCoordinate<AD5>(d_.vehicle, row, p[0], p[1], p[2], p[3], p[4]);
+      c[ri] = v.value() - x[slackOffset(static_cast<int>(r))];
+      for (int a = 0; a < 5; ++a) put(v.derivatives()[a]);
+      put(-1.0);
+    } else {
+      c[ri] = cornerCoordinate<double>(d_.vehicle, row, x[o], x[o + 1], x[o + 2], x[o + 3], x[o + 4]) -
+              x[slackOffset(static_cast<int>(r))];
+    }
+  }
+}
+
+void Transcription::fillSlacks(VectorXd& x) const {
+  for (std::size_t r = 0; r < d_.corners.size(); ++r) {
+    const int o = pointOffset(d_.corners[r].point);
+    x[slackOffset(static_cast<int>(r))] =
+        cornerCoordinate<double>(d_.vehicle, d_.corners[r], x[o], x[o + 1], x[o + 2], x[o + 3], x[o + 4]);
+  }
+}
+
+void Transcription::hessian(const VectorXd& x, const VectorXd& y, std::vector<double>& values) {
+  using J7 = Jet<7>;
+  using J3 = Jet<3>;
+  std::size_t q = 0;
+  const model::Geometry& g = d_.vehicle.geometry;
+  for (int k = 0; k < N_; ++k) {
+    const Segment& sg = d_.segments[seg_of_[k]];
+    const int rc = 7 + 14 * k, rm = rc + 7;
+    double w[3][7];
+    for (int i = 0; i < 7; ++i) {
+      w[0][i] = -y[rc + i] / 6.0 - y[rm + i] / 8.0;
+      w[1][i] = -4.0 * y[rc + i] / 6.0;
+      w[2][i] = -y[rc + i] / 6.0 + y[rm + i] / 8.0;
+    }
+    for (int P = 0; P < 3; ++P) {
+      const int o = P == 0 ? 15 * k : P == 1 ? 15 * k + 7 : 15 * (k + 1);
+      const int idx[7] = {o + 2, o + 3, o + 4, o + 5, o + 6, uOffset(k), hOffset(seg_of_[k])};
+      J7 vars[7];
+      for (int a = 0; a < 7; ++a) vars[a] = J7::variable(x[idx[a]], a);
+      const J7 val = pointLagrangian<J7>(g, vars, sg.v, w[P], kSimpson[P], sg.factor, d_.w_omega, P == 1 ? d_.w_u : 0.0);
+      for (int a = 0; a < 7; ++a)
+        for (int b = a; b < 7; ++b) values[q++] = val.H[a][b];
+    }
+  }
+  for (int p = 0; p <= 2 * N_; ++p) {
+    if (corners_at_[p].empty()) continue;
+    const int o = pointOffset(p);
+    J3 sum(0.0);
+    const J3 th = J3::variable(x[o + 2], 0), b3 = J3::variable(x[o + 3], 1), b2 = J3::variable(x[o + 4], 2);
+    for (int r : corners_at_[p]) {
+      const double lam = y[corner_row0_ + r];
+      if (lam == 0.0) continue;
+      sum = sum + lam * cornerCoordinate<J3>(d_.vehicle, d_.corners[r], J3(x[o]), J3(x[o + 1]), th, b3, b2);
+    }
+    for (int a = 0; a < 3; ++a)
+      for (int b = a; b < 3; ++b) values[q++] = sum.H[a][b];
+  }
+}
+
+}  // namespace g2t::refine::detail

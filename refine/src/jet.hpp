@@ -11,12 +11,19 @@
 namespace g2t::refine::detail {
 
 template <int N> struct Jet {
-  double v = 0.0;
-  double g[N] = {};
-  double H[N][N] = {};
+  double v;
+  double g[N];
+  double H[N][N];
 
-  Jet() = default;
-  Jet(double value) : v(value) {}  // NOLINT: constants mix freely with jets
+  Jet() : Jet(0.0) {}
+  Jet(double value) : v(value) {  // NOLINT: constants mix freely with jets
+    for (int i = 0; i < N; ++i) g[i] = 0.0;
+    for (int i = 0; i < N; ++i)
+      for (int k = 0; k < N; ++k) H[i][k] = 0.0;
+  }
+  struct Uninit {};
+  /// Gradient and Hessian left unset: for operations that write every entry.
+  Jet(double value, Uninit) : v(value) {}
   static Jet variable(double value, int i) {
     Jet j(value);
     j.g[i] = 1.0;
@@ -26,7 +33,7 @@ template <int N> struct Jet {
 
 /// f(a) with f' = d1, f'' = d2 at a.v.
 template <int N> Jet<N> chain(const Jet<N>& a, double value, double d1, double d2) {
-  Jet<N> r(value);
+  Jet<N> r(value, typename Jet<N>::Uninit{});
   for (int i = 0; i < N; ++i) r.g[i] = d1 * a.g[i];
   for (int i = 0; i < N; ++i)
     for (int k = 0; k < N; ++k) r.H[i][k] = d1 * a.H[i][k] + d2 * a.g[i] * a.g[k];
@@ -34,7 +41,7 @@ template <int N> Jet<N> chain(const Jet<N>& a, double value, double d1, double d
 }
 
 template <int N> Jet<N> operator+(const Jet<N>& a, const Jet<N>& b) {
-  Jet<N> r(a.v + b.v);
+  Jet<N> r(a.v + b.v, typename Jet<N>::Uninit{});
   for (int i = 0; i < N; ++i) r.g[i] = a.g[i] + b.g[i];
   for (int i = 0; i < N; ++i)
     for (int k = 0; k < N; ++k) r.H[i][k] = a.H[i][k] + b.H[i][k];
@@ -43,7 +50,7 @@ template <int N> Jet<N> operator+(const Jet<N>& a, const Jet<N>& b) {
 template <int N> Jet<N> operator-(const Jet<N>& a) { return chain(a, -a.v, -1.0, 0.0); }
 template <int N> Jet<N> operator-(const Jet<N>& a, const Jet<N>& b) { return a + (-b); }
 template <int N> Jet<N> operator*(const Jet<N>& a, const Jet<N>& b) {
-  Jet<N> r(a.v * b.v);
+  Jet<N> r(a.v * b.v, typename Jet<N>::Uninit{});
   for (int i = 0; i < N; ++i) r.g[i] = a.g[i] * b.v + a.v * b.g[i];
   for (int i = 0; i < N; ++i)
     for (int k = 0; k < N; ++k)

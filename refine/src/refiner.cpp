@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <functional>
 #include <cmath>
 #include <cstdio>
@@ -27,6 +28,14 @@ const char* toString(RefineStatus s) {
   }
   return "unknown";
 }
+
+namespace {
+double cpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+}  // namespace
 
 struct Refiner::Workspace {
   detail::InteriorPoint ipm;
@@ -140,7 +149,7 @@ std::vector<StateArray> warmStates(const std::vector<detail::LatticeSegment>& se
 
 /// Corridor rows of one point from its warm-start body rectangles.
 void addCorridorRows(const model::VehicleParams& v, const runtime::OccupancyGrid& grid, const RefineOptions& o, int point,
-                     const StateArray& w, double extra_margin, std::vector<detail::CornerRow>& rows) {
+                     const StateArray& w, double extra_margin, bool all_rows, std::vector<detail::CornerRow>& rows) {
   const model::BodyPoses<double> b = model::bodyPoses<double>(v.geometry, w[0], w[1], w[2], w[3], w[4]);
   const model::BodyRect* rect[3] = {&v.footprint.trailer, &v.footprint.dolly, &v.footprint.truck};
   const model::Point<double> origin[3] = {b.trailer_axle, b.dolly_axle, b.truck_rear_axle};
@@ -154,9 +163,16 @@ void addCorridorRows(const model::VehicleParams& v, const runtime::OccupancyGrid
     const model::BodyRect& R = *rect[body];
     const double lo[2] = {box.a_lo + std::min(margin, R.x_min - box.a_lo), box.b_lo + std::min(margin, -0.5 * R.width - box.b_lo)};
     const double hi[2] = {box.a_hi - std::min(margin, box.a_hi - R.x_max), box.b_hi - std::min(margin, box.b_hi - 0.5 * R.width)};
+    const double hw = 0.5 * R.width;
     for (int corner = 0; corner < 4; ++corner) {
+      // The corner's warm-start coordinates in the box frame (the box is aligned with the body).
+      const double at[2] = {(corner == 1 || corner == 2) ? R.x_max : R.x_min, corner >= 2 ? hw : -hw};
       for (int axis = 0; axis < 2; ++axis) {
         if (!(lo[axis] < hi[axis])) continue;
+        // Rows far inside their box are left out: a corner rarely moves that far, and if it does the
+        // footprint check finds it and the re-solve includes every row near there.
+        const double room = std::min(at[axis] - lo[axis], hi[axis] - at[axis]);
+        if (!all_rows && room > o.corridor_activation_m) continue;
         rows.push_back({point, body, corner, axis, box.ox, box.oy, box.psi, lo[axis], hi[axis]});
       }
     }
@@ -294,13 +310,17 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
     d.beta3_bound = veh.limits.beta3_max - options_.joint_backoff_rad;
     d.beta2_bound = veh.limits.beta2_max - options_.joint_backoff_rad;
     for (int p = 0; p <= 2 * g.N; ++p) d.alpha_bound.push_back(alpha_bound_at_point(p) - options_.steering_backoff_rad);
+    d.trust_m = options_.trust_region_m;
+    for (int p = 0; p <= 2 * g.N; ++p) d.xy_ref.insert(d.xy_ref.end(), {warm[p][0], warm[p][1]});
     std::vector<double> extra(2 * g.N + 1, 0.0);
     VectorXd x_prev;  // solution of the previous (looser) solve
     for (int round = 0; round <= options_.max_tightenings; ++round) {
+      const double c_boxes = cpuMs();
       d.corners.clear();
       if (!std::getenv("G2T_REFINE_NOCORNERS"))
-        for (int p = 1; p < 2 * g.N; ++p) addCorridorRows(veh, grid, options_, p, warm[p], extra[p], d.corners);
+        for (int p = 1; p < 2 * g.N; ++p) addCorridorRows(veh, grid, options_, p, warm[p], extra[p], extra[p] > 0.0, d.corners);
       detail::Transcription tr(d);
+      const double c_ipm = cpuMs();
       VectorXd x0 = VectorXd::Zero(tr.structure().n);
       if (x_prev.size() >= tr.coreVariables()) {
         x0.head(tr.coreVariables()) = x_prev.head(tr.coreVariables());
@@ -327,6 +347,7 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
       io.max_iterations = options_.max_iterations;
       const detail::IpmResult ir = ws_->ipm.solve(tr, x0, io);
       res.iterations += ir.iterations;
+      const double c_post = cpuMs();
       if (std::getenv("G2T_REFINE_TRACE")) {
         VectorXd c1;
         tr.constraints(ir.x, c1, nullptr);
@@ -355,7 +376,11 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
         detail::correctByShooting(veh.geometry, s0, g0, options_.check_step_m, 8, 1e-8, pieces, &residual);
         for (int k = 0; k < g.N; ++k) controls[k].u = pieces[k].u;
       }
+      const double c_sim = cpuMs();
       const Simulation sim = simulate(lib, controls, s0, options_, alpha_bound_at_time, grid);
+      if (std::getenv("G2T_REFINE_TRACE"))
+        std::fprintf(stderr, "cpu ms: boxes+setup %.1f ipm %.1f shooting %.1f simulate %.1f\n", c_ipm - c_boxes, c_post - c_ipm,
+                     c_sim - c_post, cpuMs() - c_sim);
       goalErrors(sim.end, g0, &res.goal_error_m, &res.goal_error_rad);
       res.start_error_m = std::hypot(ir.x[0] - s0[0], ir.x[1] - s0[1]);
       res.start_error_rad = 0.0;

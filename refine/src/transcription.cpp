@@ -99,6 +99,12 @@ void Transcription::buildStructure() {
     s.xl[o + 4] = -d_.beta2_bound, s.xu[o + 4] = d_.beta2_bound;
     s.xl[o + 5] = -d_.alpha_bound[p], s.xu[o + 5] = d_.alpha_bound[p];
     s.xl[o + 6] = -L.omega_max, s.xu[o + 6] = L.omega_max;
+    if (!d_.xy_ref.empty()) {
+      for (int a = 0; a < 2; ++a) {
+        s.xl[o + a] = d_.xy_ref[2 * p + a] - d_.trust_m;
+        s.xu[o + a] = d_.xy_ref[2 * p + a] + d_.trust_m;
+      }
+    }
   }
   for (int k = 0; k < N_; ++k) s.xl[uOffset(k)] = -L.u_max, s.xu[uOffset(k)] = L.u_max;
   for (int j = 0; j < nseg; ++j) s.xl[hOffset(j)] = d_.segments[j].h_lo, s.xu[hOffset(j)] = d_.segments[j].h_hi;
@@ -281,9 +287,9 @@ void Transcription::fillSlacks(VectorXd& x) const {
 }
 
 void Transcription::hessian(const VectorXd& x, const VectorXd& y, std::vector<double>& values) {
-  using J7 = Jet<7>;
+  using J4 = Jet<4>;
   using J3 = Jet<3>;
-  std::size_t q = 0;
+  std::size_t q_ = 0;
   const model::Geometry& g = d_.vehicle.geometry;
   for (int k = 0; k < N_; ++k) {
     const Segment& sg = d_.segments[seg_of_[k]];
@@ -294,14 +300,31 @@ void Transcription::hessian(const VectorXd& x, const VectorXd& y, std::vector<do
       w[1][i] = -4.0 * y[rc + i] / 6.0;
       w[2][i] = -y[rc + i] / 6.0 + y[rm + i] / 8.0;
     }
+    const double h = x[hOffset(seg_of_[k])], u = x[uOffset(k)];
     for (int P = 0; P < 3; ++P) {
+      // psi = h (q(theta3, beta3, beta2, alpha) + w5 omega + w6 u + c w_omega omega^2) + [mid] h w_u u^2 with
+      // q = sum_{i<5} w_i F_i + c factor speed: only q is nonlinear, its jet has four variables.
       const int o = P == 0 ? 15 * k : P == 1 ? 15 * k + 7 : 15 * (k + 1);
-      const int idx[7] = {o + 2, o + 3, o + 4, o + 5, o + 6, uOffset(k), hOffset(seg_of_[k])};
-      J7 vars[7];
-      for (int a = 0; a < 7; ++a) vars[a] = J7::variable(x[idx[a]], a);
-      const J7 val = pointLagrangian<J7>(g, vars, sg.v, w[P], kSimpson[P], sg.factor, d_.w_omega, P == 1 ? d_.w_u : 0.0);
+      J4 z[4];
+      for (int a = 0; a < 4; ++a) z[a] = J4::variable(x[o + 2 + a], a);
+      model::Pose<J4> p;
+      p << J4(0.0), J4(0.0), z[0], z[1], z[2];
+      const model::Pose<J4> F = model::poseRate<J4>(g, p, z[3], sg.v);
+      J4 q = (kSimpson[P] * sg.factor) * trailerSpeedSigned<J4>(g, z[1], z[2], z[3]);
+      for (int i = 2; i < 5; ++i) q = q + w[P][i] * F(i);
+      q = q + w[P][0] * F(0) + w[P][1] * F(1);
+      const double c = kSimpson[P], omega = x[o + 6], wu = P == 1 ? d_.w_u : 0.0;
+      double Hm[7][7] = {};
+      for (int a = 0; a < 4; ++a) {
+        for (int b = 0; b < 4; ++b) Hm[a][b] = h * q.H[a][b];
+        Hm[a][6] = q.g[a];
+      }
+      Hm[4][4] = 2.0 * h * c * d_.w_omega;
+      Hm[4][6] = w[P][5] + 2.0 * c * d_.w_omega * omega;
+      Hm[5][5] = 2.0 * wu * h;
+      Hm[5][6] = w[P][6] + 2.0 * wu * u;
       for (int a = 0; a < 7; ++a)
-        for (int b = a; b < 7; ++b) values[q++] = val.H[a][b];
+        for (int b = a; b < 7; ++b) values[q_++] = Hm[a][b];
     }
   }
   for (int p = 0; p <= 2 * N_; ++p) {
@@ -315,7 +338,7 @@ void Transcription::hessian(const VectorXd& x, const VectorXd& y, std::vector<do
       sum = sum + lam * cornerCoordinate<J3>(d_.vehicle, d_.corners[r], J3(x[o]), J3(x[o + 1]), th, b3, b2);
     }
     for (int a = 0; a < 3; ++a)
-      for (int b = a; b < 3; ++b) values[q++] = sum.H[a][b];
+      for (int b = a; b < 3; ++b) values[q_++] = sum.H[a][b];
   }
 }
 

@@ -39,9 +39,16 @@ struct RefineOptions {
   /// Safe boxes: grown from each body's warm-start rectangle in steps of box_step_m up to
   /// box_max_growth_m per side, then shrunk by corridor_margin_m. Larger growth: more freedom to
   /// shorten the path; the margin covers the motion between collocation points.
-  double box_step_m = 0.125;
+  double box_step_m = 0.25;
   double box_max_growth_m = 2.5;
   double corridor_margin_m = 0.05;
+  /// The trailer axle stays within +-trust_region_m (x and y) of the warm start at every point: keeps
+  /// the refinement local (few iterations, the lattice plan's homotopy). Larger: more cost saved where
+  /// the lattice path is far from optimal, more iterations.
+  double trust_region_m = 2.0;
+  /// A corridor row is added only where its corner starts within this distance of its box side (all
+  /// rows near a failed footprint check). Smaller: a smaller KKT system, more re-solves.
+  double corridor_activation_m = 0.75;
   /// The steering bound is enforced this much tighter at the collocation points, so that the steering
   /// between them (quadratic in truck travel) stays within the bound itself.
   double steering_backoff_rad = 0.005;

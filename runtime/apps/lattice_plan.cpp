@@ -1,5 +1,7 @@
 // lattice-plan: plans one scenario with one primitive library and writes the plan as JSON and SVG.
-//   lattice-plan --library LIB.h5 SCENARIO.scenario.yaml [--json OUT.json] [--svg OUT.svg]
+//   lattice-plan --library LIB.h5 SCENARIO.scenario.yaml [--json OUT.json] [--svg OUT.svg] [--no-refine]
+// By default the lattice plan is refined (g2t::refine) to start exactly at the scenario's start state and
+// end exactly at its goal; --no-refine gives the lattice plan between the nearest lattice states.
 // Prints one summary line. Exit codes: 0 plan found, 2 no plan (status says why), 1 bad input.
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -11,6 +13,8 @@
 #include "g2t/io/plan_output.hpp"
 #include "g2t/io/scenario_loader.hpp"
 #include "g2t/runtime/library_loader.hpp"
+#include "g2t/model/equilibrium.hpp"
+#include "g2t/refine/refiner.hpp"
 #include "g2t/runtime/planner.hpp"
 
 namespace {
@@ -21,6 +25,31 @@ g2t::io::PlanEndpoint endpoint(const g2t::schema::LatticeInfo& lat, const g2t::r
                                const g2t::io::ScenarioState& given) {
   const g2t::runtime::ContinuousState c = g2t::runtime::toContinuous(lat, s.state);
   return {c.x3, c.y3, c.theta3, c.alpha_e, c.x3 - given.x, c.y3 - given.y, s.offsets.heading_rad};
+}
+
+/// The scenario's start as a full vehicle state: beta3, beta2 as given, else the equilibrium of the
+/// steering. Empty `problem` when valid; nothing is clamped.
+g2t::runtime::VehicleState startState(const g2t::io::ScenarioState& s, const g2t::model::VehicleParams& v, std::string* problem) {
+  g2t::runtime::VehicleState x{s.x, s.y, s.heading, 0.0, 0.0, s.steering, 0.0};
+  if (std::string p = g2t::runtime::startStateProblem(x, v); !p.empty()) {  // bounds first, before any equilibrium
+    *problem = p;
+    return x;
+  }
+  if (s.beta3 && s.beta2) {
+    x.beta3 = *s.beta3;
+    x.beta2 = *s.beta2;
+  } else {
+    try {
+      const g2t::model::Equilibrium e = g2t::model::equilibrium(v.geometry, s.steering);
+      x.beta3 = s.beta3.value_or(e.beta3e);
+      x.beta2 = s.beta2.value_or(e.beta2e);
+    } catch (const std::domain_error& e) {
+      *problem = std::string("start steering: ") + e.what() + "; give beta3 and beta2 for a start that is not in equilibrium";
+      return x;
+    }
+  }
+  *problem = g2t::runtime::startStateProblem(x, v);
+  return x;
 }
 }  // namespace
 
@@ -35,6 +64,8 @@ int main(int argc, char** argv) {
   app.add_option("--svg", svg_path, "write a picture of the plan (SVG)");
   app.add_option("--max-time", max_time_s, "search time limit, s")->check(CLI::PositiveNumber);
   app.add_option("--max-expansions", max_expansions, "search expansion limit")->check(CLI::PositiveNumber);
+  bool no_refine = false;
+  app.add_flag("--no-refine", no_refine, "lattice plan only: no optimal-control refinement (start and goal snapped to the lattice)");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -52,35 +83,73 @@ int main(int argc, char** argv) {
     planner.footprintsFor(grid);  // the per-map precomputation, reported apart from planning
     const double footprint_ms = msSince(t_fp);
     const auto t_plan = Clock::now();
-    const g2t::runtime::ContinuousState start{sc.start.x, sc.start.y, sc.start.heading, sc.start.steering};
-    const g2t::runtime::ContinuousState goal{sc.goal.x, sc.goal.y, sc.goal.heading, sc.goal.steering};
-    const g2t::runtime::PlanResult r = planner.plan(grid, start, goal);
+    std::string start_problem;
+    const g2t::runtime::VehicleState start = startState(sc.start, lib.vehicle, &start_problem);
+    const g2t::runtime::GoalPose goal{sc.goal.x, sc.goal.y, sc.goal.heading, sc.goal.steering};
+    g2t::refine::Refiner refiner(lib);
+    g2t::refine::RefinedPlan p;
+    if (!start_problem.empty()) {
+      p.status = "invalid_start";
+      p.reason = start_problem;
+    } else {
+      p = g2t::refine::planAndRefine(planner, no_refine ? nullptr : &refiner, grid, start, goal);
+    }
     const double plan_ms = msSince(t_plan);
-    const bool found = r.status == g2t::runtime::PlanStatus::kFound;
+    const g2t::runtime::PlanResult& r = p.lattice;
+    const bool found = p.status == "found";
+    const bool refined = p.refinement.status == g2t::refine::RefineStatus::kRefined;
 
     g2t::io::PlanReport rep;
-    rep.status = g2t::runtime::toString(r.status);
-    rep.cost = found ? r.cost : std::nan("");
+    rep.status = p.status;
+    rep.reason = p.reason;
+    rep.cost = found ? (refined ? p.refinement.refined_cost : r.cost) : std::nan("");
     rep.planning_time_ms = plan_ms;
     rep.expanded_states = static_cast<std::int64_t>(r.stats.expanded);
     rep.evaluated_edges = static_cast<std::int64_t>(r.stats.evaluated_edges);
     rep.start = endpoint(lib.lattice, r.start, sc.start);
     rep.goal = endpoint(lib.lattice, r.goal, sc.goal);
+    if (refined) {  // the refined path starts and ends exactly where asked
+      rep.start = {sc.start.x, sc.start.y, sc.start.heading, sc.start.steering, 0.0, 0.0, 0.0};
+      rep.goal = {sc.goal.x, sc.goal.y, sc.goal.heading, sc.goal.steering, 0.0, 0.0, 0.0};
+    }
+    if (start_problem.empty())
+      rep.start_state = g2t::io::PlanVehicleState{start.x3, start.y3, start.theta3, start.beta3, start.beta2, start.alpha, start.omega};
+    if (found) {
+      const g2t::refine::RefineResult& f = p.refinement;
+      rep.refinement = g2t::io::PlanRefinement{no_refine ? "off" : g2t::refine::toString(f.status),
+                                               f.reason, f.iterations, f.time_ms, r.cost, f.refined_cost, f.max_violation,
+                                               f.start_error_m, f.start_error_rad, f.goal_error_m, f.goal_error_rad};
+      if (no_refine) rep.refinement->lattice_cost = r.cost;
+    }
     int switches = 0;
     for (std::size_t i = 0; i < r.motions.size(); ++i) {
       rep.primitives.push_back({r.motions[i].primitive, static_cast<int>(r.motions[i].direction)});
       if (i > 0 && r.motions[i].direction != r.motions[i - 1].direction) ++switches;
     }
-    for (const auto& s : r.path) rep.path.push_back({s.x3, s.y3, s.theta3, s.beta3, s.beta2, s.alpha, s.direction, s.s_m});
+    auto toSamples = [](const std::vector<g2t::runtime::PathSample>& path) {
+      std::vector<g2t::io::PlanSample> out;
+      for (const auto& s : path) out.push_back({s.x3, s.y3, s.theta3, s.beta3, s.beta2, s.alpha, s.direction, s.s_m});
+      return out;
+    };
+    rep.path = toSamples(p.path());
+    if (refined) rep.lattice_path = toSamples(r.path);
     rep.scenario = sc.name;
     rep.library = std::filesystem::path(library).filename().string();
     if (!json_path.empty()) g2t::io::writePlanJson(rep, json_path);
     if (!svg_path.empty()) g2t::io::writePlanSvg(rep, grid, lib.vehicle, svg_path);
 
+    const double path_m = rep.path.empty() ? 0.0 : rep.path.back().s;
     std::printf("%s: status %s, cost %.2f, planning %.2f ms, expanded %zu, edges %zu, primitives %zu, switches %d, "
                 "path %.1f m (library load %.0f ms, footprint table %.0f ms)\n",
-                sc.name.c_str(), rep.status.c_str(), found ? r.cost : 0.0, plan_ms, r.stats.expanded, r.stats.evaluated_edges,
-                r.motions.size(), switches, r.path.empty() ? 0.0 : r.path.back().s_m, load_ms, footprint_ms);
+                sc.name.c_str(), rep.status.c_str(), found ? rep.cost : 0.0, plan_ms, r.stats.expanded, r.stats.evaluated_edges,
+                r.motions.size(), switches, path_m, load_ms, footprint_ms);
+    if (!p.reason.empty()) std::printf("  reason: %s\n", p.reason.c_str());
+    if (rep.refinement) {
+      const g2t::io::PlanRefinement& f = *rep.refinement;
+      std::printf("  refinement %s: %d iterations, %.1f ms, cost %.2f -> %.2f, goal error %.1e m / %.1e rad%s%s\n", f.status.c_str(),
+                  f.iterations, f.time_ms, f.lattice_cost, refined ? f.refined_cost : f.lattice_cost, f.goal_error_m,
+                  f.goal_error_rad, f.reason.empty() ? "" : ": ", f.reason.c_str());
+    }
     return found ? 0 : 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lattice-plan: error: %s\n", e.what());

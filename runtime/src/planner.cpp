@@ -6,6 +6,7 @@
 #include <string>
 
 #include "g2t/runtime/lookup_heuristic.hpp"
+#include "g2t/runtime/vehicle_state.hpp"
 
 namespace g2t::runtime {
 
@@ -65,6 +66,15 @@ const CollisionChecker& Planner::checkerFor(const OccupancyGrid& grid) {
 }
 
 PlanResult Planner::plan(const OccupancyGrid& grid, const ContinuousState& start, const ContinuousState& goal) {
+  const model::VehicleParams& v = lib_->vehicle;
+  const std::string start_problem = goalPoseProblem({start.x3, start.y3, start.theta3, start.alpha_e}, v);
+  const std::string goal_problem = goalPoseProblem({goal.x3, goal.y3, goal.theta3, goal.alpha_e}, v);
+  if (!start_problem.empty() || !goal_problem.empty()) {
+    PlanResult r;
+    r.status = start_problem.empty() ? PlanStatus::kInvalidGoal : PlanStatus::kInvalidStart;
+    r.reason = start_problem.empty() ? "goal: " + goal_problem : "start: " + start_problem;
+    return r;
+  }
   const SnapResult s = snapToLattice(lib_->lattice, start);
   const SnapResult g = snapToLattice(lib_->lattice, goal);
   PlanResult r = plan(grid, s.state, g.state);

@@ -35,7 +35,7 @@ void writePlanJson(const PlanReport& r, const std::string& path) {
                        {"direction", p.direction},
                        {"s", p.s}});
   }
-  const json doc = {{"format", "g2t-plan"},
+  json doc = {{"format", "g2t-plan"},
                     {"format_version", 1},
                     {"scenario", r.scenario},
                     {"library", r.library},
@@ -49,6 +49,26 @@ void writePlanJson(const PlanReport& r, const std::string& path) {
                     {"goal", endpoint(r.goal)},
                     {"primitives", prims},
                     {"path", samples}};
+  if (!r.reason.empty()) doc["reason"] = r.reason;
+  if (r.start_state) {
+    const PlanVehicleState& v = *r.start_state;
+    doc["start_state"] = {{"x3", v.x3},       {"y3", v.y3},       {"theta3", v.theta3}, {"beta3", v.beta3},
+                          {"beta2", v.beta2}, {"alpha", v.alpha}, {"omega", v.omega}};
+  }
+  if (r.refinement) {
+    const PlanRefinement& f = *r.refinement;
+    doc["refinement"] = {{"status", f.status},
+                         {"reason", f.reason},
+                         {"iterations", f.iterations},
+                         {"time_ms", finiteOrNull(f.time_ms)},
+                         {"lattice_cost", finiteOrNull(f.lattice_cost)},
+                         {"refined_cost", f.status == "refined" ? finiteOrNull(f.refined_cost) : json(nullptr)},
+                         {"max_violation", finiteOrNull(f.max_violation)},
+                         {"start_error_m", finiteOrNull(f.start_error_m)},
+                         {"start_error_rad", finiteOrNull(f.start_error_rad)},
+                         {"goal_error_m", finiteOrNull(f.goal_error_m)},
+                         {"goal_error_rad", finiteOrNull(f.goal_error_rad)}};
+  }
   detail::writeFileAtomically(path, doc.dump(1) + "\n");
 }
 

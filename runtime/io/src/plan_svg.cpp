@@ -239,6 +239,12 @@ void writePlanSvg(const PlanReport& r, const runtime::OccupancyGrid& map, const 
   drawRig(svg, f, vehicle, start,
           "fill=\"" + std::string(kStart) + "\" fill-opacity=\"0.12\" stroke=\"" + kStart + "\" stroke-width=\"1.6\"");
 
+  if (r.lattice_path.size() >= 2) {  // the lattice plan a refined path came from, faint beneath it
+    std::vector<std::pair<double, double>> pts;
+    for (const PlanSample& p : r.lattice_path) pts.emplace_back(f.px(p.x3), f.py(p.y3));
+    svg.polyline(pts, "class=\"lattice\" fill=\"none\" stroke=\"#868e96\" stroke-opacity=\"0.55\" stroke-width=\"2\" "
+                      "stroke-dasharray=\"5 4\" stroke-linejoin=\"round\"");
+  }
   drawPath(svg, f, r.path, opt.outline_spacing_m);
 
   const double arrow_px = std::max(24.0, 0.55 * (vehicle.footprint.trailer.x_max - vehicle.footprint.trailer.x_min) * f.scale);

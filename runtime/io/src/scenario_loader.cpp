@@ -12,10 +12,17 @@ namespace g2t::io {
 namespace fs = std::filesystem;
 
 namespace {
-ScenarioState readState(const detail::YamlMap& parent, const std::string& key) {
+ScenarioState readState(const detail::YamlMap& parent, const std::string& key, bool joints) {
   const detail::YamlMap m = parent.child(key);
-  m.allowOnly({"x", "y", "heading", "steering"});
-  return ScenarioState{m.number("x"), m.number("y"), m.number("heading"), m.number("steering")};
+  if (joints) {
+    m.allowOnly({"x", "y", "heading", "steering", "beta3", "beta2"});
+  } else {
+    m.allowOnly({"x", "y", "heading", "steering"});
+  }
+  ScenarioState s{m.number("x"), m.number("y"), m.number("heading"), m.number("steering"), {}, {}};
+  if (joints && m.has("beta3")) s.beta3 = m.number("beta3");
+  if (joints && m.has("beta2")) s.beta2 = m.number("beta2");
+  return s;
 }
 }  // namespace
 
@@ -35,8 +42,8 @@ Scenario loadScenario(const std::string& path) {
   if (!fs::is_regular_file(map_path, ec)) top.fail("map", "map file '" + map_path.string() + "' not found");
   s.map_path = map_path.lexically_normal().string();
 
-  s.start = readState(top, "start");
-  s.goal = readState(top, "goal");
+  s.start = readState(top, "start", true);
+  s.goal = readState(top, "goal", false);
 
   if (top.has("reference")) {
     const detail::YamlMap ref = top.child("reference");

@@ -9,6 +9,7 @@
 /// cell buffer and a hash of its contents) and the obstacle-distance field for the last (map, goal). The Library must outlive the Planner. Not thread-safe: one Planner per thread.
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "g2t/runtime/astar.hpp"
@@ -47,6 +48,7 @@ struct PlanResult {
   std::vector<PathSample> path;        ///< dense world-frame path (only when found)
   SearchStats stats;
   SnapResult start, goal;              ///< the lattice states planned between and how far snapping moved
+  std::string reason;                  ///< for an invalid start / goal given as a ContinuousState: what is wrong
   double footprint_build_s = 0.0;      ///< time spent (re)building the swept-footprint table, s
   double map_prepare_s = 0.0;          ///< time spent on a new map's collision checker and obstacle-field masks, s
   double heuristic_prepare_s = 0.0;    ///< time spent on the obstacle-distance field for a new (map, goal), s
@@ -57,7 +59,9 @@ class Planner {
   /// Validates the library (std::invalid_argument naming the first inconsistency).
   explicit Planner(const schema::Library& lib, const PlannerOptions& options = {});
 
-  /// Snaps start and goal onto the lattice and plans between them.
+  /// Snaps start and goal onto the lattice and plans between them. A steering alpha_e beyond the vehicle's
+  /// alpha_max or without a circular equilibrium gives kInvalidStart / kInvalidGoal with the reason
+  /// (never snapped to a lattice value silently).
   PlanResult plan(const OccupancyGrid& grid, const ContinuousState& start, const ContinuousState& goal);
   /// Plans between lattice states (no snapping; offsets reported as zero).
   PlanResult plan(const OccupancyGrid& grid, const LatticeState& start, const LatticeState& goal);

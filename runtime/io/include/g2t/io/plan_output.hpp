@@ -7,6 +7,7 @@
 /// Units: metres and radians, world frame of the map; headings counter-clockwise from +x.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,24 @@ struct PlanSample {
   double s = 0.0;             ///< trailer rear-axle arc length from the start, m (non-decreasing)
 };
 
+/// The full vehicle state a plan starts from (echoed from the request), m and rad, omega in rad/m.
+struct PlanVehicleState {
+  double x3 = 0.0, y3 = 0.0, theta3 = 0.0, beta3 = 0.0, beta2 = 0.0, alpha = 0.0, omega = 0.0;
+};
+
+/// Outcome of the optimal-control refinement (g2t::refine); see schema/plan_format.md.
+struct PlanRefinement {
+  std::string status;          ///< "refined", "failed" or "off"
+  std::string reason;          ///< why it failed; empty otherwise
+  int iterations = 0;
+  double time_ms = 0.0;
+  double lattice_cost = 0.0;   ///< cost of the lattice plan
+  double refined_cost = 0.0;   ///< cost of the refined path (when refined)
+  double max_violation = 0.0;  ///< largest constraint violation of the solution
+  double start_error_m = 0.0, start_error_rad = 0.0;  ///< offsets of the returned path's start from the state
+  double goal_error_m = 0.0, goal_error_rad = 0.0;    ///< and of its end from the goal
+};
+
 struct PlanReport {
   std::string status;             ///< e.g. "success", "no_path", "timeout" (the planner's word)
   double cost = 0.0;              ///< planner cost of the solution; not finite when there is none
@@ -54,6 +73,10 @@ struct PlanReport {
   PlanEndpoint goal;
   std::vector<PlanPrimitive> primitives;
   std::vector<PlanSample> path;  ///< empty when no path was found
+  std::string reason;            ///< for invalid_start / invalid_goal: which value breaks which bound
+  std::optional<PlanVehicleState> start_state;  ///< the vehicle state planned from, when known
+  std::optional<PlanRefinement> refinement;     ///< absent: the planner has no refinement step
+  std::vector<PlanSample> lattice_path;  ///< the lattice plan beneath a refined `path` (SVG only, not in JSON)
   std::string scenario;          ///< scenario name
   std::string library;           ///< primitive library file name
 };

@@ -9,12 +9,16 @@
 
 namespace g2t::io {
 
-/// A rig configuration given by a user: trailer axle pose plus equilibrium steering angle.
+/// A rig configuration given by a user: trailer axle pose plus steering angle. For the start, the joint
+/// angles beta3, beta2 may be given too (the rig is then not in an equilibrium); when absent, the rig
+/// stands in the circular equilibrium of `steering` (eq. 3). A goal always is an equilibrium.
 struct ScenarioState {
   double x = 0.0;         ///< m
   double y = 0.0;         ///< m
   double heading = 0.0;   ///< theta3, rad
-  double steering = 0.0;  ///< alpha_e, rad
+  double steering = 0.0;  ///< alpha (start) or alpha_e (goal), rad
+  std::optional<double> beta3;  ///< trailer-dolly angle, rad (start only)
+  std::optional<double> beta2;  ///< dolly-truck angle, rad (start only)
 };
 
 /// Figures the paper reports for the scenario, for comparison only.

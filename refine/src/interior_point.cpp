@@ -11,6 +11,7 @@ namespace g2t::refine::detail {
 const char* toString(IpmStatus s) {
   switch (s) {
     case IpmStatus::kConverged: return "converged";
+    case IpmStatus::kAcceptable: return "converged to the acceptable level";
     case IpmStatus::kIterationLimit: return "iteration limit";
     case IpmStatus::kLineSearchFailed: return "line search failed";
     case IpmStatus::kFactorisationFailed: return "KKT factorisation failed";
@@ -131,6 +132,7 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
   }
   VectorXd g(s.n), c(s.m), c_trial(s.m);
   std::vector<double> jac(s.jac_row.size()), hess(s.hess_row.size());
+  int rescues = 0, acceptable_run = 0;
   double dw_last = 0.0, theta_max = 0.0, theta_min = 0.0;
   std::vector<std::pair<double, double>> filter;  // (theta, phi) pairs, reset when mu changes
   auto jacT = [&](const VectorXd& v) {
@@ -162,6 +164,14 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     res.iterations = it;
     if (res.primal_inf <= o.tol_primal && res.dual_inf / sd <= o.tol_dual && complementarity(0.0) <= o.tol_compl) {
       res.status = IpmStatus::kConverged;
+      break;
+    }
+    // Acceptable level (Ipopt's acceptable_*): feasible to tol_primal and nearly optimal for a few
+    // iterations in a row. A refined path is checked independently afterwards anyway.
+    acceptable_run = (res.primal_inf <= o.tol_primal && res.dual_inf / sd <= o.acceptable_dual &&
+                      complementarity(0.0) <= o.acceptable_compl) ? acceptable_run + 1 : 0;
+    if (acceptable_run >= o.acceptable_iterations) {
+      res.status = IpmStatus::kAcceptable;
       break;
     }
     if (it >= o.max_iterations) {
@@ -292,8 +302,14 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     }
     if (accepted && !f_type) filter.emplace_back((1.0 - 1e-5) * theta, phi - 1e-8 * theta);
     if (!accepted) {
-      res.status = IpmStatus::kLineSearchFailed;
-      break;
+      // No restoration phase: take the shortest trial step, forget the filter (a non-monotone rescue),
+      // a limited number of times.
+      if (++rescues > o.max_rescues) {
+        res.status = IpmStatus::kLineSearchFailed;
+        break;
+      }
+      filter.clear();
+      x_trial = x + alpha * dx;
     }
     if (std::getenv("G2T_REFINE_TRACE"))
       std::fprintf(stderr, "it %3d f %.6f pr %.2e du %.2e mu %.1e dw %.1e a %.2e amax %.2e az %.2e\n", it, res.objective,

@@ -43,9 +43,13 @@ struct IpmOptions {
   double tol_compl = 1e-6;     ///< complementarity at convergence
   double mu_init = 1e-2;       ///< initial barrier (warm starts start close to a solution)
   double bound_push = 1e-3;    ///< initial point pushed this far (relative) inside its bounds
+  int max_rescues = 5;
+  double acceptable_dual = 1e-2;   ///< acceptable level: scaled ||grad L||_inf
+  double acceptable_compl = 1e-4;  ///< acceptable level: complementarity
+  int acceptable_iterations = 3;   ///< consecutive iterations at the acceptable level that end the solve         ///< line-search failures answered by a short step and a filter reset
 };
 
-enum class IpmStatus { kConverged, kIterationLimit, kLineSearchFailed, kFactorisationFailed, kNotFinite };
+enum class IpmStatus { kConverged, kAcceptable, kIterationLimit, kLineSearchFailed, kFactorisationFailed, kNotFinite };
 const char* toString(IpmStatus s);
 
 struct IpmResult {

@@ -123,9 +123,9 @@ StateArray goalState(const model::Geometry& g, const runtime::GoalPose& goal) {
 double unwrapNear(double theta, double reference) { return reference + std::remainder(theta - reference, 2 * M_PI); }
 
 /// The warm start at every point: the lattice trajectory with the start offset blended out over the first
-/// segment and the goal offset blended in over the last.
+/// blend_m of the first segment and the goal offset blended in over the last blend_m of the last.
 std::vector<StateArray> warmStates(const std::vector<detail::LatticeSegment>& segs, const Grid& g,
-                                   const StateArray& start, const StateArray& goal) {
+                                   const StateArray& start, const StateArray& goal, double blend_m) {
   std::vector<StateArray> w(2 * g.N + 1);
   StateArray ds, dg;
   for (int i = 0; i < 7; ++i) ds[i] = start[i] - segs.front().x.front()[i];
@@ -135,12 +135,13 @@ std::vector<StateArray> warmStates(const std::vector<detail::LatticeSegment>& se
   for (int p = 0; p <= 2 * g.N; ++p) {
     const int j = g.seg_of_point[p];
     w[p] = segs[j].stateAt(g.tau[p]);
-    if (j == 0) {
-      const double f = 1.0 - g.tau[p] / T0;
+    if (j == 0 && g.tau[p] < std::min(T0, blend_m)) {
+      const double f = 1.0 - g.tau[p] / std::min(T0, blend_m);
       for (int i = 0; i < 7; ++i) w[p][i] += f * ds[i];
     }
-    if (j == last) {
-      const double f = g.tau[p] / T1;
+    const double to_end = T1 - g.tau[p];
+    if (j == last && to_end < std::min(T1, blend_m)) {
+      const double f = 1.0 - to_end / std::min(T1, blend_m);
       for (int i = 0; i < 7; ++i) w[p][i] += f * dg[i];
     }
   }
@@ -154,15 +155,19 @@ void addCorridorRows(const model::VehicleParams& v, const runtime::OccupancyGrid
   const model::BodyRect* rect[3] = {&v.footprint.trailer, &v.footprint.dolly, &v.footprint.truck};
   const model::Point<double> origin[3] = {b.trailer_axle, b.dolly_axle, b.truck_rear_axle};
   const double heading[3] = {b.theta3, b.theta2, b.theta1};
-  const double margin = o.corridor_margin_m + extra_margin;
+  const double margin = o.corridor_margin_m;
   for (int body = 0; body < 3; ++body) {
     detail::SafeBox box;
     if (!detail::growSafeBox(*rect[body], origin[body], heading[body], grid, o.box_step_m, o.box_max_growth_m, &box)) continue;
     // The margin is taken only out of the room the box grew by: a side against an obstacle stays at the
     // warm-start rectangle (which the lattice search found free).
     const model::BodyRect& R = *rect[body];
-    const double lo[2] = {box.a_lo + std::min(margin, R.x_min - box.a_lo), box.b_lo + std::min(margin, -0.5 * R.width - box.b_lo)};
-    const double hi[2] = {box.a_hi - std::min(margin, box.a_hi - R.x_max), box.b_hi - std::min(margin, box.b_hi - 0.5 * R.width)};
+    // A tightened point (extra_margin > 0, after a failed footprint check) shrinks every side, also
+    // those against an obstacle: the body must then keep clear of it between the points too.
+    const double lo[2] = {box.a_lo + std::min(margin, R.x_min - box.a_lo) + extra_margin,
+                          box.b_lo + std::min(margin, -0.5 * R.width - box.b_lo) + extra_margin};
+    const double hi[2] = {box.a_hi - std::min(margin, box.a_hi - R.x_max) - extra_margin,
+                          box.b_hi - std::min(margin, box.b_hi - 0.5 * R.width) - extra_margin};
     const double hw = 0.5 * R.width;
     for (int corner = 0; corner < 4; ++corner) {
       // The corner's warm-start coordinates in the box frame (the box is aligned with the body).
@@ -291,8 +296,33 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
     if (!detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(g0.data()), grid)) {
       return res.reason = "the goal's footprint is in collision or outside the map", finish();
     }
-    const Grid g = makeGrid(segs, options_.step_m, lib.cost.backward_factor);
-    const std::vector<StateArray> warm = warmStates(segs, g, s0, g0);
+    RefineResult first;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      // A second discretisation (0.7 x the step) when the first does not converge or misses the goal.
+      if (attempt == 1) {
+        first = res;
+        res.iterations = first.iterations;
+      }
+      if (solveOnGrid(grid, segs, s0, g0, attempt == 0 ? options_.step_m : 0.7 * options_.step_m, res)) return finish();
+      if (attempt == 0 && res.reason.find("collides") != std::string::npos) break;
+    }
+    return finish();
+  } catch (const std::exception& e) {
+    res.status = RefineStatus::kFailed;
+    res.reason = e.what();
+    return finish();
+  }
+}
+
+bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<detail::LatticeSegment>& segs,
+                          const std::array<double, 7>& s0, const std::array<double, 7>& g0, double step, RefineResult& res) {
+  const schema::Library& lib = *lib_;
+  const model::VehicleParams& veh = lib.vehicle;
+  auto finish = [&]() { return res.status == RefineStatus::kRefined; };
+  {
+    const Grid g = makeGrid(segs, step, lib.cost.backward_factor);
+    const std::vector<StateArray> warm = warmStates(segs, g, s0, g0, 15.0);
+    const std::vector<StateArray> lattice = warmStates(segs, g, segs.front().x.front(), segs.back().x.back(), 15.0);
     auto alpha_bound_at_point = [&](int p) {
       return alphaBoundAt(veh.limits, s0[5], s0[6], g0[5], g.t_from_start[p], g.t_to_goal[p]);
     };
@@ -317,8 +347,18 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
     for (int round = 0; round <= options_.max_tightenings; ++round) {
       const double c_boxes = cpuMs();
       d.corners.clear();
-      if (!std::getenv("G2T_REFINE_NOCORNERS"))
-        for (int p = 1; p < 2 * g.N; ++p) addCorridorRows(veh, grid, options_, p, warm[p], extra[p], extra[p] > 0.0, d.corners);
+      for (int p = 1; p < 2 * g.N; ++p) {
+        // Boxes grow from the warm start's bodies; where those are not free (the start or goal offset
+        // blended in), from the lattice path's (free by the search).
+        auto free = [&](const StateArray& q) { return detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(q.data()), grid); };
+        StateArray ref = warm[p];
+        if (!free(ref)) {
+          if (g.t_from_start[p] < 3.0 && free(s0)) ref = s0;
+          else if (g.t_to_goal[p] < 3.0 && free(g0)) ref = g0;
+          else ref = lattice[p];
+        }
+        addCorridorRows(veh, grid, options_, p, ref, extra[p], extra[p] > 0.0, d.corners);
+      }
       detail::Transcription tr(d);
       const double c_ipm = cpuMs();
       VectorXd x0 = VectorXd::Zero(tr.structure().n);
@@ -355,7 +395,7 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
           if (std::abs(c1[r]) > 1e-4) std::fprintf(stderr, "  row %d (of %d, N %d): %.3e\n", r, (int)c1.size(), g.N, c1[r]);
       }
       res.max_violation = ir.primal_inf;
-      if (ir.status != detail::IpmStatus::kConverged) {
+      if (ir.status != detail::IpmStatus::kConverged && ir.status != detail::IpmStatus::kAcceptable) {
         res.reason = std::string("the interior-point solver stopped: ") + detail::toString(ir.status) + " after " +
                      std::to_string(ir.iterations) + " iterations (constraint violation " + fmt(ir.primal_inf) + ")";
         return finish();
@@ -394,9 +434,17 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
       if (!sim.collision_times.empty()) {
         res.reason = "refined path collides at truck travel " + fmt(sim.collision_times.front()) + " m after " +
                      std::to_string(round) + " corridor tightenings";
+        if (std::getenv("G2T_REFINE_TRACE")) {
+          for (double tc : sim.collision_times) {
+            int rows_near = 0;
+            for (const auto& r : d.corners)
+              if (std::abs(g.t_from_start[r.point] - tc) < 1.0) ++rows_near;
+            std::fprintf(stderr, "collision at t %.2f, corner rows within 1 m: %d\n", tc, rows_near);
+          }
+        }
         for (double tc : sim.collision_times) {
           for (int p = 1; p < 2 * g.N; ++p) {
-            if (std::abs(g.t_from_start[p] - tc) <= 1.5) extra[p] = std::min(extra[p] + 0.1, 0.5);
+            if (std::abs(g.t_from_start[p] - tc) <= 1.5) extra[p] = std::min(extra[p] + 0.05, 0.3);
           }
         }
         x_prev = ir.x;
@@ -409,10 +457,6 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
       res.controls = std::move(controls);
       return finish();
     }
-    return finish();
-  } catch (const std::exception& e) {
-    res.status = RefineStatus::kFailed;
-    res.reason = e.what();
     return finish();
   }
 }

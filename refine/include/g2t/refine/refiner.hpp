@@ -15,6 +15,7 @@
 /// Units: m, rad, world frame of the map; "time" is truck travel (m). Thread safety: a Refiner is a
 /// workspace (solver buffers, CHOLMOD state); use one per thread. The Library must outlive it.
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@
 #include "g2t/schema/library.hpp"
 
 namespace g2t::refine {
+namespace detail {
+struct LatticeSegment;
+}
 
 struct RefineOptions {
   /// Collocation interval, m of truck travel. Shorter: more accurate (Hermite-Simpson error ~ h^4) and
@@ -108,6 +112,9 @@ class Refiner {
 
  private:
   struct Workspace;
+  /// One solve (with corridor tightenings) on a collocation grid of `step` m; true when refined.
+  bool solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<detail::LatticeSegment>& segs,
+                   const std::array<double, 7>& s0, const std::array<double, 7>& g0, double step, RefineResult& res);
   const schema::Library* lib_;
   RefineOptions options_;
   std::unique_ptr<Workspace> ws_;

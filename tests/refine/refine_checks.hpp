@@ -1,0 +1,99 @@
+#pragma once
+// Independent checks of a refined plan, written from the paper's equations and the map semantics, not
+// from the refine component's code: an RK4 re-simulation of eq. (1) + the steering chain driven by the
+// plan's own steering profile, and a footprint test that samples every body rectangle densely.
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "g2t/model/vehicle.hpp"
+#include "g2t/refine/refiner.hpp"
+#include "g2t/runtime/occupancy_grid.hpp"
+
+namespace g2t::refine::testing {
+
+using X = std::array<double, 7>;  // x3, y3, theta3, beta3, beta2, alpha, omega
+
+/// Eq. (1a-e) of Ljungqvist et al. with alpha' = omega, omega' = u.
+inline X paperRates(const model::Geometry& g, const X& x, double u, double v) {
+  const double th = x[2], b3 = x[3], b2 = x[4], a = x[5];
+  const double k = 1.0 + g.M1 / g.L1 * std::tan(b2) * std::tan(a);
+  X d;
+  d[0] = v * std::cos(b3) * std::cos(b2) * k * std::cos(th);
+  d[1] = v * std::cos(b3) * std::cos(b2) * k * std::sin(th);
+  d[2] = v * std::sin(b3) * std::cos(b2) / g.L3 * k;
+  d[3] = v * std::cos(b2) * ((std::tan(b2) - g.M1 / g.L1 * std::tan(a)) / g.L2 - std::sin(b3) / g.L3 * k);
+  d[4] = v * (std::tan(a) / g.L1 - std::sin(b2) / g.L2 + g.M1 / (g.L1 * g.L2) * std::cos(b2) * std::tan(a));
+  d[5] = x[6];
+  d[6] = u;
+  return d;
+}
+
+struct Trace {
+  std::vector<X> states;  ///< every `step` m of truck travel
+  X end{};
+  double max_abs_u = 0.0;
+};
+
+/// Classical RK4 with steps of at most `step` m through every control piece, from `start`.
+inline Trace resimulate(const model::Geometry& g, const runtime::VehicleState& start,
+                        const std::vector<ControlPiece>& controls, double step) {
+  Trace t;
+  X x = {start.x3, start.y3, start.theta3, start.beta3, start.beta2, start.alpha, start.omega};
+  t.states.push_back(x);
+  for (const ControlPiece& c : controls) {
+    t.max_abs_u = std::max(t.max_abs_u, std::abs(c.u));
+    const int n = std::max(1, static_cast<int>(std::ceil(c.duration_m / step)));
+    const double h = c.duration_m / n;
+    for (int i = 0; i < n; ++i) {
+      auto add = [](const X& a, double f, const X& b) {
+        X r;
+        for (int k = 0; k < 7; ++k) r[k] = a[k] + f * b[k];
+        return r;
+      };
+      const X k1 = paperRates(g, x, c.u, c.direction);
+      const X k2 = paperRates(g, add(x, h / 2, k1), c.u, c.direction);
+      const X k3 = paperRates(g, add(x, h / 2, k2), c.u, c.direction);
+      const X k4 = paperRates(g, add(x, h, k3), c.u, c.direction);
+      for (int k = 0; k < 7; ++k) x[k] += h / 6 * (k1[k] + 2 * k2[k] + 2 * k3[k] + k4[k]);
+      t.states.push_back(x);
+    }
+  }
+  t.end = x;
+  return t;
+}
+
+/// True when every body rectangle of state x lies in free cells: its outline sampled every 0.02 m and
+/// its inside every 0.2 m (finer than the 0.25 m cells), outside the grid counting as occupied.
+inline bool bodiesFree(const model::VehicleParams& v, const runtime::OccupancyGrid& grid, const X& x) {
+  const model::Geometry& g = v.geometry;
+  const double th3 = x[2], th2 = x[2] + x[3], th1 = th2 + x[4];
+  const double dx = x[0] + g.L3 * std::cos(th3), dy = x[1] + g.L3 * std::sin(th3);
+  const double hx = dx + g.L2 * std::cos(th2), hy = dy + g.L2 * std::sin(th2);
+  const double tx = hx + g.M1 * std::cos(th1), ty = hy + g.M1 * std::sin(th1);
+  struct Body {
+    model::BodyRect r;
+    double ox, oy, th;
+  } bodies[3] = {{v.footprint.trailer, x[0], x[1], th3}, {v.footprint.dolly, dx, dy, th2}, {v.footprint.truck, tx, ty, th1}};
+  for (const Body& b : bodies) {
+    const double c = std::cos(b.th), s = std::sin(b.th), hw = b.r.width / 2;
+    auto hit = [&](double bx, double by) { return grid.occupiedAt(b.ox + c * bx - s * by, b.oy + s * bx + c * by); };
+    const double len = b.r.x_max - b.r.x_min;
+    const int nl = static_cast<int>(std::ceil(len / 0.02)), nw = static_cast<int>(std::ceil(b.r.width / 0.02));
+    for (int i = 0; i <= nl; ++i) {
+      const double bx = b.r.x_min + len * i / nl;
+      if (hit(bx, -hw) || hit(bx, hw)) return false;
+    }
+    for (int j = 0; j <= nw; ++j) {
+      const double by = -hw + b.r.width * j / nw;
+      if (hit(b.r.x_min, by) || hit(b.r.x_max, by)) return false;
+    }
+    for (double bx = b.r.x_min + 0.1; bx < b.r.x_max; bx += 0.2)
+      for (double by = -hw + 0.1; by < hw; by += 0.2)
+        if (hit(bx, by)) return false;
+  }
+  return true;
+}
+
+}  // namespace g2t::refine::testing

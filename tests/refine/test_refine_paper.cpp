@@ -1,0 +1,196 @@
+// The refinement on the paper's maps with the paper library (G2T_LIBRARY or /work/libs/paper.h5; the
+// tests skip with a message when it is absent - test_refine_tiny covers the same properties in CI).
+// Every refined path is checked independently (refine_checks.hpp): RK4 re-simulation of its own
+// steering profile from the start reaches the goal within 1e-3 m / 1e-3 rad and respects every bound,
+// and a dense footprint test finds no collision.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <thread>
+
+#include "g2t/io/map_loader.hpp"
+#include "g2t/io/scenario_loader.hpp"
+#include "g2t/model/equilibrium.hpp"
+#include "g2t/runtime/library_loader.hpp"
+#include "refine_checks.hpp"
+
+namespace {
+using namespace g2t;
+using refine::testing::X;
+
+std::string libraryPath() {
+  const char* env = std::getenv("G2T_LIBRARY");
+  return env && *env ? env : "/work/libs/paper.h5";
+}
+
+struct Paper {
+  schema::Library lib;
+  io::Scenario sc[3];
+  runtime::OccupancyGrid grid[3];
+};
+
+const Paper* paper() {
+  static std::unique_ptr<Paper> p = [] {
+    std::unique_ptr<Paper> q;
+    if (!std::filesystem::exists(libraryPath())) return q;
+    q = std::make_unique<Paper>();
+    q->lib = runtime::loadLibrary(libraryPath());
+    const char* names[3] = {"open_area", "reverse_parking", "parking_lot"};
+    for (int i = 0; i < 3; ++i) {
+      q->sc[i] = io::loadScenario(std::string(G2T_SOURCE_DIR) + "/configs/scenarios/" + names[i] + ".scenario.yaml");
+      q->grid[i] = io::loadMap(q->sc[i].map_path);
+    }
+    return q;
+  }();
+  return p.get();
+}
+
+#define REQUIRE_PAPER()                                                                               \
+  const Paper* P = paper();                                                                           \
+  if (!P) GTEST_SKIP() << "paper library " << libraryPath() << " not found (set G2T_LIBRARY); the tiny-library " \
+                          "tests cover the refinement in CI"
+
+runtime::VehicleState startOf(const schema::Library& lib, const io::ScenarioState& s) {
+  return runtime::equilibriumState(lib.vehicle.geometry, s.x, s.y, s.heading, s.steering);
+}
+runtime::GoalPose goalOf(const io::ScenarioState& s) { return {s.x, s.y, s.heading, s.steering}; }
+
+/// The independent checks of a refined plan.
+void expectValid(const schema::Library& lib, const runtime::OccupancyGrid& grid, const refine::RefinedPlan& p,
+                 const runtime::VehicleState& start, const runtime::GoalPose& goal) {
+  ASSERT_EQ(p.status, "found");
+  ASSERT_EQ(p.refinement.status, refine::RefineStatus::kRefined) << p.refinement.reason;
+  const refine::testing::Trace t = refine::testing::resimulate(lib.vehicle.geometry, start, p.refinement.controls, 0.01);
+  const model::Equilibrium e = model::equilibrium(lib.vehicle.geometry, goal.alpha_e);
+  EXPECT_LT(std::hypot(t.end[0] - goal.x3, t.end[1] - goal.y3), 1e-3);
+  EXPECT_LT(std::abs(std::remainder(t.end[2] - goal.theta3, 2 * M_PI)), 1e-3);
+  EXPECT_LT(std::abs(t.end[3] - e.beta3e), 1e-3);
+  EXPECT_LT(std::abs(t.end[4] - e.beta2e), 1e-3);
+  EXPECT_LT(std::abs(t.end[5] - goal.alpha_e), 1e-3);
+  EXPECT_LT(std::abs(t.end[6]), 1e-3);
+  const model::Limits& L = lib.vehicle.limits;
+  EXPECT_LE(t.max_abs_u, L.u_max);
+  bool bounds = true, free = true;
+  for (std::size_t i = 0; i < t.states.size(); ++i) {
+    const X& x = t.states[i];
+    bounds = bounds && std::abs(x[3]) <= L.beta3_max && std::abs(x[4]) <= L.beta2_max &&
+             std::abs(x[5]) <= std::max(L.alphaBound(), std::abs(start.alpha)) + 1e-9 && std::abs(x[6]) <= L.omega_max + 1e-9;
+    if (i % 4 == 0 || i + 1 == t.states.size()) free = free && refine::testing::bodiesFree(lib.vehicle, grid, x);
+  }
+  EXPECT_TRUE(bounds);
+  EXPECT_TRUE(free);
+  // Omega is zero at every change of direction (re-simulated at the switch).
+  runtime::VehicleState at = start;
+  std::vector<refine::ControlPiece> before;
+  for (std::size_t k = 0; k + 1 < p.refinement.controls.size(); ++k) {
+    before.push_back(p.refinement.controls[k]);
+    if (p.refinement.controls[k].direction != p.refinement.controls[k + 1].direction) {
+      const X w = refine::testing::resimulate(lib.vehicle.geometry, at, before, 0.01).end;
+      EXPECT_LT(std::abs(w[6]), 1e-6) << "omega at a switch";
+    }
+  }
+  EXPECT_LT(p.refinement.refined_cost, p.lattice.cost * 1.5);
+}
+
+TEST(RefinePaper, OffLatticeStartsReachTheExactGoal) {
+  REQUIRE_PAPER();
+  runtime::Planner planner(P->lib);
+  refine::Refiner refiner(P->lib);
+  struct Offset {
+    double dx, dy, dth, db3, db2, dalpha;
+  };
+  // Off-grid, between headings, joints up to 0.15 rad off their equilibrium, steering off.
+  const Offset offsets[] = {{0.23, -0.31, 0.19, 0.15, -0.15, 0.05}, {-0.4, 0.12, -0.1, -0.12, 0.1, -0.08}};
+  for (int i = 0; i < 3; ++i) {
+    for (const Offset& o : offsets) {
+      runtime::VehicleState s = startOf(P->lib, P->sc[i].start);
+      s.x3 += o.dx, s.y3 += o.dy, s.theta3 += o.dth, s.beta3 += o.db3, s.beta2 += o.db2, s.alpha += o.dalpha;
+      const runtime::GoalPose g = goalOf(P->sc[i].goal);
+      SCOPED_TRACE(P->sc[i].name);
+      const refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, P->grid[i], s, g);
+      expectValid(P->lib, P->grid[i], p, s, g);
+      EXPECT_LT(p.refinement.start_error_m, 1e-6);
+    }
+  }
+}
+
+TEST(RefinePaper, OffGridGoal) {
+  REQUIRE_PAPER();
+  runtime::Planner planner(P->lib);
+  refine::Refiner refiner(P->lib);
+  for (int i : {0, 2}) {
+    const runtime::VehicleState s = startOf(P->lib, P->sc[i].start);
+    runtime::GoalPose g = goalOf(P->sc[i].goal);
+    g.x3 += 0.21, g.y3 -= 0.17, g.theta3 += 0.07;
+    SCOPED_TRACE(P->sc[i].name);
+    expectValid(P->lib, P->grid[i], refine::planAndRefine(planner, &refiner, P->grid[i], s, g), s, g);
+  }
+}
+
+TEST(RefinePaper, OnTheLatticeTheObjectiveDoesNotIncrease) {
+  REQUIRE_PAPER();
+  runtime::Planner planner(P->lib);
+  refine::Refiner refiner(P->lib);
+  for (int i = 0; i < 3; ++i) {
+    const runtime::VehicleState s = startOf(P->lib, P->sc[i].start);
+    const runtime::GoalPose g = goalOf(P->sc[i].goal);
+    const refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, P->grid[i], s, g);
+    SCOPED_TRACE(P->sc[i].name);
+    expectValid(P->lib, P->grid[i], p, s, g);
+    EXPECT_LE(p.refinement.refined_objective, p.refinement.lattice_objective);
+    EXPECT_LE(p.refinement.refined_cost, p.lattice.cost + 1e-6);
+  }
+}
+
+TEST(RefinePaper, NoCollisionFreeRefinementKeepsTheLatticePlan) {
+  REQUIRE_PAPER();
+  runtime::Planner planner(P->lib);
+  refine::Refiner refiner(P->lib);
+  // Reverse parking: the exact goal turned by 0.19 rad (it snaps back to the slot's lattice heading) puts
+  // the trailer's ends into the neighbouring parked trailers; no refinement can reach it without collision.
+  const runtime::VehicleState s = startOf(P->lib, P->sc[1].start);
+  const runtime::GoalPose g = goalOf(P->sc[1].goal);
+  bool found_blocked = false;
+  for (double d : {0.19, -0.19}) {
+    runtime::GoalPose q = g;
+    q.theta3 += d;
+    const refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, P->grid[1], s, q);
+    ASSERT_EQ(p.status, "found");
+    if (p.refinement.status == refine::RefineStatus::kRefined) continue;
+    found_blocked = true;
+    EXPECT_EQ(p.refinement.status, refine::RefineStatus::kFailed);
+    EXPECT_FALSE(p.refinement.reason.empty());
+    EXPECT_EQ(&p.path(), &p.lattice.path);  // the lattice plan is what is returned
+    EXPECT_FALSE(p.lattice.path.empty());
+    EXPECT_GT(p.refinement.goal_error_rad, 0.1);  // the offset that remains at the goal
+    break;
+  }
+  EXPECT_TRUE(found_blocked) << "no blocked goal offset found in the reverse-parking slot";
+}
+
+TEST(RefinePaper, TwoThreadsGiveTheSingleThreadResults) {
+  REQUIRE_PAPER();
+  auto run = [&](int i) {
+    runtime::Planner planner(P->lib);
+    refine::Refiner refiner(P->lib);
+    runtime::VehicleState s = startOf(P->lib, P->sc[i].start);
+    s.x3 += 0.2, s.beta3 += 0.05;
+    return refine::planAndRefine(planner, &refiner, P->grid[i], s, goalOf(P->sc[i].goal));
+  };
+  const refine::RefinedPlan a0 = run(0), a1 = run(1);
+  refine::RefinedPlan b0, b1;
+  std::thread t0([&] { b0 = run(0); }), t1([&] { b1 = run(1); });
+  t0.join();
+  t1.join();
+  for (const auto& [a, b] : {std::pair{&a0, &b0}, std::pair{&a1, &b1}}) {
+    ASSERT_EQ(a->refinement.status, b->refinement.status);
+    ASSERT_EQ(a->refinement.controls.size(), b->refinement.controls.size());
+    for (std::size_t k = 0; k < a->refinement.controls.size(); ++k) {
+      EXPECT_EQ(a->refinement.controls[k].u, b->refinement.controls[k].u);
+      EXPECT_EQ(a->refinement.controls[k].duration_m, b->refinement.controls[k].duration_m);
+    }
+    EXPECT_EQ(a->refinement.iterations, b->refinement.iterations);
+  }
+}
+
+}  // namespace

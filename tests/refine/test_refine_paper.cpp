@@ -146,26 +146,23 @@ TEST(RefinePaper, NoCollisionFreeRefinementKeepsTheLatticePlan) {
   REQUIRE_PAPER();
   runtime::Planner planner(P->lib);
   refine::Refiner refiner(P->lib);
-  // Reverse parking: the exact goal turned by 0.19 rad (it snaps back to the slot's lattice heading) puts
-  // the trailer's ends into the neighbouring parked trailers; no refinement can reach it without collision.
+  // Reverse parking with a post beside the slot: the lattice goal's trailer (x <= 61.3 m) is clear of it
+  // (x >= 61.5 m), the exact goal 0.24 m to the right (it snaps back to x = 60 m) would overlap it.
+  const runtime::OccupancyGrid& base = P->grid[1];
+  std::vector<uint8_t> cells = base.cells();
+  for (int iy = base.cellY(77.0); iy <= base.cellY(86.0); ++iy)
+    for (int ix = base.cellX(61.5); ix <= base.cellX(61.7); ++ix) cells[static_cast<std::size_t>(iy) * base.width() + ix] = 1;
+  const runtime::OccupancyGrid grid(base.width(), base.height(), base.resolution(), base.originX(), base.originY(), cells);
   const runtime::VehicleState s = startOf(P->lib, P->sc[1].start);
-  const runtime::GoalPose g = goalOf(P->sc[1].goal);
-  bool found_blocked = false;
-  for (double d : {0.19, -0.19}) {
-    runtime::GoalPose q = g;
-    q.theta3 += d;
-    const refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, P->grid[1], s, q);
-    ASSERT_EQ(p.status, "found");
-    if (p.refinement.status == refine::RefineStatus::kRefined) continue;
-    found_blocked = true;
-    EXPECT_EQ(p.refinement.status, refine::RefineStatus::kFailed);
-    EXPECT_FALSE(p.refinement.reason.empty());
-    EXPECT_EQ(&p.path(), &p.lattice.path);  // the lattice plan is what is returned
-    EXPECT_FALSE(p.lattice.path.empty());
-    EXPECT_GT(p.refinement.goal_error_rad, 0.1);  // the offset that remains at the goal
-    break;
-  }
-  EXPECT_TRUE(found_blocked) << "no blocked goal offset found in the reverse-parking slot";
+  runtime::GoalPose g = goalOf(P->sc[1].goal);
+  g.x3 += 0.24;
+  const refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, grid, s, g);
+  ASSERT_EQ(p.status, "found") << p.reason;
+  EXPECT_EQ(p.refinement.status, refine::RefineStatus::kFailed);
+  EXPECT_FALSE(p.refinement.reason.empty());
+  EXPECT_EQ(&p.path(), &p.lattice.path);  // the lattice plan is what is returned
+  EXPECT_FALSE(p.lattice.path.empty());
+  EXPECT_NEAR(p.refinement.goal_error_m, 0.24, 1e-6);  // the offset that remains at the goal
 }
 
 TEST(RefinePaper, TwoThreadsGiveTheSingleThreadResults) {

@@ -6,6 +6,8 @@
 #      OCP solve, medians over repetitions;
 #   3. bench/factory factory_speedup: primitives and OCPs per second with 1 and all workers, beside a pure
 #      compute loop's speed-up (the machine's ceiling), and the per-OCP solve-time distribution;
+#   4. bench/refine bench_refine: the optimal-control refinement on the paper scenarios and seeded
+#      off-lattice variants (results/refine.md, results/refine.csv);
 # and folds everything (bench/report/make_report.py) into results/benchmark.md and results/benchmark.csv
 # (results/ is git-ignored), headed by the machine, the load average and the git revision.
 # Full run: about 25 min of both cores, most of it OMPL runs that hit their limit. Quick try (a minute
@@ -90,7 +92,7 @@ fi
 for t in factory_speedup bench_ocp bench_runtime lattice-factory; do
   has_target "$t" || die "target $t is not configured in $build (see the cmake messages above)"
 done
-cmake --build "$build" -j "$jobs" --target peer_benchmark factory_speedup bench_runtime bench_ocp lattice-factory
+cmake --build "$build" -j "$jobs" --target peer_benchmark factory_speedup bench_runtime bench_ocp bench_refine lattice-factory
 
 if [ ! -f "$library" ]; then
   echo "run_bench: $library missing; building it with lattice-factory (configs/paper.yaml)"
@@ -121,6 +123,11 @@ echo "run_bench: factory_speedup $factory_config, 1 and $factory_workers workers
 "$build/bench/factory/factory_speedup" --config "$factory_config" --workers "$factory_workers" \
   --repeats "$factory_repeats" --csv "$raw/factory.csv" >"$raw/factory.md"
 
+# ---- 4. refinement: paper scenarios + seeded off-lattice variants (G2T_REFINE_VARIANTS, default 20) ----
+echo "run_bench: bench_refine, ${G2T_REFINE_VARIANTS:-20} variants per scenario"
+mkdir -p "$results"
+"$build/bench/refine/bench_refine" --csv "$results/refine.csv" >"$results/refine.md"
+
 # ---- one report ----
 settings=(G2T_BENCH_REPS G2T_OMPL_RUNS G2T_OMPL_TIME_LIMIT G2T_OMPL_PLANNERS G2T_SCENARIOS G2T_OUR_TIME_LIMIT
           G2T_OMPL_STEP_M G2T_OMPL_CONTROL_M G2T_OMPL_GOAL_BIAS G2T_OMPL_SEED)
@@ -136,4 +143,4 @@ PYTHONDONTWRITEBYTECODE=1 python3 bench/report/make_report.py --peer-dir "$raw/p
   --micro-json "$raw/bench_runtime.json" --micro-json "$raw/bench_ocp.json" \
   --load "$load_at_start (script start), $load_at_measure (measurements start, after the build)" \
   --source "$source_rev" --dirty "$dirty" "${setting_args[@]}" --out-dir "$results" >/dev/null
-echo "run_bench: wrote $results/benchmark.md and $results/benchmark.csv"
+echo "run_bench: wrote $results/benchmark.md, $results/benchmark.csv and $results/refine.md, $results/refine.csv"

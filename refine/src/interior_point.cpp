@@ -101,6 +101,27 @@ void InteriorPoint::assemble(const NlpStructure& s, const std::vector<double>& h
   for (int i = 0; i < s.m; ++i) values_[diag_pos_[s.n + i]] -= dc;
 }
 
+void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
+  // LDL^T without pivoting on a badly scaled KKT matrix (barrier terms up to 1e10) can lose digits; two
+  // steps of iterative refinement with the assembled matrix recover them.
+  kkt_.solve(rhs, sol);
+  const int N = static_cast<int>(rhs.size());
+  for (int pass = 0; pass < 2; ++pass) {
+    VectorXd r = rhs;
+    for (int col = 0; col < N; ++col) {
+      for (int k = col_ptr_[col]; k < col_ptr_[col + 1]; ++k) {
+        const int row = row_idx_[k];
+        r[row] -= values_[k] * sol[col];
+        if (row != col) r[col] -= values_[k] * sol[row];
+      }
+    }
+    if (r.lpNorm<Eigen::Infinity>() <= 1e-14 * std::max(1.0, rhs.lpNorm<Eigen::Infinity>())) break;
+    VectorXd d;
+    kkt_.solve(r, d);
+    sol += d;
+  }
+}
+
 IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const IpmOptions& o) {
   const NlpStructure& s = problem.structure();
   if (s.n != key_n_ || s.m != key_m_ || s.jac_row != key_jac_row_ || s.jac_col != key_jac_col_ ||
@@ -220,7 +241,7 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     }
     rhs.head(s.n) = -(bgrad + jacT(y));
     rhs.tail(s.m) = -c;
-    kkt_.solve(rhs, sol);
+    solveRefined(rhs, sol);
     const VectorXd dx = sol.head(s.n), dy = sol.tail(s.m);
     VectorXd dzl = VectorXd::Zero(s.n), dzu = VectorXd::Zero(s.n);
     for (int i = 0; i < s.n; ++i) {
@@ -281,7 +302,7 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       // factorisation, aimed at the constraint values after the step.
       VectorXd rhs_soc = rhs, sol_soc;
       rhs_soc.tail(s.m) = -(alpha_max * c + c_trial);
-      kkt_.solve(rhs_soc, sol_soc);
+      solveRefined(rhs_soc, sol_soc);
       const VectorXd dx_soc = sol_soc.head(s.n);
       VectorXd towards_soc(2 * s.n);
       for (int i = 0; i < s.n; ++i) {

@@ -69,6 +69,7 @@ class InteriorPoint {
 
  private:
   void buildPattern(const NlpStructure& s);
+  void solveRefined(const Eigen::VectorXd& rhs, Eigen::VectorXd& sol);
   void assemble(const NlpStructure& s, const std::vector<double>& hess, const std::vector<double>& jac,
                 const Eigen::VectorXd& sigma, double dw, double dc);
 

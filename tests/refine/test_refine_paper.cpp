@@ -100,7 +100,7 @@ TEST(RefinePaper, OffLatticeStartsReachTheExactGoal) {
     double dx, dy, dth, db3, db2, dalpha;
   };
   // Off-grid, between headings, joints up to 0.15 rad off their equilibrium, steering off.
-  const Offset offsets[] = {{0.23, -0.31, 0.19, 0.15, -0.15, 0.05}, {-0.4, 0.12, -0.1, -0.12, 0.1, -0.08}};
+  const Offset offsets[] = {{0.23, -0.31, -0.19, 0.15, -0.15, 0.05}, {-0.4, 0.12, -0.1, -0.12, 0.1, -0.08}};
   for (int i = 0; i < 3; ++i) {
     for (const Offset& o : offsets) {
       runtime::VehicleState s = startOf(P->lib, P->sc[i].start);

@@ -17,8 +17,8 @@ struct ScenarioState {
   double y = 0.0;         ///< m
   double heading = 0.0;   ///< theta3, rad
   double steering = 0.0;  ///< alpha (start) or alpha_e (goal), rad
-  std::optional<double> beta3;  ///< trailer-dolly angle, rad (start only)
-  std::optional<double> beta2;  ///< dolly-truck angle, rad (start only)
+  std::optional<double> beta3 = std::nullopt;  ///< trailer-dolly angle, rad (start only)
+  std::optional<double> beta2 = std::nullopt;  ///< dolly-truck angle, rad (start only)
 };
 
 /// Figures the paper reports for the scenario, for comparison only.

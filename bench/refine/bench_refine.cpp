@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
   runtime::Planner planner(lib);
   refine::RefineOptions ro;
   ro.step_m = envNumber("G2T_REFINE_STEP", ro.step_m);
+  ro.trace = envNumber("G2T_REFINE_TRACE", 0) != 0;
   refine::Refiner refiner(lib, ro);
   std::vector<Row> rows;
   const std::string dir = std::string(G2T_SOURCE_DIR) + "/configs/scenarios/";

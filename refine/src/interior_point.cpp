@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 
 namespace g2t::refine::detail {
@@ -332,7 +331,7 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       filter.clear();
       x_trial = x + alpha * dx;
     }
-    if (std::getenv("G2T_REFINE_TRACE"))
+    if (o.trace)
       std::fprintf(stderr, "it %3d f %.6f pr %.2e du %.2e mu %.1e dw %.1e a %.2e amax %.2e az %.2e\n", it, res.objective,
                    res.primal_inf, res.dual_inf / sd, mu, dw, alpha, alpha_max, alpha_z);
     x = x_trial;

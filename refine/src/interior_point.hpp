@@ -46,7 +46,8 @@ struct IpmOptions {
   int max_rescues = 5;
   double acceptable_dual = 1e-2;   ///< acceptable level: scaled ||grad L||_inf
   double acceptable_compl = 1e-4;  ///< acceptable level: complementarity
-  int acceptable_iterations = 3;   ///< consecutive iterations at the acceptable level that end the solve         ///< line-search failures answered by a short step and a filter reset
+  int acceptable_iterations = 3;
+  bool trace = false;              ///< one line per iteration on stderr (development)   ///< consecutive iterations at the acceptable level that end the solve         ///< line-search failures answered by a short step and a filter reset
 };
 
 enum class IpmStatus { kConverged, kAcceptable, kIterationLimit, kLineSearchFailed, kFactorisationFailed, kNotFinite };

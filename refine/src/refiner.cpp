@@ -6,7 +6,6 @@
 #include <functional>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <sstream>
 #include <stdexcept>
 
@@ -375,7 +374,7 @@ bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<
       }
       tr.fillSlacks(x0);
       if (round == 0) res.lattice_objective = tr.objective(x0, nullptr);
-      if (std::getenv("G2T_REFINE_TRACE")) {
+      if (options_.trace) {
         VectorXd c0;
         tr.constraints(x0, c0, nullptr);
         Eigen::Index worst;
@@ -385,10 +384,11 @@ bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<
       }
       detail::IpmOptions io;
       io.max_iterations = options_.max_iterations;
+      io.trace = options_.trace;
       const detail::IpmResult ir = ws_->ipm.solve(tr, x0, io);
       res.iterations += ir.iterations;
       const double c_post = cpuMs();
-      if (std::getenv("G2T_REFINE_TRACE")) {
+      if (options_.trace) {
         VectorXd c1;
         tr.constraints(ir.x, c1, nullptr);
         for (int r = 0; r < c1.size(); ++r)
@@ -418,7 +418,7 @@ bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<
       }
       const double c_sim = cpuMs();
       const Simulation sim = simulate(lib, controls, s0, options_, alpha_bound_at_time, grid);
-      if (std::getenv("G2T_REFINE_TRACE"))
+      if (options_.trace)
         std::fprintf(stderr, "cpu ms: boxes+setup %.1f ipm %.1f shooting %.1f simulate %.1f\n", c_ipm - c_boxes, c_post - c_ipm,
                      c_sim - c_post, cpuMs() - c_sim);
       goalErrors(sim.end, g0, &res.goal_error_m, &res.goal_error_rad);
@@ -434,7 +434,7 @@ bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<
       if (!sim.collision_times.empty()) {
         res.reason = "refined path collides at truck travel " + fmt(sim.collision_times.front()) + " m after " +
                      std::to_string(round) + " corridor tightenings";
-        if (std::getenv("G2T_REFINE_TRACE")) {
+        if (options_.trace) {
           for (double tc : sim.collision_times) {
             int rows_near = 0;
             for (const auto& r : d.corners)

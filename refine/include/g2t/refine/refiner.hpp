@@ -65,6 +65,8 @@ struct RefineOptions {
   double goal_tolerance_m = 1e-3;
   double goal_tolerance_rad = 1e-3;
   int max_iterations = 150;
+  /// Development: the solver's iterations, the CPU time of each step and the residuals on stderr.
+  bool trace = false;
 };
 
 enum class RefineStatus { kRefined, kFailed, kOff };

@@ -2,19 +2,25 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# g2t_add_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2)
+# g2t_add_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2 [FIXTURES fixture...])
+# FIXTURES: ctest fixtures every test of the executable requires (FIXTURES_REQUIRED), e.g. a library built
+# once by a setup test, so that `ctest -R` subsets and `ctest -j` still run the setup first.
 function(g2t_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;FIXTURES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} g2t_warnings GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     G2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}" G2T_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(T_FIXTURES)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED "${T_FIXTURES}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
-foreach(part model schema runtime factory install)
+foreach(part support model schema runtime factory e2e install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    if(part STREQUAL "factory" AND NOT G2T_BUILD_FACTORY)
+    if((part STREQUAL "factory" OR part STREQUAL "e2e") AND NOT G2T_BUILD_FACTORY)
       continue()
     endif()
     # A sanitizer build installs instrumented libraries that an uninstrumented consumer cannot link.

@@ -38,6 +38,13 @@
 /// region. The result is exact-conservative: it can only over-approximate, by at most delta / 2 plus
 /// the cell quantisation.
 ///
+/// The real motion. The rig really moves along eq. (1) driven by the primitive's steering profile, not
+/// along the interpolated samples; the two differ by far less than the delta / 2 growth. Tested
+/// (tests/e2e/test_footprint_bound.cpp, a factory library, 0.25 m cells, defaults): for the 504 motions of
+/// four start headings, the real motion re-simulated independently (RK4, 2 mm steps) with its exact
+/// rectangles grown by 1 cm lies in the marked cells, and a map with any one cell under the real rig
+/// occupied makes motionFree false. Grown by 2 cm, 4 of the 504 motions leave the marked cells.
+///
 /// Symmetric reuse (SweptFootprintOptions::reuse_symmetries). When the lattice point sits on a cell
 /// corner (origin phase 0 in x and y, e.g. a map origin at a multiple of the map resolution, as in the
 /// paper maps), the grid's symmetries (model::gridSymmetries(): rotations by 90 degrees and reflections)

@@ -6,6 +6,8 @@
 #      OCP solve, medians over repetitions;
 #   3. bench/factory factory_speedup: primitives and OCPs per second with 1 and all workers, beside a pure
 #      compute loop's speed-up (the machine's ceiling), and the per-OCP solve-time distribution;
+#   4. g2t-check-plans: the paper library's plans of the three scenarios judged by the independent checker
+#      (tests/support/plan_check.hpp), appended to results/benchmark.md (a failed check is warned about);
 # and folds everything (bench/report/make_report.py) into results/benchmark.md and results/benchmark.csv
 # (results/ is git-ignored), headed by the machine, the load average and the git revision.
 # Full run: about 25 min of both cores, most of it OMPL runs that hit their limit. Quick try (a minute
@@ -87,10 +89,10 @@ if ! has_target peer_benchmark; then
       "libompl-dev (OMPL 1.5, headers in /usr/include/ompl-1.5, libompl.so): apt-get install libompl-dev" \
       "(scripts/setup.sh does), then run this again."
 fi
-for t in factory_speedup bench_ocp bench_runtime lattice-factory; do
+for t in factory_speedup bench_ocp bench_runtime lattice-factory g2t-check-plans; do
   has_target "$t" || die "target $t is not configured in $build (see the cmake messages above)"
 done
-cmake --build "$build" -j "$jobs" --target peer_benchmark factory_speedup bench_runtime bench_ocp lattice-factory
+cmake --build "$build" -j "$jobs" --target peer_benchmark factory_speedup bench_runtime bench_ocp lattice-factory g2t-check-plans
 
 if [ ! -f "$library" ]; then
   echo "run_bench: $library missing; building it with lattice-factory (configs/paper.yaml)"
@@ -136,4 +138,15 @@ PYTHONDONTWRITEBYTECODE=1 python3 bench/report/make_report.py --peer-dir "$raw/p
   --micro-json "$raw/bench_runtime.json" --micro-json "$raw/bench_ocp.json" \
   --load "$load_at_start (script start), $load_at_measure (measurements start, after the build)" \
   --source "$source_rev" --dirty "$dirty" "${setting_args[@]}" --out-dir "$results" >/dev/null
+# ---- 4. the plans of the paper scenarios, judged by the independent checker (tests/support/plan_check.hpp) ----
+echo "run_bench: g2t-check-plans on the paper scenarios with $library"
+check_status=0
+{
+  echo
+  echo "## Plan check (g2t-check-plans: re-simulation of eq. (1), bounds of eq. (4), exact footprint)"
+  echo
+  "$build/tests/support/g2t-check-plans" --library "$library" configs/scenarios/open_area.scenario.yaml \
+    configs/scenarios/reverse_parking.scenario.yaml configs/scenarios/parking_lot.scenario.yaml || check_status=$?
+} >>"$results/benchmark.md"
 echo "run_bench: wrote $results/benchmark.md and $results/benchmark.csv"
+[ "$check_status" = 0 ] || echo "run_bench: WARNING: a paper-scenario plan failed the independent check (see $results/benchmark.md)" >&2

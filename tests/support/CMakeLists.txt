@@ -7,6 +7,7 @@ target_link_libraries(g2t_plan_check PUBLIC g2t_schema PRIVATE nlohmann_json::nl
 target_include_directories(g2t_plan_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # g2t-check-plans: the checker on whole scenarios (scripts/run_bench.sh runs it on the paper scenarios).
+find_package(CLI11 QUIET)
 if(TARGET g2t_runtime_io AND TARGET CLI11::CLI11)
   add_executable(g2t-check-plans check_plans.cpp)
   target_link_libraries(g2t-check-plans PRIVATE g2t_plan_check g2t_runtime g2t_runtime_io CLI11::CLI11 g2t_warnings)

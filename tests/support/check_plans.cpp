@@ -33,8 +33,8 @@ int main(int argc, char** argv) {
       const io::Scenario sc = io::loadScenario(path);
       const runtime::OccupancyGrid grid = io::loadMap(sc.map_path);
       const runtime::PlanResult r =
-          planner.plan(grid, {sc.start.x, sc.start.y, sc.start.heading, sc.start.steering},
-                       {sc.goal.x, sc.goal.y, sc.goal.heading, sc.goal.steering});
+          planner.plan(grid, runtime::ContinuousState{sc.start.x, sc.start.y, sc.start.heading, sc.start.steering},
+                       runtime::ContinuousState{sc.goal.x, sc.goal.y, sc.goal.heading, sc.goal.steering});
       if (r.status != runtime::PlanStatus::kFound) {
         std::printf("| %s | %s | | | not checked | | | | |\n", sc.name.c_str(), runtime::toString(r.status));
         all_ok = false;

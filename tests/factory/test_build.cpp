@@ -3,6 +3,8 @@
 // retrace forward ones (Theorem 1); crashing and hanging workers are recorded, not fatal.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -10,6 +12,7 @@
 #include "g2t/factory/ocp/ocp.hpp"
 #include "g2t/model/integrate.hpp"
 #include "g2t/schema/library_io.hpp"
+#include "plan_check.hpp"
 
 using namespace g2t;
 using namespace g2t::factory;
@@ -32,11 +35,25 @@ std::string slurp(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-std::string tempPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "g2t_test_build";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+/// A directory unique to this process (mkdtemp), removed at exit: two runs at once do not collide.
+const std::filesystem::path& tempDir() {
+  struct Dir {
+    std::filesystem::path path;
+    Dir() {
+      std::string t = (std::filesystem::temp_directory_path() / "g2t_test_build_XXXXXX").string();
+      if (!mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed: " + t);
+      path = t;
+    }
+    ~Dir() {
+      std::error_code ec;
+      std::filesystem::remove_all(path, ec);
+    }
+  };
+  static const Dir dir;
+  return dir.path;
 }
+
+std::string tempPath(const std::string& name) { return (tempDir() / name).string(); }
 
 std::string script(const std::string& name, const std::string& body) {
   const std::string p = tempPath(name);
@@ -114,8 +131,23 @@ TEST(Build, StoredControlsReintegrateToTheStoredEndState) {
     for (int i : {model::kX3, model::kY3, model::kTheta3, model::kBeta3, model::kBeta2, model::kAlpha}) {
       EXPECT_NEAR(x(i), target(i), 1e-3) << "state " << i << ", direction " << v;
     }
-    EXPECT_LE(p.verify_pos_err_m, 1e-3);
-    EXPECT_LE(p.verify_ang_err_rad, 1e-3);
+    // Independently of the production check (another formulation - eq. (1) driven by the steering
+    // profile, not the 7-state system driven by u -, its own RK4 with a 5x finer step, compared at every
+    // stored sample, not only the end): tests/support/plan_check.hpp. Backward in its stable direction.
+    const bool backward = v < 0;
+    const std::size_t from = backward ? n - 1 : 0;
+    test_support::RigPose x0{p.state(from, 0), p.state(from, 1), p.state(from, 2), p.state(from, 3), p.state(from, 4)};
+    double worst_pos = 0.0, worst_ang = 0.0;
+    test_support::resimulate(
+        lib.vehicle.geometry, p, x0, 2e-4, backward, [](double, const test_support::RigPose&, double) {},
+        [&](std::size_t i, const test_support::RigPose& q) {
+          worst_pos = std::max(worst_pos, std::hypot(q.x3 - p.state(i, 0), q.y3 - p.state(i, 1)));
+          for (int k : {2, 3, 4}) {
+            worst_ang = std::max(worst_ang, std::abs((k == 2 ? q.theta3 : k == 3 ? q.beta3 : q.beta2) - p.state(i, k)));
+          }
+        });
+    EXPECT_LE(worst_pos, 1e-3) << "primitive with dx " << p.dx << ", dy " << p.dy << ", direction " << v;
+    EXPECT_LE(worst_ang, 1e-3) << "primitive with dx " << p.dx << ", dy " << p.dy << ", direction " << v;
     EXPECT_NEAR(p.cost, p.length_m * (v > 0 ? 1.0 : lib.cost.backward_factor), 1e-12);
   }
 }
@@ -139,7 +171,13 @@ TEST(Build, BackwardPrimitivesRetraceForwardOnes) {
       // Same path, reversed in time, translated to start at the origin.
       EXPECT_NEAR(b->state(j, 0), f.state(n - 1 - j, 0) - f.dx * lib.lattice.resolution_m, 1e-9);
       EXPECT_NEAR(b->state(j, 1), f.state(n - 1 - j, 1) - f.dy * lib.lattice.resolution_m, 1e-9);
-      EXPECT_EQ(b->state(j, model::kAlpha), f.state(n - 1 - j, model::kAlpha));
+      // theta3 may be shifted by a multiple of 2 pi (the backward primitive starts at its heading's angle).
+      EXPECT_NEAR(std::remainder(b->state(j, model::kTheta3) - f.state(n - 1 - j, model::kTheta3), 2 * M_PI), 0.0, 1e-12)
+          << "sample " << j;
+      for (int k : {model::kBeta3, model::kBeta2, model::kAlpha}) {
+        EXPECT_EQ(b->state(j, k), f.state(n - 1 - j, k)) << "state " << k << ", sample " << j;
+      }
+      EXPECT_NEAR(b->t[j], f.T - f.t[n - 1 - j], 1e-9) << "sample " << j;
       EXPECT_EQ(b->state(j, model::kOmega), -f.state(n - 1 - j, model::kOmega));
       EXPECT_EQ(b->u[j], f.u[n - 1 - j]);
     }
@@ -156,6 +194,7 @@ TEST(Build, CrashingWorkersAreRecordedAndTheRunGoesOn) {
 
 TEST(Build, HangingWorkersTimeOut) {
   const schema::Library lib = build(2, script("hang.sh", "exec sleep 60"), 0.2);  // hard limit 2 * 0.2 + 1 s
+  ASSERT_EQ(lib.ocps.size(), 2u);
   for (const auto& o : lib.ocps) {
     EXPECT_EQ(o.status, schema::OcpStatus::kTimeout);
     EXPECT_LT(o.solve_time_s, 5.0);

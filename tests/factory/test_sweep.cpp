@@ -1,6 +1,7 @@
 // Sweeps: one library per point, an index, failed points reported, duplicates shared, reruns skip.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -20,6 +21,20 @@ SweepOptions options() {
   o.verbose = false;
   return o;
 }
+
+/// A fresh directory (mkdtemp), removed with its contents at the end of the test: runs at once do not collide.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string t = (fs::temp_directory_path() / "g2t_test_sweep_XXXXXX").string();
+    if (!mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed: " + t);
+    path = t;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
 }  // namespace
 
 TEST(Sweep, LoadsTheCrossProductAndPoints) {
@@ -34,8 +49,8 @@ TEST(Sweep, LoadsTheCrossProductAndPoints) {
 }
 
 TEST(Sweep, ImpossiblePointIsReportedOthersFinishRerunBuildsNothing) {
-  const fs::path out = fs::temp_directory_path() / "g2t_test_sweep";
-  fs::remove_all(out);
+  const TempDir tmp;
+  const fs::path out = tmp.path / "sweep";
   const auto first = runSweep(loadSweep(kSweep), out.string(), options());
   ASSERT_EQ(first.size(), 4u);
   EXPECT_EQ(first[0].status, "built");
@@ -75,8 +90,8 @@ TEST(Sweep, ImpossiblePointIsReportedOthersFinishRerunBuildsNothing) {
 }
 
 TEST(Sweep, BadSweepFilesNameTheKey) {
-  const fs::path dir = fs::temp_directory_path() / "g2t_test_sweep_bad";
-  fs::create_directories(dir);
+  const TempDir tmp;
+  const fs::path& dir = tmp.path;
   auto errorOf = [&](const std::string& text) {
     std::ofstream(dir / "s.yaml") << text;
     try {

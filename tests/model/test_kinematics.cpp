@@ -98,3 +98,33 @@ TEST(Kinematics, BackwardMotionIsUnstableForwardIsNot) {
   EXPECT_LT(std::abs(fwd(kBeta3)), 0.01);
   EXPECT_GT(std::abs(bwd(kBeta3)), 0.01);
 }
+
+TEST(Kinematics, IntegrateFollowsTheAnalyticEquilibriumCircle) {
+  // model::integrate against a closed-form solution: in the circular equilibrium of eq. (3) the rig turns
+  // rigidly about one centre at angular rate v / R1 (the truck's rear axle drives at |v| = 1 on radius R1),
+  // so after truck travel T the trailer axle is the start rotated about the centre (at R3, to the left
+  // of the trailer for alpha_e > 0) by T / R1, and beta3, beta2, alpha stay put.
+  for (double a : {-0.3, 0.1, 0.2115}) {
+    for (double v : {1.0, -1.0}) {
+      const Equilibrium e = equilibrium(kPaper, a);
+      State<double> x0 = State<double>::Zero();
+      x0(kX3) = 3.0;
+      x0(kY3) = -2.0;
+      x0(kTheta3) = 0.4;
+      x0(kBeta3) = e.beta3e;
+      x0(kBeta2) = e.beta2e;
+      x0(kAlpha) = a;
+      const double T = 25.0, s = a > 0 ? 1.0 : -1.0;
+      const double cx = x0(kX3) - s * e.R3 * std::sin(x0(kTheta3)), cy = x0(kY3) + s * e.R3 * std::cos(x0(kTheta3));
+      const double turn = s * v * T / e.R1;
+      const double th = x0(kTheta3) + turn;
+      const State<double> x = integrate(kPaper, x0, T, v, [](double) { return 0.0; }, 1e-2);
+      EXPECT_NEAR(x(kTheta3), th, 1e-9) << "alpha_e " << a << ", v " << v;
+      EXPECT_NEAR(x(kX3), cx + s * e.R3 * std::sin(th), 1e-8) << "alpha_e " << a << ", v " << v;
+      EXPECT_NEAR(x(kY3), cy - s * e.R3 * std::cos(th), 1e-8) << "alpha_e " << a << ", v " << v;
+      EXPECT_NEAR(x(kBeta3), e.beta3e, 1e-9);
+      EXPECT_NEAR(x(kBeta2), e.beta2e, 1e-9);
+      EXPECT_EQ(x(kAlpha), a);
+    }
+  }
+}

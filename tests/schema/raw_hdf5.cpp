@@ -96,6 +96,13 @@ void setDoubleAttr(const std::string& file, const std::string& obj, const std::s
   H5Oclose(o);
 }
 
+void deleteAttr(const std::string& file, const std::string& obj, const std::string& attr) {
+  RwFile f(file);
+  const hid_t o = ok(H5Oopen(f.id, obj.c_str(), H5P_DEFAULT), "H5Oopen");
+  ok(H5Adelete(o, attr.c_str()), "H5Adelete");
+  H5Oclose(o);
+}
+
 void writeForeignHdf5(const std::string& file, const std::string& format_attr) {
   const hid_t f = ok(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "H5Fcreate");
   const hsize_t n = 10;

@@ -27,6 +27,8 @@ void deleteLink(const std::string& file, const std::string& path);
 void replaceDataset(const std::string& file, const std::string& path, hid_t type, const std::vector<hsize_t>& dims);
 /// Replaces attribute `attr` of object `obj` by a scalar float64.
 void setDoubleAttr(const std::string& file, const std::string& obj, const std::string& attr, double value);
+/// Deletes attribute `attr` of object `obj` (throws if it does not exist).
+void deleteAttr(const std::string& file, const std::string& obj, const std::string& attr);
 /// A valid HDF5 file that is not a library: one dataset /data, optionally a root string attribute format.
 void writeForeignHdf5(const std::string& file, const std::string& format_attr = "");
 

@@ -118,6 +118,7 @@ Library syntheticLibrary(int per_start, int samples, bool with_heuristic) {
   if (with_heuristic) {
     HeuristicTable h;
     h.radius_cells = 3;
+    h.cost_cap_m = 42.5;  // non-zero, so that the round trip compares a stored value
     h.start_heading = {0, 1};
     h.start_alpha = {1, 2};
     const std::size_t W = 7, HA = 16 * 3;
@@ -198,7 +199,7 @@ std::string firstDifference(const Library& a, const Library& b) {
     d.field(n + "u", p.u, q.u).field(n + "ocp", p.ocp, q.ocp).field(n + "symmetry", p.symmetry, q.symmetry);
     d.field(n + "verify_pos_err_m", p.verify_pos_err_m, q.verify_pos_err_m);
     d.field(n + "verify_ang_err_rad", p.verify_ang_err_rad, q.verify_ang_err_rad);
-    d.field(n + "reduced_away", p.reduced_away, q.reduced_away);
+    d.field(n + "reduced_away", p.reduced_away, q.reduced_away).field(n + "replaced_by", p.replaced_by, q.replaced_by);
   }
   d.field("ocp count", a.ocps.size(), b.ocps.size());
   for (std::size_t i = 0; d.out.empty() && i < a.ocps.size(); ++i) {
@@ -223,6 +224,7 @@ std::string firstDifference(const Library& a, const Library& b) {
   d.field("has heuristic", a.heuristic.has_value(), b.heuristic.has_value());
   if (d.out.empty() && a.heuristic) {
     d.field("radius_cells", a.heuristic->radius_cells, b.heuristic->radius_cells);
+    d.field("heuristic.cost_cap_m", a.heuristic->cost_cap_m, b.heuristic->cost_cap_m);
     d.field("heuristic.start_heading", a.heuristic->start_heading, b.heuristic->start_heading);
     d.field("heuristic.start_alpha", a.heuristic->start_alpha, b.heuristic->start_alpha);
     d.field("heuristic.cost", a.heuristic->cost, b.heuristic->cost);

@@ -56,6 +56,8 @@ TEST(SchemaReplacement, OptionalOnRead) {
   writeLibrary(syntheticLibrary(), p);
   deleteLink(p, "/primitives/replaced_by_offset");
   deleteLink(p, "/primitives/replaced_by");
+  ASSERT_NE(syntheticLibrary().heuristic->cost_cap_m, 0.0);  // else the check below could not fail
+  deleteAttr(p, "/heuristic", "cost_cap_m");
   const Library back = readLibrary(p);
   for (const Primitive& q : back.primitives) EXPECT_TRUE(q.replaced_by.empty());
   EXPECT_EQ(back.heuristic->cost_cap_m, 0.0);

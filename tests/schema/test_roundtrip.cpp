@@ -30,6 +30,13 @@ TEST(SchemaRoundTrip, DifferenceDetectorSeesADifference) {
   Library b = a;
   b.primitives[7].states[12] = std::nextafter(b.primitives[7].states[12], 1e9);
   EXPECT_NE(firstDifference(a, b), "");
+  // ... and so must the reduction's traceability fields.
+  Library c = a;
+  c.primitives[3].replaced_by = {1, 2};
+  EXPECT_NE(firstDifference(a, c).find("replaced_by"), std::string::npos) << firstDifference(a, c);
+  Library e = a;
+  e.heuristic->cost_cap_m = std::nextafter(e.heuristic->cost_cap_m, 1e9);
+  EXPECT_NE(firstDifference(a, e).find("cost_cap_m"), std::string::npos) << firstDifference(a, e);
 }
 
 TEST(SchemaRoundTrip, NoHeuristicAndEmptyTables) {

@@ -47,12 +47,15 @@ TEST(Targets, ForwardSetIsSymmetricAndEveryStartHasPrimitives) {
 TEST(Targets, RuleEndsStraightMotionsOnTheHeadingLine) {
   const FactoryConfig c = paper();
   const auto lat = makeLattice(c);
+  int straight = 0;
   for (const auto& t : posedTransitions(c, lat, {1, 1})) {  // heading (2,1), alpha_e = 0
     if (t.dk == 0 && t.end_alpha == 1) {  // straight to straight
       EXPECT_EQ(t.dx * 1, t.dy * 2) << "straight target off the (2,1) line";
       EXPECT_GT(t.dx, 0);
+      ++straight;
     }
   }
+  EXPECT_EQ(straight, static_cast<int>(c.primitives.levels.size()));  // one per level: the loop checked something
 }
 
 TEST(Targets, TighterLevelsEndCloser) {
@@ -60,6 +63,8 @@ TEST(Targets, TighterLevelsEndCloser) {
   const auto lat = makeLattice(c);
   std::map<std::pair<int, int>, std::map<int, double>> dist;  // (dk, end alpha) -> level -> distance
   for (const auto& t : posedTransitions(c, lat, {0, 1})) dist[{t.dk, t.end_alpha}][t.level] = std::hypot(t.dx, t.dy);
+  // Every posed (dk, end alpha) pair of the config is there: the loop below cannot pass on nothing.
+  EXPECT_EQ(dist.size(), c.primitives.heading_changes.size() * c.lattice.alpha_e.size());
   for (const auto& [k, by_level] : dist) {
     EXPECT_EQ(by_level.size(), c.primitives.levels.size()) << "levels collapsed for dk " << k.first;
     double prev = 1e9;

@@ -105,7 +105,7 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
   const CollisionChecker checker(eu.footprintsFor(grid), grid);
   const int n = static_cast<int>(width * res / sh.lib.lattice.resolution_m);
   std::mt19937 rng(seed + 1);
-  int found = 0, switches = 0, unreachable = 0;
+  int found = 0, switches = 0, unreachable = 0, connected = 0;
   for (int si = 0; si < starts; ++si) {
     const LatticeState start = randomFreeState(rng, checker, n, n);
     const auto dist = synth::dijkstraAll(
@@ -113,6 +113,7 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
     for (int gi = 0; gi < goals; ++gi) {
       const LatticeState goal = randomFreeState(rng, checker, n, n);
       const auto it = dist.find({goal.x, goal.y, goal.heading, goal.alpha});
+      connected += it != dist.end();
       for (Planner* p : {&eu, &lut, &eager, &nocache, &fine}) {
         const PlanResult r = p->plan(grid, start, goal);
         if (it == dist.end()) {
@@ -128,7 +129,9 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
       }
     }
   }
-  EXPECT_GT(found, starts * goals);   // most pairs connected: the test is not vacuous
+  // Most pairs connected (found counts each of the 5 planners): the test is not vacuous.
+  EXPECT_GT(2 * connected, starts * goals) << connected << " of " << starts * goals << " pairs connected";
+  EXPECT_EQ(found, 5 * connected);
   EXPECT_GT(switches, 0);             // direction-switch costs were exercised
   ::testing::Test::RecordProperty("found", found);
   ::testing::Test::RecordProperty("unreachable", unreachable);

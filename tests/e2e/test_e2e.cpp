@@ -6,9 +6,11 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <sys/wait.h>
 
+#include "g2t/model/lattice.hpp"
 #include "g2t/runtime/library_loader.hpp"
 #include "g2t/runtime/planner.hpp"
 #include "plan_check.hpp"
@@ -85,6 +87,30 @@ TEST(E2ELibrary, IsARealFactoryLibrary) {
   for (const auto& o : lib.ocps) solved += o.status == schema::OcpStatus::kSolved;
   EXPECT_EQ(solved, lib.ocps.size());
   EXPECT_GT(solved, 100u);
+}
+
+TEST(E2ELibrary, HeuristicTableStoresOneStartPerSymmetryOrbit) {
+  // The factory's table (not a test helper's): one slab per D4 orbit of start (heading, alpha_e); a
+  // reflection maps alpha_e index a to A - 1 - a (Phi is symmetric). 16 headings x 3: 7 orbits.
+  const schema::Library& lib = library();
+  ASSERT_TRUE(lib.heuristic.has_value());
+  const schema::HeuristicTable& t = *lib.heuristic;
+  const model::HeadingSet hs = lib.lattice.headingSet();
+  const int A = lib.lattice.alphaCount();
+  auto orbit = [&](int h, int a) {
+    std::set<std::pair<int, int>> o;
+    for (const auto& s : model::gridSymmetries()) o.insert({model::mapHeading(hs, s, h), s.reflects() ? A - 1 - a : a});
+    return o;
+  };
+  ASSERT_EQ(t.start_heading.size(), t.start_alpha.size());
+  EXPECT_EQ(t.start_heading.size(), 7u);
+  std::set<std::pair<int, int>> covered;
+  for (std::size_t i = 0; i < t.start_heading.size(); ++i) {
+    for (const auto& e : orbit(t.start_heading[i], t.start_alpha[i])) {
+      EXPECT_TRUE(covered.insert(e).second) << "start (" << e.first << ", " << e.second << ") in two slabs' orbits";
+    }
+  }
+  EXPECT_EQ(covered.size(), static_cast<std::size_t>(hs.size() * A));  // every start is served by a slab
 }
 
 TEST_P(E2E, PlannerPlanIsDrivableAndCollisionFree) {

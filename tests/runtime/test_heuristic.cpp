@@ -38,7 +38,9 @@ TEST(EuclideanHeuristic, IsTheScaledStraightLineDistance) {
   EXPECT_THROW(EuclideanHeuristic(0.5, -1.0), std::invalid_argument);
 }
 
-TEST(LookupTableHeuristic, StoresOnlyCanonicalStarts) {
+TEST(LookupTableHeuristic, ReferenceTableHasTheCanonicalStarts) {
+  // The reference table of these tests (tests/runtime/heuristic_table.cpp, not the factory's: that one is
+  // checked in tests/e2e, E2ELibrary.HeuristicTableStoresOneStartPerSymmetryOrbit) has one slab per orbit:
   // 16 headings x 3 alpha_e under D4: orbits (0, 0), (0, +-), (1, -), (1, 0), (1, +), (2, 0), (2, +-).
   EXPECT_EQ(shared().table.start_heading.size(), 7u);
 }

@@ -46,16 +46,18 @@ TEST(PlanJson, RoundTripsAllKeys) {
   EXPECT_EQ(j["primitives"][1]["id"], 7);
   EXPECT_EQ(j["primitives"][1]["direction"], -1);
   ASSERT_EQ(j["path"].size(), r.path.size());
-  const std::size_t k = r.path.size() - 5;
-  const json& s = j["path"][k];
-  EXPECT_DOUBLE_EQ(s["x3"].get<double>(), r.path[k].x3);  // full precision survives
-  EXPECT_DOUBLE_EQ(s["y3"].get<double>(), r.path[k].y3);
-  EXPECT_DOUBLE_EQ(s["theta3"].get<double>(), r.path[k].theta3);
-  EXPECT_DOUBLE_EQ(s["beta3"].get<double>(), r.path[k].beta3);
-  EXPECT_DOUBLE_EQ(s["beta2"].get<double>(), r.path[k].beta2);
-  EXPECT_DOUBLE_EQ(s["alpha"].get<double>(), r.path[k].alpha);
-  EXPECT_DOUBLE_EQ(s["s"].get<double>(), r.path[k].s);
-  EXPECT_EQ(s["direction"], -1);
+  // Full precision survives: every sample's every number reads back bit for bit.
+  for (std::size_t k = 0; k < r.path.size(); ++k) {
+    const json& s = j["path"][k];
+    EXPECT_EQ(s["x3"].get<double>(), r.path[k].x3) << k;
+    EXPECT_EQ(s["y3"].get<double>(), r.path[k].y3) << k;
+    EXPECT_EQ(s["theta3"].get<double>(), r.path[k].theta3) << k;
+    EXPECT_EQ(s["beta3"].get<double>(), r.path[k].beta3) << k;
+    EXPECT_EQ(s["beta2"].get<double>(), r.path[k].beta2) << k;
+    EXPECT_EQ(s["alpha"].get<double>(), r.path[k].alpha) << k;
+    EXPECT_EQ(s["s"].get<double>(), r.path[k].s) << k;
+  }
+  EXPECT_EQ(j["path"][r.path.size() - 5]["direction"], -1);
   EXPECT_EQ(j["path"][1]["direction"], 1);
   // No temporary file is left beside the output.
   int files = 0;

@@ -31,13 +31,22 @@ TEST(PrimitiveSet, GroupsEveryApplicablePrimitiveByStart) {
         const auto& p = lib.primitives[set.motions()[m].primitive];
         EXPECT_EQ(p.start_heading, h);
         EXPECT_EQ(p.start_alpha, a);
-        EXPECT_EQ(set.motions()[m].dx, p.dx);
-        EXPECT_EQ(set.motions()[m].direction, static_cast<int>(p.direction));
+        const Motion& mo = set.motions()[m];
+        EXPECT_EQ(mo.dx, p.dx);
+        EXPECT_EQ(mo.dy, p.dy);
+        EXPECT_EQ(mo.end_heading, p.end_heading);
+        EXPECT_EQ(mo.end_alpha, p.end_alpha);
+        EXPECT_EQ(mo.direction, static_cast<int>(p.direction));
+        EXPECT_EQ(mo.cost, p.cost);
         ++total;
       }
     }
   }
   EXPECT_EQ(total, set.size());
+  // Each primitive appears exactly once.
+  std::vector<int> seen(lib.primitives.size(), 0);
+  for (const Motion& m : set.motions()) ++seen.at(static_cast<std::size_t>(m.primitive));
+  for (std::size_t i = 0; i < seen.size(); ++i) EXPECT_EQ(seen[i], 1) << "primitive " << i;
 }
 
 TEST(PrimitiveSet, SkipsReducedAway) {

@@ -27,6 +27,11 @@ foreach(part support model schema runtime factory e2e install)
     if(part STREQUAL "install" AND G2T_SANITIZE)
       continue()
     endif()
+    # The end-to-end tests build a real library and re-simulate every plan: minutes in the Release build,
+    # several times that instrumented; the sanitizer build's suite covers the same code in smaller tests.
+    if(part STREQUAL "e2e" AND G2T_SANITIZE)
+      continue()
+    endif()
     add_subdirectory(${part})
   endif()
 endforeach()

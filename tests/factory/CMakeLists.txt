@@ -17,6 +17,8 @@ add_dependencies(test_factory_sweep lattice-factory)
 # heuristic table instead of 30 m (the table does not enter the reduction; 30 m costs ~140 s, 10 m ~1 s).
 # The config is derived from paper.yaml at test time, so it cannot drift from it; the sed must change
 # exactly the two lines or the setup fails. ~20 s build + ~15 s check on 2 cores.
+# Not in a sanitizer build (the instrumented factory takes several times as long).
+if(NOT G2T_SANITIZE)
 set(G2T_PAPER_CI_DIR ${CMAKE_CURRENT_BINARY_DIR}/paper_ci)
 add_test(NAME factory.build_paper_ci_library
   COMMAND sh -c "set -e; mkdir -p \"$2\"; rm -f \"$2/paper_ci.h5\"
@@ -30,3 +32,4 @@ add_test(NAME factory.reduction_matches_reference_on_paper_ci_library
 set_tests_properties(factory.reduction_matches_reference_on_paper_ci_library PROPERTIES
   FIXTURES_REQUIRED paper_ci_library ENVIRONMENT "G2T_LIBRARY=${G2T_PAPER_CI_DIR}/paper_ci.h5" TIMEOUT 600
   FAIL_REGULAR_EXPRESSION "SKIPPED")
+endif()

@@ -1,7 +1,6 @@
 // Sweeps: one library per point, an index, failed points reported, duplicates shared, reruns skip.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -21,20 +20,6 @@ SweepOptions options() {
   o.verbose = false;
   return o;
 }
-
-/// A fresh directory (mkdtemp), removed with its contents at the end of the test: runs at once do not collide.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string t = (fs::temp_directory_path() / "g2t_test_sweep_XXXXXX").string();
-    if (!mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed: " + t);
-    path = t;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 }  // namespace
 
 TEST(Sweep, LoadsTheCrossProductAndPoints) {
@@ -49,8 +34,8 @@ TEST(Sweep, LoadsTheCrossProductAndPoints) {
 }
 
 TEST(Sweep, ImpossiblePointIsReportedOthersFinishRerunBuildsNothing) {
-  const TempDir tmp;
-  const fs::path out = tmp.path / "sweep";
+  const fs::path out = fs::temp_directory_path() / "g2t_test_sweep";
+  fs::remove_all(out);
   const auto first = runSweep(loadSweep(kSweep), out.string(), options());
   ASSERT_EQ(first.size(), 4u);
   EXPECT_EQ(first[0].status, "built");
@@ -90,8 +75,8 @@ TEST(Sweep, ImpossiblePointIsReportedOthersFinishRerunBuildsNothing) {
 }
 
 TEST(Sweep, BadSweepFilesNameTheKey) {
-  const TempDir tmp;
-  const fs::path& dir = tmp.path;
+  const fs::path dir = fs::temp_directory_path() / "g2t_test_sweep_bad";
+  fs::create_directories(dir);
   auto errorOf = [&](const std::string& text) {
     std::ofstream(dir / "s.yaml") << text;
     try {

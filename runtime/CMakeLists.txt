@@ -17,6 +17,7 @@ add_library(g2t_runtime
   src/lookup_heuristic.cpp
   src/astar.cpp
   src/path.cpp
+  src/checker_grid.cpp
   src/planner.cpp)
 add_library(g2t::runtime ALIAS g2t_runtime)
 set_target_properties(g2t_runtime PROPERTIES EXPORT_NAME runtime)

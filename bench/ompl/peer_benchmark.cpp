@@ -166,7 +166,7 @@ int main(int argc, char** argv) try {
   }
   if (!loaded.empty()) {
     t = Clock::now();
-    planner.footprintsFor(loaded.front().grid);  // swept-footprint table: once per resolution / origin phase
+    planner.checkerFor(loaded.front().grid);  // per-map precomputation
     rep.table_ms = msSince(t);
   }
 

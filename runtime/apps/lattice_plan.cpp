@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     opts.limits.max_expansions = max_expansions;
     g2t::runtime::Planner planner(lib, opts);
     const auto t_fp = Clock::now();
-    planner.footprintsFor(grid);  // the per-map precomputation, reported apart from planning
+    planner.checkerFor(grid);  // the per-map precomputation, reported apart from planning
     const double footprint_ms = msSince(t_fp);
     const auto t_plan = Clock::now();
     const g2t::runtime::ContinuousState start{sc.start.x, sc.start.y, sc.start.heading, sc.start.steering};
@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
     if (!svg_path.empty()) g2t::io::writePlanSvg(rep, grid, lib.vehicle, svg_path);
 
     std::printf("%s: status %s, cost %.2f, planning %.2f ms, expanded %zu, edges %zu, primitives %zu, switches %d, "
-                "path %.1f m (library load %.0f ms, footprint table %.0f ms)\n",
+                "path %.1f m (library load %.0f ms, map preparation %.0f ms)\n",
                 sc.name.c_str(), rep.status.c_str(), found ? r.cost : 0.0, plan_ms, r.stats.expanded, r.stats.evaluated_edges,
                 r.motions.size(), switches, r.path.empty() ? 0.0 : r.path.back().s_m, load_ms, footprint_ms);
     return found ? 0 : 2;

@@ -88,12 +88,18 @@ void AStarSearch::tracePath(uint32_t node, SearchResult& res) const {
 bool AStarSearch::budgetSpent(const SearchStats& stats, std::chrono::steady_clock::time_point t0) const {
   if (stats.expanded >= limits_.max_expansions) return true;
   return (stats.expanded & 63u) == 0 &&
-         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > limits_.max_time_s;
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > time_budget_s_;
 }
 
 SearchResult AStarSearch::search(const CollisionChecker& checker, const LatticeState& start,
                                  const LatticeState& goal) {
+  return search(checker, start, goal, limits_.max_time_s);
+}
+
+SearchResult AStarSearch::search(const CollisionChecker& checker, const LatticeState& start, const LatticeState& goal,
+                                 double time_budget_s) {
   const auto t0 = std::chrono::steady_clock::now();
+  time_budget_s_ = std::min(time_budget_s, limits_.max_time_s);
   SearchResult res;
   checkState(*set_, start, "start");
   checkState(*set_, goal, "goal");

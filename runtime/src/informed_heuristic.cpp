@@ -43,8 +43,8 @@ double maxHeadingRate(const schema::Library& lib) {
   return kappa;
 }
 
-InformedHeuristic::InformedHeuristic(const schema::Library& lib, const Heuristic& base,
-                                     const InformedHeuristicOptions& options)
+InformedBounds::InformedBounds(const schema::Library& lib, const Heuristic& base,
+                               const InformedHeuristicOptions& options)
     : base_(&base), options_(options), scale_(std::min(1.0, lib.cost.backward_factor)),
       resolution_(lib.lattice.resolution_m), heading_angles_(lib.lattice.heading_angles) {
   kappa_ = maxHeadingRate(lib);
@@ -65,9 +65,9 @@ InformedHeuristic::InformedHeuristic(const schema::Library& lib, const Heuristic
   exact_below_ = table_ ? table_->costCap() * (1.0 - 1e-6) : 0.0;
 }
 
-InformedHeuristic::InformedHeuristic(const PrimitiveSet& set, const Heuristic& base,
-                                     const InformedHeuristicOptions& options)
-    : InformedHeuristic(set.library(), base, options) {
+InformedBounds::InformedBounds(const PrimitiveSet& set, const Heuristic& base,
+                               const InformedHeuristicOptions& options)
+    : InformedBounds(set.library(), base, options) {
   if (options.directions > 0) {
     directional_ = std::make_unique<DirectionalBound>(set, options.directions, options.construction_threads);
   }
@@ -76,6 +76,23 @@ InformedHeuristic::InformedHeuristic(const PrimitiveSet& set, const Heuristic& b
   }
   set_ = &set;
 }
+
+std::size_t InformedBounds::memoryBytes() const {
+  std::size_t b = heading_bound_.capacity() * sizeof(double);
+  if (lateral_) b += lateral_->bytes();
+  if (directional_) b += directional_->memoryBytes();
+  return b;
+}
+
+InformedHeuristic::InformedHeuristic(const schema::Library& lib, const Heuristic& base,
+                                     const InformedHeuristicOptions& options)
+    : owned_(std::make_unique<InformedBounds>(lib, base, options)), bounds_(owned_.get()) {}
+
+InformedHeuristic::InformedHeuristic(const PrimitiveSet& set, const Heuristic& base,
+                                     const InformedHeuristicOptions& options)
+    : owned_(std::make_unique<InformedBounds>(set, base, options)), bounds_(owned_.get()) {}
+
+InformedHeuristic::InformedHeuristic(const InformedBounds& bounds) : bounds_(&bounds) {}
 
 DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int threads) : k_(directions) {
   if (threads <= 0) threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -188,7 +205,7 @@ double DirectionalBound::estimate(const LatticeState& from, const LatticeState& 
   return best - 1e-7 * (1.0 + best);
 }
 
-int InformedHeuristic::goalArrival(const CollisionChecker& checker, const LatticeState& goal) const {
+int InformedBounds::goalArrival(const CollisionChecker& checker, const LatticeState& goal) const {
   if (!set_) return 0;
   bool forward = false, backward = false;
   const std::vector<Motion>& motions = set_->motions();
@@ -211,26 +228,28 @@ int InformedHeuristic::goalArrival(const CollisionChecker& checker, const Lattic
 }
 
 void InformedHeuristic::prepareMap(const OccupancyGrid& grid) {
-  if (options_.obstacle_distance && axle_inside_trailer_) field_.prepareMap(grid, resolution_, options_.obstacle_coarsening);
+  const InformedHeuristicOptions& o = bounds_->options();
+  if (o.obstacle_distance && bounds_->axleInsideTrailer()) field_.prepareMap(grid, bounds_->resolution(), o.obstacle_coarsening);
 }
 
 bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& goal, const CollisionChecker* checker) {
+  const InformedHeuristicOptions& o = bounds_->options();
   const uint64_t hash = grid.contentHash();
-  if (!checker || !options_.goal_arrival) {
+  if (!checker || !o.goal_arrival) {
     arrival_for_goal_ = false;
   } else if (!(arrival_for_goal_ && goal == arrival_goal_ && checker == arrival_checker_ && hash == arrival_grid_hash_)) {
-    arrival_ = goalArrival(*checker, goal);
+    arrival_ = bounds_->goalArrival(*checker, goal);
     arrival_goal_ = goal;
     arrival_checker_ = checker;
     arrival_grid_hash_ = hash;
     arrival_for_goal_ = true;
   }
-  if (!options_.obstacle_distance || !axle_inside_trailer_) {
+  if (!o.obstacle_distance || !bounds_->axleInsideTrailer()) {
     field_for_goal_ = false;
     return false;
   }
   if (field_for_goal_ && hash == field_grid_hash_ && goal.x == field_goal_.x && goal.y == field_goal_.y) return false;
-  field_for_goal_ = field_.compute(grid, resolution_, scale_, goal.x, goal.y, options_.obstacle_coarsening);
+  field_for_goal_ = field_.compute(grid, bounds_->resolution(), bounds_->scale(), goal.x, goal.y, o.obstacle_coarsening);
   field_grid_hash_ = hash;
   field_goal_ = goal;
   return true;
@@ -243,6 +262,14 @@ double InformedHeuristic::estimate(const LatticeState& from, const LatticeState&
 double InformedHeuristic::estimateAfter(const LatticeState& from, int last, const LatticeState& goal) const {
   const int arrival = (arrival_for_goal_ && goal == arrival_goal_) ? arrival_ : 0;
   if (arrival == 3) return from == goal ? 0.0 : kInf;  // no motion into the goal is collision-free
+  double e = bounds_->estimate(from, last, goal, arrival);
+  if (field_for_goal_ && goal.x == field_goal_.x && goal.y == field_goal_.y) {
+    e = std::max(e, field_.lowerBound(from.x, from.y));
+  }
+  return e;
+}
+
+double InformedBounds::estimate(const LatticeState& from, int last, const LatticeState& goal, int arrival) const {
   double e = 0.0;
   const double t = table_ ? table_->tableValue(from, goal) : kInf;
   if (t < exact_below_) {
@@ -253,9 +280,6 @@ double InformedHeuristic::estimateAfter(const LatticeState& from, int last, cons
     if (!heading_bound_.empty()) e = std::max(e, heading_bound_[static_cast<std::size_t>(from.heading) * headings_ + goal.heading]);
     if (directional_) e = std::max(e, directional_->estimate(from, goal, arrival, last));
     if (lateral_) e = std::max(e, lateral_->estimate(from, last, goal));
-  }
-  if (field_for_goal_ && goal.x == field_goal_.x && goal.y == field_goal_.y) {
-    e = std::max(e, field_.lowerBound(from.x, from.y));
   }
   return e;
 }

@@ -2,71 +2,169 @@
 
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "checker_grid.hpp"
+#include "g2t/runtime/astar.hpp"
+#include "g2t/runtime/collision_checker.hpp"
+#include "g2t/runtime/heuristic.hpp"
+#include "g2t/runtime/informed_heuristic.hpp"
 #include "g2t/runtime/lookup_heuristic.hpp"
+#include "g2t/runtime/primitive_set.hpp"
+#include "g2t/runtime/swept_footprint.hpp"
 
 namespace g2t::runtime {
 
 namespace {
-std::unique_ptr<Heuristic> makeHeuristic(const schema::Library& lib, bool use_table) {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::unique_ptr<const Heuristic> makeHeuristic(const schema::Library& lib, bool use_table) {
   if (use_table && lib.heuristic) return std::make_unique<LookupTableHeuristic>(lib);
   return std::make_unique<EuclideanHeuristic>(lib);
 }
+
+double resolveCheckerResolution(const schema::Library& lib, double requested) {
+  const double r = lib.lattice.resolution_m;
+  if (requested == 0.0) return 0.5 * r;
+  const double k = std::round(r / requested);
+  if (!(std::isfinite(requested) && requested > 0.0) || k < 1.0 || std::abs(r / requested - k) > 1e-9 * k) {
+    throw std::invalid_argument("planning context: checker_resolution_m = " + std::to_string(requested) +
+                                " must divide the lattice resolution " + std::to_string(r) +
+                                " m (0: half of it)");
+  }
+  return r / k;
+}
+
 }  // namespace
 
-Planner::Planner(const schema::Library& lib, const PlannerOptions& options)
-    : lib_(&lib),
-      options_(options),
-      set_(lib, options.validation),
-      base_heuristic_(makeHeuristic(lib, options.use_lookup_table)),
-      heuristic_(std::make_unique<InformedHeuristic>(set_, *base_heuristic_, options.informed)),
-      search_(set_, *heuristic_, options.limits) {
-  search_.setLazy(options.lazy_edges);
+// ---------------------------------------------------------------------------------------------------------
+// PlanningContext
+
+PlanningContext::PlanningContext(const schema::Library& lib, const ContextOptions& options)
+    : lib_(&lib), options_(options) {
+  checker_resolution_m_ = resolveCheckerResolution(lib, options.checker_resolution_m);
+  set_ = std::make_unique<PrimitiveSet>(lib, options.validation);
+  base_heuristic_ = makeHeuristic(lib, options.use_lookup_table);
+  bounds_ = std::make_unique<InformedBounds>(*set_, *base_heuristic_, options.informed);
+  // The table for the checker grid: resolution c, a cell corner on the lattice (and world) origin.
+  footprints_ = std::make_unique<SweptFootprints>(*set_, checker_resolution_m_, 0.0, 0.0, options.footprint);
+}
+
+PlanningContext::PlanningContext(std::shared_ptr<const schema::Library> lib, const ContextOptions& options)
+    : PlanningContext(lib ? *lib : throw std::invalid_argument("planning context: null library"), options) {
+  owned_ = std::move(lib);
+}
+
+PlanningContext::~PlanningContext() = default;
+
+std::size_t PlanningContext::memoryBytes() const {
+  return set_->motions().capacity() * sizeof(Motion) + bounds_->memoryBytes() + footprints_->memoryBytes();
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Planner
+
+/// One planner's mutable state: search buffers, the prepared map, the per-goal heuristic.
+struct Planner::State {
+  explicit State(const PlanningContext& ctx, const SearchOptions& o)
+      : heuristic(ctx.bounds()), search(ctx.primitives(), heuristic, o.limits) {
+    search.setLazy(o.lazy_edges);
+  }
+  InformedHeuristic heuristic;
+  AStarSearch search;
+  // The prepared map: key, checker grid (when the map is not checker-aligned), checker, field masks.
+  const OccupancyGrid* grid = nullptr;
+  const uint8_t* cells = nullptr;
+  uint64_t hash = 0;
+  std::optional<OccupancyGrid> checker_grid;
+  std::unique_ptr<CollisionChecker> checker;
+  bool field_masks = false;
+
+  void forgetMap() {
+    grid = nullptr;
+    cells = nullptr;
+    hash = 0;
+    checker.reset();
+    checker_grid.reset();
+    field_masks = false;
+    heuristic.forget();
+  }
+  /// Brings the per-map work up to date for `g`, stopping (false) once `deadline` has passed; finished
+  /// steps are kept.
+  bool prepareMap(const PlanningContext& ctx, const OccupancyGrid& g, Clock::time_point deadline);
+};
+
+bool Planner::State::prepareMap(const PlanningContext& ctx, const OccupancyGrid& g, Clock::time_point deadline) {
+  const uint64_t h = g.contentHash();
+  if (grid != &g || cells != g.cells().data() || hash != h) {
+    forgetMap();
+    grid = &g;
+    cells = g.cells().data();
+    hash = h;
+  }
+  if (!checker) {
+    const bool aligned = detail::isCheckerAligned(g, ctx.checkerResolution());
+    if (!aligned && !checker_grid) {
+      checker_grid = detail::conservativeCheckerGrid(g, ctx.checkerResolution(), deadline);
+      if (!checker_grid) return false;
+    }
+    checker = std::make_unique<CollisionChecker>(ctx.footprints(), aligned ? g : *checker_grid);
+    if (Clock::now() > deadline) return false;
+  }
+  if (!field_masks) {
+    heuristic.prepareMap(g);  // the obstacle field reads the map itself (any resolution)
+    field_masks = true;
+  }
+  return Clock::now() <= deadline;
+}
+
+Planner::Planner(const PlanningContext& context, const SearchOptions& options)
+    : context_(&context), options_(options), state_(std::make_unique<State>(context, options)) {
   if (!(std::isfinite(options.path_spacing_m) && options.path_spacing_m > 0.0)) {
     throw std::invalid_argument("planner: path_spacing_m = " + std::to_string(options.path_spacing_m) +
                                 " must be positive");
   }
 }
 
-const SweptFootprints& Planner::footprintsFor(const OccupancyGrid& grid) {
-  checkerFor(grid);
-  return *footprints_;
+Planner::Planner(const schema::Library& lib, const PlannerOptions& options)
+    : owned_context_(std::make_unique<PlanningContext>(lib, static_cast<const ContextOptions&>(options))),
+      context_(owned_context_.get()),
+      options_(options),
+      state_(std::make_unique<State>(*context_, options)) {
+  if (!(std::isfinite(options.path_spacing_m) && options.path_spacing_m > 0.0)) {
+    throw std::invalid_argument("planner: path_spacing_m = " + std::to_string(options.path_spacing_m) +
+                                " must be positive");
+  }
 }
 
-const SweptFootprints& Planner::tableFor(const OccupancyGrid& grid) {
-  last_build_s_ = 0.0;
-  if (!footprints_ || !footprints_->compatibleWith(grid)) {
-    const auto t0 = std::chrono::steady_clock::now();
-    checker_.reset();
-    footprints_.reset();
-    footprints_ = std::make_unique<SweptFootprints>(set_, grid, options_.footprint);
-    last_build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  }
-  return *footprints_;
-}
+Planner::~Planner() = default;
+
+const Heuristic& Planner::heuristic() const { return state_->heuristic; }
+void Planner::forgetGoalCache() { state_->heuristic.forget(); }
+void Planner::forgetMapCache() { state_->forgetMap(); }
 
 const CollisionChecker& Planner::checkerFor(const OccupancyGrid& grid) {
-  const SweptFootprints& fp = tableFor(grid);
-  last_map_s_ = 0.0;
-  const uint64_t hash = grid.contentHash();
-  if (!checker_ || checker_grid_ != &grid || checker_cells_ != grid.cells().data() || checker_hash_ != hash) {
-    const auto t0 = std::chrono::steady_clock::now();
-    checker_.reset();
-    checker_ = std::make_unique<CollisionChecker>(fp, grid);
-    checker_grid_ = &grid;
-    checker_cells_ = grid.cells().data();
-    checker_hash_ = hash;
-    heuristic_->prepareMap(grid);
-    last_map_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  }
-  return *checker_;
+  state_->prepareMap(*context_, grid, Clock::time_point::max());
+  return *state_->checker;
+}
+
+std::size_t Planner::memoryBytes() const {
+  const State& s = *state_;
+  std::size_t b = s.heuristic.memoryBytes();
+  if (s.checker) b += s.checker->memoryBytes();
+  if (s.checker_grid) b += s.checker_grid->cells().capacity();
+  return b;
 }
 
 PlanResult Planner::plan(const OccupancyGrid& grid, const ContinuousState& start, const ContinuousState& goal) {
-  const SnapResult s = snapToLattice(lib_->lattice, start);
-  const SnapResult g = snapToLattice(lib_->lattice, goal);
+  const schema::Library& lib = context_->library();
+  const SnapResult s = snapToLattice(lib.lattice, start);
+  const SnapResult g = snapToLattice(lib.lattice, goal);
   PlanResult r = plan(grid, s.state, g.state);
   r.start = s;
   r.goal = g;
@@ -74,44 +172,52 @@ PlanResult Planner::plan(const OccupancyGrid& grid, const ContinuousState& start
 }
 
 PlanResult Planner::plan(const OccupancyGrid& grid, const LatticeState& start, const LatticeState& goal) {
+  const auto t0 = Clock::now();
+  const double budget = options_.limits.max_time_s;
+  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget));
+  const schema::Library& lib = context_->library();
+  State& st = *state_;
   PlanResult r;
   r.start.state = start;
   r.goal.state = goal;
-  const CollisionChecker& checker = checkerFor(grid);
-  r.footprint_build_s = last_build_s_;
-  r.map_prepare_s = last_map_s_;
-  const auto t0 = std::chrono::steady_clock::now();
-  heuristic_->prepare(grid, goal, &checker);
-  r.heuristic_prepare_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  SearchResult sr = search_.search(checker, start, goal);
+  const bool map_ready = st.prepareMap(*context_, grid, deadline);
+  r.map_prepare_s = secondsSince(t0);
+  if (!map_ready) {
+    r.status = PlanStatus::kLimitReached;
+    return r;
+  }
+  const auto t1 = Clock::now();
+  st.heuristic.prepare(grid, goal, st.checker.get());
+  r.heuristic_prepare_s = secondsSince(t1);
+  SearchResult sr = st.search.search(*st.checker, start, goal, budget - secondsSince(t0));
   r.status = sr.status;
   r.stats = sr.stats;
   if (sr.status != PlanStatus::kFound) return r;
   r.cost = sr.cost;
-  const auto& motions = set_.motions();
-  for (const SearchStep& st : sr.steps) {
-    const Motion& m = motions[st.motion];
+  const auto& motions = context_->primitives().motions();
+  for (const SearchStep& step : sr.steps) {
+    const Motion& m = motions[step.motion];
     PlannedMotion pm;
     pm.primitive = m.primitive;
     pm.direction = static_cast<schema::Direction>(m.direction);
-    pm.from = st.from;
-    pm.to = {st.from.x + m.dx, st.from.y + m.dy, m.end_heading, m.end_alpha};
+    pm.from = step.from;
+    pm.to = {step.from.x + m.dx, step.from.y + m.dy, m.end_heading, m.end_alpha};
     pm.cost = m.cost;
     r.motions.push_back(pm);
   }
   if (r.motions.empty()) {
     // Start is the goal: a single-sample path at the lattice state.
-    const ContinuousState c = toContinuous(lib_->lattice, start);
+    const ContinuousState c = toContinuous(lib.lattice, start);
     PathSample q;
     q.x3 = c.x3;
     q.y3 = c.y3;
     q.theta3 = c.theta3;
-    q.beta3 = lib_->lattice.beta3e[start.alpha];
-    q.beta2 = lib_->lattice.beta2e[start.alpha];
+    q.beta3 = lib.lattice.beta3e[start.alpha];
+    q.beta2 = lib.lattice.beta2e[start.alpha];
     q.alpha = c.alpha_e;
     r.path.push_back(q);
   } else {
-    r.path = samplePath(*lib_, r.motions, options_.path_spacing_m);
+    r.path = samplePath(lib, r.motions, options_.path_spacing_m);
   }
   return r;
 }

@@ -263,7 +263,7 @@ TEST(HeuristicTable, AStarWithTableFindsTheSameCostsAsWithout) {
   int found = 0;
   for (unsigned seed : {3u, 4u, 5u}) {
     const auto grid = randomMap(48, 6, seed);
-    const g2t::runtime::CollisionChecker checker(eu.footprintsFor(grid), grid);
+    const g2t::runtime::CollisionChecker& checker = eu.checkerFor(grid);
     std::mt19937 rng(seed * 11);
     auto freeState = [&] {
       for (;;) {

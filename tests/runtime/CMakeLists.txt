@@ -8,13 +8,20 @@ g2t_add_test(test_runtime_core
   SOURCES test_lattice_state.cpp test_primitive_set.cpp test_collision_checker.cpp
   LIBS g2t_runtime g2t_runtime_testing)
 g2t_add_test(test_runtime_footprint
-  SOURCES test_footprint_runs.cpp test_footprint_raster.cpp
+  SOURCES test_footprint_runs.cpp test_footprint_raster.cpp test_checker_grid.cpp
   LIBS g2t_runtime g2t_runtime_testing)
 # The footprint build's internal pieces (runtime/src/footprint_*.hpp, rasterize.hpp) are tested directly.
 target_include_directories(test_runtime_footprint PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 g2t_add_test(test_runtime_search
   SOURCES test_heuristic.cpp test_lateral_bound.cpp test_astar.cpp
   LIBS g2t_runtime g2t_runtime_testing)
+
+# Planners on several threads sharing one PlanningContext; label `threaded` (the CI's ThreadSanitizer
+# stage runs ctest -L threaded).
+add_executable(test_runtime_threaded test_threaded.cpp)
+target_link_libraries(test_runtime_threaded PRIVATE g2t_runtime g2t_runtime_testing g2t_warnings GTest::gtest
+  GTest::gtest_main)
+gtest_discover_tests(test_runtime_threaded DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS threaded)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
   add_subdirectory(io)

@@ -85,24 +85,27 @@ void checkPlan(const g2t::schema::Library& lib, const OccupancyGrid& grid, const
 void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int starts, int goals) {
   auto& sh = shared();
   const OccupancyGrid grid = randomMap(width, width, res, blocks, seed);
-  PlannerOptions eu_opt;
+  PlannerOptions base;
+  base.checker_resolution_m = res;  // the collision check on the map's own cells (it is checker-aligned)
+  base.limits.max_time_s = 120.0;  // exhaustive searches for unreachable goals: no time limit under a loaded machine
+  PlannerOptions eu_opt = base;
   eu_opt.use_lookup_table = false;
   Planner eu(sh.lib, eu_opt);
-  Planner lut(sh.lib_lut);
-  PlannerOptions eager_opt;  // eager edge evaluation and none of the extra bounds: the plain A*
+  Planner lut(sh.lib_lut, base);
+  PlannerOptions eager_opt = base;  // eager edge evaluation and none of the extra bounds: the plain A*
   eager_opt.lazy_edges = false;
   eager_opt.informed.heading_bound = false;
   eager_opt.informed.obstacle_distance = false;
   eager_opt.informed.directions = 0;
   eager_opt.informed.lateral_offset_cells = 0;
   Planner eager(sh.lib_lut, eager_opt);
-  PlannerOptions fine_opt;  // the obstacle field at lattice resolution (the default is coarsened)
+  PlannerOptions fine_opt = base;  // the obstacle field at lattice resolution (the default is coarsened)
   fine_opt.informed.obstacle_coarsening = 1;
   Planner fine(sh.lib_lut, fine_opt);
-  PlannerOptions nocache_opt;  // partial expansion without the f cache: every rescan recomputes
+  PlannerOptions nocache_opt = base;  // partial expansion without the f cache: every rescan recomputes
   nocache_opt.limits.expansion_cache_mb = 0.0;
   Planner nocache(sh.lib_lut, nocache_opt);
-  const CollisionChecker checker(eu.footprintsFor(grid), grid);
+  const CollisionChecker& checker = eu.checkerFor(grid);
   const int n = static_cast<int>(width * res / sh.lib.lattice.resolution_m);
   std::mt19937 rng(seed + 1);
   int found = 0, switches = 0, unreachable = 0;

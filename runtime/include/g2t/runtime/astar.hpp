@@ -122,6 +122,10 @@ class AStarSearch {
 
   /// Plans from start to goal (lattice states; heading/alpha out of range throw std::invalid_argument).
   SearchResult search(const CollisionChecker& checker, const LatticeState& start, const LatticeState& goal);
+  /// Same, with the wall-time budget min(time_budget_s, max_time_s) (the planner passes what its
+  /// preparation left of max_time_s); a budget <= 0 returns kLimitReached at the first time check.
+  SearchResult search(const CollisionChecker& checker, const LatticeState& start, const LatticeState& goal,
+                      double time_budget_s);
 
   const SearchLimits& limits() const { return limits_; }
   /// Lazy (default) or eager edge evaluation; both return the same optimal cost.
@@ -183,6 +187,7 @@ class AStarSearch {
   std::vector<uint32_t> free_blocks_;
   StateMap map_;
   bool lazy_ = true;
+  double time_budget_s_ = 0.0;  // of the current search
 };
 
 }  // namespace g2t::runtime

@@ -78,6 +78,7 @@ class DirectionalBound {
   /// switch cost, which D_u then includes.
   double estimate(const LatticeState& from, const LatticeState& goal, int arrival = 0, int last = 0) const;
   int directions() const { return k_; }
+  std::size_t memoryBytes() const { return d_.capacity() * sizeof(float); }
 
  private:
   int k_ = 0, starts_ = 0, alphas_ = 0;
@@ -121,18 +122,66 @@ struct InformedHeuristicOptions {
   bool goal_arrival = true;
 };
 
+/// The per-library part of InformedHeuristic: the base estimate (look-up table or Euclidean), the heading,
+/// directional and lateral bounds, built once. Immutable after construction: any number of
+/// InformedHeuristics (one per planning thread) may read one InformedBounds at once. `base` (and `set`)
+/// must outlive it.
+class InformedBounds {
+ public:
+  InformedBounds(const schema::Library& lib, const Heuristic& base, const InformedHeuristicOptions& options = {});
+  /// With the directional and lateral bounds and the goal-arrival check (they need the motion set).
+  InformedBounds(const PrimitiveSet& set, const Heuristic& base, const InformedHeuristicOptions& options = {});
+
+  /// max(base, heading, directional, lateral) from `from` (reached by a motion of direction `last`) to
+  /// `goal` under arrival restriction `arrival` (0 any, 1 forward, 2 backward; 3 none free is the
+  /// caller's); the map-free part of InformedHeuristic::estimateAfter.
+  double estimate(const LatticeState& from, int last, const LatticeState& goal, int arrival) const;
+  /// Goal arrival (item 4): 0 any, 1 only forward, 2 only backward, 3 none of the motions into `goal` is
+  /// free on `checker`'s map. 0 without a motion set.
+  int goalArrival(const CollisionChecker& checker, const LatticeState& goal) const;
+
+  const InformedHeuristicOptions& options() const { return options_; }
+  double headingRate() const { return kappa_; }
+  double scale() const { return scale_; }
+  double resolution() const { return resolution_; }
+  /// The obstacle bound's precondition: the trailer axle lies inside the trailer rectangle.
+  bool axleInsideTrailer() const { return axle_inside_trailer_; }
+  /// Heap memory of the bounds (heading, directional and lateral tables), bytes.
+  std::size_t memoryBytes() const;
+
+ private:
+  const Heuristic* base_;
+  const LookupTableHeuristic* table_ = nullptr;  // base_ when it is the look-up table
+  double exact_below_ = 0.0;  // table values below this are exact free-space optima (cap, shrunk)
+  InformedHeuristicOptions options_;
+  double scale_;             // min(1, backward_factor)
+  double resolution_;        // lattice resolution, m
+  double heading_factor_;    // scale / kappa_max, m per rad (0 if unusable)
+  double kappa_;
+  bool axle_inside_trailer_;  // precondition of the obstacle bound
+  std::vector<double> heading_angles_;
+  int headings_ = 0;
+  std::vector<double> heading_bound_;  // [from heading][goal heading], m; empty when off
+  std::unique_ptr<DirectionalBound> directional_;
+  std::unique_ptr<LateralBound> lateral_;
+  const PrimitiveSet* set_ = nullptr;  // for the arrival check; null with the Library-only constructor
+};
+
 /// max(base estimate, heading bound, directional bound, lateral bound, obstacle distance) - the planner's
 /// heuristic.
 /// `base` is the look-up table or the Euclidean bound and must outlive this object. Where the table holds
 /// a value below its cost cap - the exact free-space optimum - the free-space bounds (Euclid, heading,
 /// directional) cannot add to it and are skipped: inside the window an estimate is one table read plus
 /// the field. prepare() computes the obstacle field for one (map, goal); estimate() for any other goal
-/// ignores the field. Not thread-safe across prepare().
+/// ignores the field. Thread safety: the per-library bounds (InformedBounds) may be shared; the
+/// per-(map, goal) state here may not - one InformedHeuristic per thread.
 class InformedHeuristic final : public Heuristic {
  public:
+  /// Builds and owns its bounds (InformedBounds with the same arguments).
   InformedHeuristic(const schema::Library& lib, const Heuristic& base, const InformedHeuristicOptions& options = {});
-  /// With the directional bound (needs the search's motion set).
   InformedHeuristic(const PrimitiveSet& set, const Heuristic& base, const InformedHeuristicOptions& options = {});
+  /// Reads shared bounds (which must outlive this object); options are bounds.options().
+  explicit InformedHeuristic(const InformedBounds& bounds);
 
   /// (Re)computes the obstacle field for `goal` on `grid` unless it is already the cached one (same grid
   /// contents, geometry and goal position), and - with `checker` (for `grid`) - the goal's arrival
@@ -154,28 +203,16 @@ class InformedHeuristic final : public Heuristic {
     arrival_for_goal_ = false;
   }
 
-  double headingRate() const { return kappa_; }
+  double headingRate() const { return bounds_->headingRate(); }
   const ObstacleDistanceField& field() const { return field_; }
+  const InformedBounds& bounds() const { return *bounds_; }
+  /// Heap memory of the per-(map, goal) state (obstacle field), bytes; the bounds are not included.
+  std::size_t memoryBytes() const { return field_.memoryBytes(); }
 
  private:
-  const Heuristic* base_;
-  const LookupTableHeuristic* table_ = nullptr;  // base_ when it is the look-up table
-  double exact_below_ = 0.0;  // table values below this are exact free-space optima (cap, shrunk)
-  InformedHeuristicOptions options_;
-  double scale_;             // min(1, backward_factor)
-  double resolution_;        // lattice resolution, m
-  double heading_factor_;    // scale / kappa_max, m per rad (0 if unusable)
-  double kappa_;
-  bool axle_inside_trailer_;  // precondition of the obstacle bound
-  std::vector<double> heading_angles_;
-  int headings_ = 0;
-  std::vector<double> heading_bound_;  // [from heading][goal heading], m; empty when off
-  std::unique_ptr<DirectionalBound> directional_;
-  std::unique_ptr<LateralBound> lateral_;
+  std::unique_ptr<InformedBounds> owned_;  // set by the owning constructors
+  const InformedBounds* bounds_;
   ObstacleDistanceField field_;
-  // Goal arrival (item 4): 0 any, 1 only forward, 2 only backward, 3 none (no motion into the goal is free).
-  int goalArrival(const CollisionChecker& checker, const LatticeState& goal) const;
-  const PrimitiveSet* set_ = nullptr;  // for the arrival check; null with the Library-only constructor
   int arrival_ = 0;
   bool arrival_for_goal_ = false;
   LatticeState arrival_goal_{};

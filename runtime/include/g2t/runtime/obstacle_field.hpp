@@ -93,6 +93,11 @@ class ObstacleDistanceField {
     return m > 0.0f ? m : 0.0;
   }
   int coarsening() const { return c_; }
+  /// Heap memory (masks, labels, field, scratch), bytes.
+  std::size_t memoryBytes() const {
+    return corner_.capacity() * sizeof(float) + pass_.capacity() + dist_.capacity() * sizeof(double) +
+           bound_.capacity() * sizeof(float) + label_.capacity() * sizeof(uint32_t);
+  }
 
   /// Sweeps the last compute() needed (0 when it fell back to Dijkstra); for benchmarks.
   int sweeps() const { return sweeps_; }

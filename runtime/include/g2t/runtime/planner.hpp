@@ -1,44 +1,77 @@
 #pragma once
 /// @file planner.hpp
-/// The whole runtime pipeline in one object: snap start/goal onto the lattice, check them, run A*, and
-/// return the plan as library primitives and a dense world-frame path. Owns the PrimitiveSet, the
-/// heuristic (InformedHeuristic: max of the library's look-up table - or the Euclidean bound if it has
-/// none -, the heading-rate bound and the obstacle distance) and the A* buffers. Caches, so that repeated
-/// plans pay only for the search: the swept-footprint table for the last map resolution / origin phase
-/// (rebuilt only when that changes), the collision checker for the last map (keyed by the grid's address,
-/// cell buffer and a hash of its contents) and the obstacle-distance field for the last (map, goal). The Library must outlive the Planner. Not thread-safe: one Planner per thread.
+/// Planning with a primitive library: a PlanningContext holds everything that depends on the library
+/// only (motion set, heuristic tables, swept footprints), built once and then immutable; a Planner holds
+/// one thread's search buffers and its per-map and per-goal state, and reads a shared context.
+/// How a plan is made (snapping, collision check, heuristics, search, path): runtime/README.md.
+///
+/// Thread safety. A PlanningContext is immutable after construction: any number of Planners, on any
+/// threads, may read one context at once, without locks. A Planner is not thread-safe: one per thread (or
+/// one at a time). The context (and the Library it reads) must outlive every Planner on it; OccupancyGrids
+/// passed to plan() are only read during the call and may be shared between threads.
+///
+/// Maps of any resolution. The swept footprints are rasterised once per context, for cells of the checker
+/// resolution c (ContextOptions::checker_resolution_m, default half the lattice resolution) with a cell
+/// corner on every lattice point. A map of exactly that resolution whose origin lies on a multiple of c is
+/// checked as it is; any other map (another resolution, any origin offset) is checked on a checker grid
+/// derived from it once per map: a checker cell is occupied when an occupied map cell, or the outside of the
+/// map, overlaps it with positive area. The check stays conservative - a path the planner accepts touches no
+/// occupied map cell and stays on the map - and is at most one checker cell (plus the footprint's own
+/// rasterisation bound, runtime/README.md) more cautious than a check on the map's own cells.
+///
+/// Units: metres, radians, seconds; world frame = the map's frame; the lattice origin is the world origin.
 
+#include <cstddef>
 #include <memory>
 #include <vector>
 
-#include "g2t/runtime/astar.hpp"
-#include "g2t/runtime/heuristic.hpp"
 #include "g2t/runtime/informed_heuristic.hpp"
 #include "g2t/runtime/lattice_state.hpp"
+#include "g2t/runtime/library_validation.hpp"
 #include "g2t/runtime/occupancy_grid.hpp"
 #include "g2t/runtime/path.hpp"
-#include "g2t/runtime/primitive_set.hpp"
+#include "g2t/runtime/astar.hpp"
 #include "g2t/runtime/swept_footprint.hpp"
+#include "g2t/schema/library.hpp"
 
 namespace g2t::runtime {
 
-struct PlannerOptions {
-  SearchLimits limits;
-  SweptFootprintOptions footprint;
+class CollisionChecker;
+class Heuristic;
+class PrimitiveSet;
+class SweptFootprints;
+
+/// What a PlanningContext is built with (all per library).
+struct ContextOptions {
   ValidationTolerances validation;
+  SweptFootprintOptions footprint;
   /// Use Library::heuristic when present. The table is far better informed (headings, non-holonomy)
   /// than the Euclidean bound, typically cutting expansions by one to two orders of magnitude; off
   /// only for comparisons.
   bool use_lookup_table = true;
+  /// Extra admissible bounds on top of the table (informed_heuristic.hpp); on by default.
+  InformedHeuristicOptions informed;
+  /// Cell size c of the collision check, m; must divide the lattice resolution (r / c a positive integer,
+  /// std::invalid_argument otherwise). 0: r / 2 (0.25 m for the paper's 0.5 m lattice). Trade-off: maps
+  /// finer than c are checked up to one c more cautiously; halving c roughly doubles the footprint
+  /// table's memory and construction time and the cost of a collision check.
+  double checker_resolution_m = 0.0;
+};
+
+/// What a Planner searches with (per planner).
+struct SearchOptions {
+  /// max_time_s bounds the whole plan() call: per-map and per-goal preparation and the search.
+  SearchLimits limits;
   /// Lazy edge evaluation in A* (astar.hpp): collision-check an edge only when it is popped. Same
   /// optimal cost; with an informed heuristic it removes most collision checks. Off only for comparisons.
   bool lazy_edges = true;
-  /// Extra admissible bounds on top of the table (informed_heuristic.hpp); on by default.
-  InformedHeuristicOptions informed;
   /// Densest spacing of the output path's samples, m of trailer travel. 0.1 m: finer than any
   /// controller's look-ahead needs, and a 100 m plan is still only ~1000 samples.
   double path_spacing_m = 0.1;
 };
+
+/// Both, for a Planner that builds its own context.
+struct PlannerOptions : ContextOptions, SearchOptions {};
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kNoPath;
@@ -47,48 +80,89 @@ struct PlanResult {
   std::vector<PathSample> path;        ///< dense world-frame path (only when found)
   SearchStats stats;
   SnapResult start, goal;              ///< the lattice states planned between and how far snapping moved
-  double footprint_build_s = 0.0;      ///< time spent (re)building the swept-footprint table, s
-  double map_prepare_s = 0.0;          ///< time spent on a new map's collision checker and obstacle-field masks, s
+  double map_prepare_s = 0.0;          ///< time spent on a new map (checker grid, collision checker, field masks), s
   double heuristic_prepare_s = 0.0;    ///< time spent on the obstacle-distance field for a new (map, goal), s
+};
+
+/// The per-library, immutable part of planning. Construction validates the library and builds the motion
+/// set, the heuristic's bounds and the swept-footprint table (see ContextOptions).
+class PlanningContext {
+ public:
+  /// `lib` must outlive the context. Throws std::invalid_argument naming the first inconsistency of the
+  /// library or the bad option.
+  explicit PlanningContext(const schema::Library& lib, const ContextOptions& options = {});
+  /// Keeps `lib` alive itself. Same exceptions; std::invalid_argument for a null `lib`.
+  explicit PlanningContext(std::shared_ptr<const schema::Library> lib, const ContextOptions& options = {});
+  ~PlanningContext();
+  PlanningContext(const PlanningContext&) = delete;
+  PlanningContext& operator=(const PlanningContext&) = delete;
+
+  const schema::Library& library() const { return *lib_; }
+  const ContextOptions& options() const { return options_; }
+  /// The checker resolution c, m (ContextOptions::checker_resolution_m resolved).
+  double checkerResolution() const { return checker_resolution_m_; }
+  /// Heap memory of the context's own tables (motion set, bounds, footprints), bytes; the Library not included.
+  std::size_t memoryBytes() const;
+
+  const PrimitiveSet& primitives() const { return *set_; }
+  const SweptFootprints& footprints() const { return *footprints_; }
+  const InformedBounds& bounds() const { return *bounds_; }
+
+ private:
+  std::shared_ptr<const schema::Library> owned_;
+  const schema::Library* lib_;
+  ContextOptions options_;
+  double checker_resolution_m_ = 0.0;
+  std::unique_ptr<const PrimitiveSet> set_;
+  std::unique_ptr<const Heuristic> base_heuristic_;
+  std::unique_ptr<const InformedBounds> bounds_;
+  std::unique_ptr<const SweptFootprints> footprints_;
 };
 
 class Planner {
  public:
-  /// Validates the library (std::invalid_argument naming the first inconsistency).
+  /// A planner reading `context` (which must outlive it). Throws std::invalid_argument for a bad option.
+  explicit Planner(const PlanningContext& context, const SearchOptions& options = {});
+  /// A planner with a context of its own (built from `options`' ContextOptions; same exceptions as
+  /// PlanningContext's constructor). `lib` must outlive the planner.
   explicit Planner(const schema::Library& lib, const PlannerOptions& options = {});
+  ~Planner();
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
 
-  /// Snaps start and goal onto the lattice and plans between them.
+  /// Snaps start and goal onto the lattice (snapToLattice) and plans between them; see the other overload.
   PlanResult plan(const OccupancyGrid& grid, const ContinuousState& start, const ContinuousState& goal);
-  /// Plans between lattice states (no snapping; offsets reported as zero).
+  /// Plans between lattice states (no snapping; offsets reported as zero). Status: kFound (optimal on the
+  /// lattice), kInvalidStart / kInvalidGoal (footprint in collision or off the map), kNoPath (the reachable
+  /// lattice is exhausted), kLimitReached (max_expansions, max_states or max_time_s hit - max_time_s
+  /// counts the per-map and per-goal preparation too; what preparation finished is kept for the next call
+  /// on the same map). Throws std::invalid_argument for a heading or alpha index outside the library, or a
+  /// map the checker grid cannot represent (more than 2^31 checker cells).
+  /// Per-map work (checker grid, collision checker, obstacle-field masks) is cached for the last map
+  /// (same object, cell buffer and contents) and per-goal work (obstacle field, goal arrival) for the last
+  /// (map, goal), so repeated plans pay only for the search.
   PlanResult plan(const OccupancyGrid& grid, const LatticeState& start, const LatticeState& goal);
 
-  const PrimitiveSet& primitives() const { return set_; }
-  const Heuristic& heuristic() const { return *heuristic_; }
+  const PlanningContext& context() const { return *context_; }
+  const PrimitiveSet& primitives() const { return context_->primitives(); }
+  const Heuristic& heuristic() const;
   /// Forgets the per-goal caches (obstacle field, goal-arrival check) so that the next plan pays for them
   /// again; benchmarks.
-  void forgetGoalCache() { heuristic_->forget(); }
-  /// The per-map precomputation for `grid`: the swept-footprint table (built on first use for its
-  /// resolution and phase), the collision checker and the obstacle field's masks for this grid
-  /// (checkerFor), so that a following plan() on the same grid pays only for planning. Returns the table.
-  const SweptFootprints& footprintsFor(const OccupancyGrid& grid);
-  /// The collision checker for `grid` (footprint table, checker and the heuristic's per-map part built
-  /// on first use / map change).
+  void forgetGoalCache();
+  /// Forgets the per-map caches too (the next plan prepares its map again); benchmarks.
+  void forgetMapCache();
+  /// The collision checker for `grid` (checker grid, checker and the heuristic's per-map part built on
+  /// first use / map change). Valid until the next plan or checkerFor on another map.
   const CollisionChecker& checkerFor(const OccupancyGrid& grid);
+  /// Heap memory of this planner's own state (search buffers, checker, fields), bytes.
+  std::size_t memoryBytes() const;
 
  private:
-  const schema::Library* lib_;
-  PlannerOptions options_;
-  PrimitiveSet set_;
-  std::unique_ptr<Heuristic> base_heuristic_;
-  std::unique_ptr<InformedHeuristic> heuristic_;
-  std::unique_ptr<SweptFootprints> footprints_;
-  std::unique_ptr<CollisionChecker> checker_;
-  const OccupancyGrid* checker_grid_ = nullptr;
-  const uint8_t* checker_cells_ = nullptr;
-  uint64_t checker_hash_ = 0;
-  AStarSearch search_;
-  const SweptFootprints& tableFor(const OccupancyGrid& grid);
-  double last_build_s_ = 0.0, last_map_s_ = 0.0;
+  struct State;
+  std::unique_ptr<PlanningContext> owned_context_;
+  const PlanningContext* context_;
+  SearchOptions options_;
+  std::unique_ptr<State> state_;
 };
 
 }  // namespace g2t::runtime

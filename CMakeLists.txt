@@ -27,6 +27,7 @@ target_compile_options(g2t_warnings INTERFACE -Wall -Wextra)
 include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Threads REQUIRED)
 
 add_subdirectory(model)
 add_subdirectory(schema)

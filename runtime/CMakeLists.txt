@@ -23,7 +23,7 @@ add_library(g2t::runtime ALIAS g2t_runtime)
 set_target_properties(g2t_runtime PROPERTIES EXPORT_NAME runtime)
 target_include_directories(g2t_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(g2t_runtime PUBLIC g2t_model PRIVATE $<BUILD_INTERFACE:g2t_warnings>)
+target_link_libraries(g2t_runtime PUBLIC g2t_model Threads::Threads PRIVATE $<BUILD_INTERFACE:g2t_warnings>)
 target_compile_features(g2t_runtime PUBLIC cxx_std_17)
 if(TARGET g2t_schema)
   # The file loader needs the HDF5 reader; everything else works from an in-memory schema::Library.

@@ -4,6 +4,9 @@
 #      figures, and OMPL's SST, KPIECE1, RRT on the same problem (ratios ours / OMPL);
 #   2. bench_runtime and bench_ocp (Google Benchmark): collision check, A* (per expansion), HLUT look-up,
 #      OCP solve, medians over repetitions;
+#   4. bench/runtime bench_context and startup_memory.sh: first plan on a fresh map vs a repeated plan at
+#      0.05-0.25 m with origin offsets, plans per second on 1 and 2 threads sharing one PlanningContext
+#      beside the compute-loop ceiling, lattice-plan's process start to first plan and peak memory;
 #   3. bench/factory factory_speedup: primitives and OCPs per second with 1 and all workers, beside a pure
 #      compute loop's speed-up (the machine's ceiling), and the per-OCP solve-time distribution;
 # and folds everything (bench/report/make_report.py) into results/benchmark.md and results/benchmark.csv
@@ -90,7 +93,8 @@ fi
 for t in factory_speedup bench_ocp bench_runtime lattice-factory; do
   has_target "$t" || die "target $t is not configured in $build (see the cmake messages above)"
 done
-cmake --build "$build" -j "$jobs" --target peer_benchmark factory_speedup bench_runtime bench_ocp lattice-factory
+cmake --build "$build" -j "$jobs" --target peer_benchmark factory_speedup bench_runtime bench_ocp lattice-factory \
+  bench_context lattice-plan
 
 if [ ! -f "$library" ]; then
   echo "run_bench: $library missing; building it with lattice-factory (configs/paper.yaml)"
@@ -121,6 +125,11 @@ echo "run_bench: factory_speedup $factory_config, 1 and $factory_workers workers
 "$build/bench/factory/factory_speedup" --config "$factory_config" --workers "$factory_workers" \
   --repeats "$factory_repeats" --csv "$raw/factory.csv" >"$raw/factory.md"
 
+# ---- 4. the runtime in the vehicle: fresh maps, threads on one context, start-up, memory ----
+echo "run_bench: bench_context and startup_memory.sh"
+"$build/bench/runtime/bench_context" >"$raw/context.md"
+bash bench/runtime/startup_memory.sh "$build" "$library" 5 >"$raw/startup.md"
+
 # ---- one report ----
 settings=(G2T_BENCH_REPS G2T_OMPL_RUNS G2T_OMPL_TIME_LIMIT G2T_OMPL_PLANNERS G2T_SCENARIOS G2T_OUR_TIME_LIMIT
           G2T_OMPL_STEP_M G2T_OMPL_CONTROL_M G2T_OMPL_GOAL_BIAS G2T_OMPL_SEED)
@@ -134,6 +143,7 @@ setting_args+=(--setting "G2T_MICRO_REPS=$micro_reps" --setting "G2T_MICRO_MIN_T
 PYTHONDONTWRITEBYTECODE=1 python3 bench/report/make_report.py --peer-dir "$raw/peer" \
   --factory-md "$raw/factory.md" --factory-csv "$raw/factory.csv" \
   --micro-json "$raw/bench_runtime.json" --micro-json "$raw/bench_ocp.json" \
+  --extra-md "$raw/context.md" --extra-md "$raw/startup.md" \
   --load "$load_at_start (script start), $load_at_measure (measurements start, after the build)" \
   --source "$source_rev" --dirty "$dirty" "${setting_args[@]}" --out-dir "$results" >/dev/null
 echo "run_bench: wrote $results/benchmark.md and $results/benchmark.csv"

@@ -97,6 +97,7 @@ def main():
     ap.add_argument("--source", default="unknown", help="git describe --always --dirty")
     ap.add_argument("--dirty", default="", help="paths of measured code with uncommitted changes")
     ap.add_argument("--setting", action="append", default=[], help="KEY=VALUE as run")
+    ap.add_argument("--extra-md", action="append", default=[], help="markdown files appended as they are")
     ap.add_argument("--out-dir", required=True)
     args = ap.parse_args()
     settings = dict(s.split("=", 1) for s in args.setting)
@@ -107,6 +108,9 @@ def main():
     with open(args.factory_md) as f:
         factory_md = f.read()
     md = header(args, settings) + peer_md + "\n" + factory_md + "\n" + micro.markdown(runs, debug_library)
+    for path in args.extra_md:
+        with open(path) as f:
+            md += "\n" + f.read()
 
     rows = [["meta", "machine", "", "cpu", cpu_model(), ""],
             ["meta", "machine", "", "cores", str(os.cpu_count()), "count"],

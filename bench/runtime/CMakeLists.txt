@@ -17,3 +17,11 @@ if(TARGET g2t_runtime_io AND TARGET g2t_schema)
   target_link_libraries(bench_paper_scenarios PRIVATE g2t_runtime g2t_runtime_io g2t_warnings benchmark::benchmark)
   target_compile_definitions(bench_paper_scenarios PRIVATE G2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The runtime as vehicle software sees it: fresh-map vs repeated plans at several resolutions and origin
+# offsets, plans per second on 1 and 2 threads sharing one context, memory (paper library; skips without).
+if(TARGET g2t_runtime_io AND TARGET g2t_schema)
+  add_executable(bench_context bench_context.cpp)
+  target_link_libraries(bench_context PRIVATE g2t_runtime g2t_runtime_io g2t_warnings Threads::Threads)
+  target_compile_definitions(bench_context PRIVATE G2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -41,6 +41,7 @@
 #include "g2t/model/equilibrium.hpp"
 #include "g2t/runtime/collision_checker.hpp"
 #include "g2t/runtime/library_loader.hpp"
+#include "g2t/runtime/planner_access.hpp"
 #include "peer_report.hpp"
 #include "peer_runs.hpp"
 #include "rig_ompl.hpp"
@@ -166,14 +167,14 @@ int main(int argc, char** argv) try {
   }
   if (!loaded.empty()) {
     t = Clock::now();
-    planner.checkerFor(loaded.front().grid);  // per-map precomputation
+    planner.prepareMap(loaded.front().grid);  // per-map precomputation
     rep.table_ms = msSince(t);
   }
 
   for (const Loaded& l : loaded) {
     std::fprintf(stderr, "ours: %s, %d runs\n", l.sc.name.c_str(), our_runs);
     rep.ours.push_back(bench::runOurs(planner, l.sc, l.grid, our_runs));
-    checkConsistency(lib, l, planner.checkerFor(l.grid), rep.consistency);
+    checkConsistency(lib, l, runtime::internal::Access::checkerFor(planner, l.grid), rep.consistency);
   }
 
   for (const Loaded& l : loaded) {

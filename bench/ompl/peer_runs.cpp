@@ -1,6 +1,8 @@
 // The measured runs of the peer benchmark; see peer_runs.hpp.
 #include "peer_runs.hpp"
 
+#include "g2t/runtime/planner_access.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -45,13 +47,13 @@ OurRow runOurs(runtime::Planner& planner, const io::Scenario& sc, const runtime:
   row.reference = sc.reference;
   row.runs = runs;
   const auto t0 = Clock::now();
-  planner.checkerFor(grid);
+  planner.prepareMap(grid);
   row.map_precompute_ms = msSince(t0);
   const runtime::ContinuousState start{sc.start.x, sc.start.y, sc.start.heading, sc.start.steering};
   const runtime::ContinuousState goal{sc.goal.x, sc.goal.y, sc.goal.heading, sc.goal.steering};
   std::vector<double> times, heuristic;
   for (int i = 0; i < runs; ++i) {
-    planner.forgetGoalCache();
+    runtime::internal::Access::forgetGoalCache(planner);
     const auto t = Clock::now();
     const runtime::PlanResult r = planner.plan(grid, start, goal);
     const double ms = msSince(t);

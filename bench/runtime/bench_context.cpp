@@ -28,6 +28,7 @@
 #include "g2t/io/scenario_loader.hpp"
 #include "g2t/runtime/library_loader.hpp"
 #include "g2t/runtime/planner.hpp"
+#include "g2t/runtime/planner_access.hpp"
 
 using namespace g2t::runtime;
 
@@ -116,7 +117,7 @@ double planRate(const PlanningContext& ctx, const std::vector<Case>& cases, int 
       const auto t0 = Clock::now();
       while (!stop.load(std::memory_order_relaxed)) {
         const std::size_t k = i++ % cases.size();
-        planners[k]->forgetGoalCache();
+        internal::Access::forgetGoalCache(*planners[k]);
         planners[k]->plan(cases[k].grid, cases[k].start, cases[k].goal);
         ++n;
       }
@@ -175,13 +176,13 @@ int main() {
       std::vector<double> first, prep, again;
       PlanResult r;
       for (int k = 0; k < reps; ++k) {
-        planner.forgetMapCache();
+        internal::Access::forgetMapCache(planner);
         const OccupancyGrid fresh = fine;  // a new map object
         auto t0 = Clock::now();
         r = planner.plan(fresh, c.start, c.goal);
         first.push_back(msSince(t0));
         prep.push_back(r.map_prepare_s * 1e3);
-        planner.forgetGoalCache();
+        internal::Access::forgetGoalCache(planner);
         t0 = Clock::now();
         planner.plan(fresh, c.start, c.goal);
         again.push_back(msSince(t0));

@@ -32,6 +32,7 @@
 #include "g2t/io/scenario_loader.hpp"
 #include "g2t/runtime/library_loader.hpp"
 #include "g2t/runtime/planner.hpp"
+#include "g2t/runtime/planner_access.hpp"
 
 using namespace g2t::runtime;
 
@@ -85,7 +86,7 @@ void BM_LibraryLoad(benchmark::State& st) {
 void BM_PlannerConstruction(benchmark::State& st) {
   for (auto _ : st) {
     Planner p(library());
-    benchmark::DoNotOptimize(p.primitives().size());
+    benchmark::DoNotOptimize(internal::Access::primitives(p).size());
   }
 }
 
@@ -93,7 +94,7 @@ void BM_MapPrecompute(benchmark::State& st, const std::string& name) {
   const Loaded& sc = scenario(name);
   for (auto _ : st) {
     const auto t0 = Clock::now();
-    SweptFootprints fp(planner().primitives(), sc.grid);
+    SweptFootprints fp(internal::Access::primitives(planner()), sc.grid);
     const double fp_s = secondsSince(t0);
     const auto t1 = Clock::now();
     CollisionChecker checker(fp, sc.grid);
@@ -108,14 +109,14 @@ void BM_MapPrecompute(benchmark::State& st, const std::string& name) {
 void BM_Plan(benchmark::State& st, const std::string& name) {
   const Loaded& sc = scenario(name);
   Planner& p = planner();
-  p.checkerFor(sc.grid);  // per-map precomputation, not timed here
+  p.prepareMap(sc.grid);  // per-map precomputation, not timed here
   const ContinuousState start{sc.scenario.start.x, sc.scenario.start.y, sc.scenario.start.heading,
                               sc.scenario.start.steering};
   const ContinuousState goal{sc.scenario.goal.x, sc.scenario.goal.y, sc.scenario.goal.heading,
                              sc.scenario.goal.steering};
   PlanResult r;
   for (auto _ : st) {
-    p.forgetGoalCache();
+    internal::Access::forgetGoalCache(p);
     r = p.plan(sc.grid, start, goal);
     if (r.status != PlanStatus::kFound) {
       st.SkipWithError(toString(r.status));
@@ -127,7 +128,7 @@ void BM_Plan(benchmark::State& st, const std::string& name) {
   st.counters["rescans"] = static_cast<double>(r.stats.rescans);
   st.counters["cost"] = r.cost;
   st.counters["heuristic_prepare_ms"] = r.heuristic_prepare_s * 1e3;
-  st.counters["h_start"] = p.heuristic().estimate(r.start.state, r.goal.state);  // vs cost: heuristic quality
+  st.counters["h_start"] = internal::Access::heuristic(p).estimate(r.start.state, r.goal.state);  // vs cost: heuristic quality
   st.counters["peak_rss_mb"] = peakRssMb();
 }
 }  // namespace

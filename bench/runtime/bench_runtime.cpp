@@ -16,6 +16,7 @@
 
 #include "g2t/runtime/lookup_heuristic.hpp"
 #include "g2t/runtime/planner.hpp"
+#include "g2t/runtime/planner_access.hpp"
 #include "heuristic_table.hpp"
 #include "synthetic_library.hpp"
 #ifdef G2T_BENCH_PAPER_MAPS

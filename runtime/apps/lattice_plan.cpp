@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     opts.limits.max_expansions = max_expansions;
     g2t::runtime::Planner planner(lib, opts);
     const auto t_fp = Clock::now();
-    planner.checkerFor(grid);  // the per-map precomputation, reported apart from planning
+    planner.prepareMap(grid);  // the per-map precomputation, reported apart from planning
     const double footprint_ms = msSince(t_fp);
     const auto t_plan = Clock::now();
     const g2t::runtime::ContinuousState start{sc.start.x, sc.start.y, sc.start.heading, sc.start.steering};

@@ -1,5 +1,7 @@
 #include "g2t/runtime/planner.hpp"
 
+#include "g2t/runtime/planner_access.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -72,7 +74,7 @@ std::size_t PlanningContext::memoryBytes() const {
 /// One planner's mutable state: search buffers, the prepared map, the per-goal heuristic.
 struct Planner::State {
   explicit State(const PlanningContext& ctx, const SearchOptions& o)
-      : heuristic(ctx.bounds()), search(ctx.primitives(), heuristic, o.limits) {
+      : heuristic(internal::Access::bounds(ctx)), search(internal::Access::primitives(ctx), heuristic, o.limits) {
     search.setLazy(o.lazy_edges);
   }
   InformedHeuristic heuristic;
@@ -113,7 +115,7 @@ bool Planner::State::prepareMap(const PlanningContext& ctx, const OccupancyGrid&
       checker_grid = detail::conservativeCheckerGrid(g, ctx.checkerResolution(), deadline);
       if (!checker_grid) return false;
     }
-    checker = std::make_unique<CollisionChecker>(ctx.footprints(), aligned ? g : *checker_grid);
+    checker = std::make_unique<CollisionChecker>(internal::Access::footprints(ctx), aligned ? g : *checker_grid);
     if (Clock::now() > deadline) return false;
   }
   if (!field_masks) {
@@ -144,13 +146,15 @@ Planner::Planner(const schema::Library& lib, const PlannerOptions& options)
 
 Planner::~Planner() = default;
 
-const Heuristic& Planner::heuristic() const { return state_->heuristic; }
-void Planner::forgetGoalCache() { state_->heuristic.forget(); }
-void Planner::forgetMapCache() { state_->forgetMap(); }
+const Heuristic& internal::Access::heuristic(const Planner& p) { return p.state_->heuristic; }
+void internal::Access::forgetGoalCache(Planner& p) { p.state_->heuristic.forget(); }
+void internal::Access::forgetMapCache(Planner& p) { p.state_->forgetMap(); }
 
-const CollisionChecker& Planner::checkerFor(const OccupancyGrid& grid) {
-  state_->prepareMap(*context_, grid, Clock::time_point::max());
-  return *state_->checker;
+void Planner::prepareMap(const OccupancyGrid& grid) { state_->prepareMap(*context_, grid, Clock::time_point::max()); }
+
+const CollisionChecker& internal::Access::checkerFor(Planner& p, const OccupancyGrid& grid) {
+  p.prepareMap(grid);
+  return *p.state_->checker;
 }
 
 std::size_t Planner::memoryBytes() const {
@@ -194,7 +198,7 @@ PlanResult Planner::plan(const OccupancyGrid& grid, const LatticeState& start, c
   r.stats = sr.stats;
   if (sr.status != PlanStatus::kFound) return r;
   r.cost = sr.cost;
-  const auto& motions = context_->primitives().motions();
+  const auto& motions = internal::Access::primitives(*context_).motions();
   for (const SearchStep& step : sr.steps) {
     const Motion& m = motions[step.motion];
     PlannedMotion pm;

@@ -16,6 +16,7 @@
 #include "g2t/factory/reduction.hpp"
 #include "g2t/runtime/lookup_heuristic.hpp"
 #include "g2t/runtime/planner.hpp"
+#include "g2t/runtime/planner_access.hpp"
 #include "reference.hpp"
 #include "synthetic_library.hpp"
 
@@ -263,7 +264,7 @@ TEST(HeuristicTable, AStarWithTableFindsTheSameCostsAsWithout) {
   int found = 0;
   for (unsigned seed : {3u, 4u, 5u}) {
     const auto grid = randomMap(48, 6, seed);
-    const g2t::runtime::CollisionChecker& checker = eu.checkerFor(grid);
+    const g2t::runtime::CollisionChecker& checker = g2t::runtime::internal::Access::checkerFor(eu, grid);
     std::mt19937 rng(seed * 11);
     auto freeState = [&] {
       for (;;) {

@@ -6,6 +6,7 @@
 
 #include "g2t/runtime/lookup_heuristic.hpp"
 #include "g2t/runtime/planner.hpp"
+#include "g2t/runtime/planner_access.hpp"
 #include "heuristic_table.hpp"
 #include "reference.hpp"
 #include "synthetic_library.hpp"
@@ -105,14 +106,14 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
   PlannerOptions nocache_opt = base;  // partial expansion without the f cache: every rescan recomputes
   nocache_opt.limits.expansion_cache_mb = 0.0;
   Planner nocache(sh.lib_lut, nocache_opt);
-  const CollisionChecker& checker = eu.checkerFor(grid);
+  const CollisionChecker& checker = internal::Access::checkerFor(eu, grid);
   const int n = static_cast<int>(width * res / sh.lib.lattice.resolution_m);
   std::mt19937 rng(seed + 1);
   int found = 0, switches = 0, unreachable = 0;
   for (int si = 0; si < starts; ++si) {
     const LatticeState start = randomFreeState(rng, checker, n, n);
     const auto dist = synth::dijkstraAll(
-        eu.primitives(), start, [&](const LatticeState& s, uint32_t m) { return checker.motionFree(s, m); }, 100000);
+        internal::Access::primitives(eu), start, [&](const LatticeState& s, uint32_t m) { return checker.motionFree(s, m); }, 100000);
     for (int gi = 0; gi < goals; ++gi) {
       const LatticeState goal = randomFreeState(rng, checker, n, n);
       const auto it = dist.find({goal.x, goal.y, goal.heading, goal.alpha});
@@ -163,7 +164,7 @@ TEST(AStar, EnclosedGoalGivesNoPath) {
   const PlanResult q = informed.plan(grid, LatticeState{34, 40, 0, 1}, LatticeState{6, 10, 0, 1});
   EXPECT_EQ(q.status, PlanStatus::kNoPath);
   EXPECT_EQ(q.stats.expanded, 0u);
-  EXPECT_TRUE(std::isinf(informed.heuristic().estimate(LatticeState{34, 40, 0, 1}, LatticeState{6, 10, 0, 1})));
+  EXPECT_TRUE(std::isinf(internal::Access::heuristic(informed).estimate(LatticeState{34, 40, 0, 1}, LatticeState{6, 10, 0, 1})));
 }
 
 TEST(AStar, InvalidStartAndGoal) {

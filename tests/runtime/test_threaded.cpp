@@ -8,6 +8,7 @@
 
 #include "g2t/runtime/collision_checker.hpp"
 #include "g2t/runtime/planner.hpp"
+#include "g2t/runtime/planner_access.hpp"
 #include "heuristic_table.hpp"
 #include "synthetic_library.hpp"
 
@@ -52,7 +53,7 @@ struct Shared {
     unsigned seed = 1;
     for (const auto& m : maps) {
       const OccupancyGrid grid = randomMap(30.0, m.res, m.ox, m.oy, 8, seed++);
-      const CollisionChecker& checker = probe.checkerFor(grid);
+      const CollisionChecker& checker = internal::Access::checkerFor(probe, grid);
       std::mt19937 rng(seed * 7);
       auto freeState = [&] {
         for (;;) {

@@ -49,51 +49,13 @@
 #include "g2t/runtime/collision_checker.hpp"
 #include "g2t/runtime/heuristic.hpp"
 #include "g2t/runtime/lattice_state.hpp"
+#include "g2t/runtime/plan_status.hpp"
+#include "g2t/runtime/planner_options.hpp"
 #include "g2t/runtime/primitive_set.hpp"
 #include "g2t/runtime/state_map.hpp"
 
 namespace g2t::runtime {
 
-enum class PlanStatus : int {
-  kFound = 0,         ///< an optimal plan was found
-  kNoPath = 1,        ///< the reachable lattice was exhausted without reaching the goal
-  kInvalidStart = 2,  ///< the start's footprint is in collision or outside the map
-  kInvalidGoal = 3,   ///< the goal's footprint is in collision or outside the map
-  kLimitReached = 4,  ///< max_expansions, max_time_s or max_states hit first
-};
-const char* toString(PlanStatus s);
-
-/// Search budgets. Defaults are generous against the paper's scenarios (a few hundred expansions with
-/// a heuristic table) so that they only stop runaway searches: a real-time caller should set
-/// max_time_s to its cycle budget.
-struct SearchLimits {
-  /// Expanded states. 2e6 is ~100x a hard Euclidean-heuristic search on a 100 m map; more rarely pays.
-  std::size_t max_expansions = 2'000'000;
-  /// Wall time, s (checked every 64 expansions). 5 s: far above any plan the caller can still use.
-  double max_time_s = 5.0;
-  /// Stored search states, the memory bound: ~48 B per node + ~32 B of hash slots + heap entries (lazy
-  /// mode: one entry (32 B) per pushed candidate - with partial expansion a few per expansion, at worst
-  /// the node's motions), so 8e6 states is ~0.7 GB plus the heap at worst; max_expansions bounds the
-  /// lazy heap (~motions x 32 B each). Lower it on small machines.
-  std::size_t max_states = 8'000'000;
-  /// Memory for the children's f values that partial expansion keeps per partly expanded node, MiB
-  /// (4 B per motion of the node). When full, later nodes recompute their children's heuristic at every
-  /// rescan instead (same result, slower). 64 MiB holds ~140 k nodes of a 120-motion library - twenty
-  /// times the hardest paper scenario.
-  double expansion_cache_mb = 64.0;
-};
-
-/// What one search did.
-struct SearchStats {
-  std::size_t expanded = 0;         ///< states popped and expanded
-  std::size_t evaluated_edges = 0;  ///< edges collision-checked
-  std::size_t generated = 0;        ///< search states created
-  std::size_t reopened = 0;         ///< closed states whose cost improved (0 for a consistent heuristic)
-  std::size_t rescans = 0;          ///< lazy mode: deferred parts of expansions taken up again (tokens)
-  double time_s = 0.0;              ///< wall time of the search
-};
-
-/// One primitive of a plan: motion index into PrimitiveSet::motions() and the state it starts from.
 struct SearchStep {
   uint32_t motion = 0;
   LatticeState from;

@@ -52,6 +52,7 @@
 #include "g2t/runtime/lattice_state.hpp"
 #include "g2t/runtime/obstacle_field.hpp"
 #include "g2t/runtime/occupancy_grid.hpp"
+#include "g2t/runtime/planner_options.hpp"
 #include "g2t/runtime/primitive_set.hpp"
 #include "g2t/schema/library.hpp"
 
@@ -88,38 +89,6 @@ class DirectionalBound {
   // [start][last 0 none / 1 forward / 2 backward][goal][arrival 0 any / 1 forward / 2 backward][k],
   // rounded down to float (half the memory of double; an estimate reads K contiguous values).
   std::vector<float> d_;
-};
-
-/// Tunables of InformedHeuristic. Both bounds are admissible, so the defaults turn them on; turning one
-/// off only serves comparisons (it can only increase expansions).
-struct InformedHeuristicOptions {
-  bool heading_bound = true;
-  bool obstacle_distance = true;
-  /// Directions of the directional bound; 0 turns it off. Each estimate takes the max over all of them
-  /// (one dot product and one look-up each), so more directions give a slightly tighter bound (the best
-  /// u is the direction to the goal) for a linearly growing cost per estimate. 16 (22.5 degrees): the
-  /// bound at the best of 16 is within cos(11.25 deg) = 98% of the distance term at the exact direction.
-  int directions = 16;
-  /// Coarsening c of the obstacle field (obstacle_field.hpp): vertices every c-th lattice point. The
-  /// per-goal cost falls by c^2, the bound loses at most c r sqrt 2 and walls thinner than c r no longer
-  /// block it (nor seal a region off). Measured on the paper maps (r = 0.5 m), per-goal field time
-  /// c = 1: 1.1-1.9 ms, 2: 0.24-0.39 ms, 4: 0.06-0.12 ms, with the same expansions (the lateral and
-  /// directional bounds carry those scenarios). 2 (1 m cells): a quarter of the time, and walls of 1 m
-  /// and more still block.
-  int obstacle_coarsening = 2;
-  /// Cross offsets P (cells) of the lateral bound (lateral_bound.hpp); 0 turns it off. Trade-off: memory
-  /// (classes^2 x 3 x (2P + 1) floats) and construction time grow linearly with P; offsets beyond P get
-  /// the bound of offset P. Measured on the paper library (r = 0.5 m; expansions open area / reverse
-  /// parking / parking lot): P = 12: 143 / 235 / 5564, 32: 111 / 168 / 836, 48: 81 / 111 / 310,
-  /// 64: 53 / 77 / 122, 96: 49 / 74 / 121. 64 cells (32 m) is where it levels off: 3.4 MB, ~0.2 s of
-  /// Planner construction.
-  int lateral_offset_cells = 64;
-  /// Worker threads for constructing the directional and lateral bounds (0: one per hardware thread);
-  /// the bounds are the same for any count. 1 keeps the constructor on the calling thread.
-  int construction_threads = 0;
-  /// Goal arrival restriction (item 4; needs the directional bound and a checker in prepare()): ~100
-  /// collision checks per goal, worth it whenever obstacles decide how the goal must be entered.
-  bool goal_arrival = true;
 };
 
 /// The per-library part of InformedHeuristic: the base estimate (look-up table or Euclidean), the heading,

@@ -25,53 +25,22 @@
 #include <memory>
 #include <vector>
 
-#include "g2t/runtime/informed_heuristic.hpp"
 #include "g2t/runtime/lattice_state.hpp"
-#include "g2t/runtime/library_validation.hpp"
 #include "g2t/runtime/occupancy_grid.hpp"
 #include "g2t/runtime/path.hpp"
-#include "g2t/runtime/astar.hpp"
-#include "g2t/runtime/swept_footprint.hpp"
+#include "g2t/runtime/plan_status.hpp"
+#include "g2t/runtime/planner_options.hpp"
 #include "g2t/schema/library.hpp"
 
 namespace g2t::runtime {
 
-class CollisionChecker;
 class Heuristic;
+class InformedBounds;
 class PrimitiveSet;
 class SweptFootprints;
-
-/// What a PlanningContext is built with (all per library).
-struct ContextOptions {
-  ValidationTolerances validation;
-  SweptFootprintOptions footprint;
-  /// Use Library::heuristic when present. The table is far better informed (headings, non-holonomy)
-  /// than the Euclidean bound, typically cutting expansions by one to two orders of magnitude; off
-  /// only for comparisons.
-  bool use_lookup_table = true;
-  /// Extra admissible bounds on top of the table (informed_heuristic.hpp); on by default.
-  InformedHeuristicOptions informed;
-  /// Cell size c of the collision check, m; must divide the lattice resolution (r / c a positive integer,
-  /// std::invalid_argument otherwise). 0: r / 2 (0.25 m for the paper's 0.5 m lattice). Trade-off: maps
-  /// finer than c are checked up to one c more cautiously; halving c roughly doubles the footprint
-  /// table's memory and construction time and the cost of a collision check.
-  double checker_resolution_m = 0.0;
-};
-
-/// What a Planner searches with (per planner).
-struct SearchOptions {
-  /// max_time_s bounds the whole plan() call: per-map and per-goal preparation and the search.
-  SearchLimits limits;
-  /// Lazy edge evaluation in A* (astar.hpp): collision-check an edge only when it is popped. Same
-  /// optimal cost; with an informed heuristic it removes most collision checks. Off only for comparisons.
-  bool lazy_edges = true;
-  /// Densest spacing of the output path's samples, m of trailer travel. 0.1 m: finer than any
-  /// controller's look-ahead needs, and a 100 m plan is still only ~1000 samples.
-  double path_spacing_m = 0.1;
-};
-
-/// Both, for a Planner that builds its own context.
-struct PlannerOptions : ContextOptions, SearchOptions {};
+namespace internal {
+struct Access;  // tests and benchmarks reach the internals through it (planner_access.hpp, not installed)
+}
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kNoPath;
@@ -104,11 +73,8 @@ class PlanningContext {
   /// Heap memory of the context's own tables (motion set, bounds, footprints), bytes; the Library not included.
   std::size_t memoryBytes() const;
 
-  const PrimitiveSet& primitives() const { return *set_; }
-  const SweptFootprints& footprints() const { return *footprints_; }
-  const InformedBounds& bounds() const { return *bounds_; }
-
  private:
+  friend struct internal::Access;
   std::shared_ptr<const schema::Library> owned_;
   const schema::Library* lib_;
   ContextOptions options_;
@@ -143,21 +109,17 @@ class Planner {
   /// (map, goal), so repeated plans pay only for the search.
   PlanResult plan(const OccupancyGrid& grid, const LatticeState& start, const LatticeState& goal);
 
+  /// Does the per-map work for `grid` now (checker grid, collision checker, obstacle-field masks), e.g. when
+  /// a new map arrives, so that the next plan() on it pays only for its goal and the search. No time limit;
+  /// throws as plan() does for a map the checker grid cannot represent.
+  void prepareMap(const OccupancyGrid& grid);
+
   const PlanningContext& context() const { return *context_; }
-  const PrimitiveSet& primitives() const { return context_->primitives(); }
-  const Heuristic& heuristic() const;
-  /// Forgets the per-goal caches (obstacle field, goal-arrival check) so that the next plan pays for them
-  /// again; benchmarks.
-  void forgetGoalCache();
-  /// Forgets the per-map caches too (the next plan prepares its map again); benchmarks.
-  void forgetMapCache();
-  /// The collision checker for `grid` (checker grid, checker and the heuristic's per-map part built on
-  /// first use / map change). Valid until the next plan or checkerFor on another map.
-  const CollisionChecker& checkerFor(const OccupancyGrid& grid);
   /// Heap memory of this planner's own state (search buffers, checker, fields), bytes.
   std::size_t memoryBytes() const;
 
  private:
+  friend struct internal::Access;
   struct State;
   std::unique_ptr<PlanningContext> owned_context_;
   const PlanningContext* context_;

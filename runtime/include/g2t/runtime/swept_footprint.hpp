@@ -56,39 +56,10 @@
 #include <vector>
 
 #include "g2t/runtime/occupancy_grid.hpp"
+#include "g2t/runtime/planner_options.hpp"
 #include "g2t/runtime/primitive_set.hpp"
 
 namespace g2t::runtime {
-
-struct SweptFootprintOptions {
-  /// delta above, as a fraction of the map cell size. Smaller: less over-approximation (delta / 2 per
-  /// side) but more steps, i.e. slower precomputation (the table itself barely grows, cells are
-  /// merged into runs). 0.25 grows the rectangles by 1/8 cell - small against the up-to-one-cell
-  /// quantisation of conservative rasterisation. Cost grows with swept area / delta.
-  /// Measured (bench_runtime BM_PaperFootprintBuild; the paper library: 5160 motions, full-size rig,
-  /// 0.25 m map at origin phase 0; 2-core shared machine): 19.6 M cells in 0.75 M runs and 0.17 M
-  /// blocks, 7.3 MB; 0.7-1.0 s on one thread with symmetric reuse, 6.4-7.3 s on one thread when every
-  /// motion is rasterised (reuse off, or a map origin off the cell corners); spread over the worker
-  /// threads. Once per map resolution / origin phase, not per plan.
-  double max_point_step_cells = 0.25;
-  /// Side of the blocks, cells (1..64). A block costs one clearance look-up when the map is clear
-  /// within its radius (~0.7 B cells) and a scan of its clipped runs otherwise: larger blocks need fewer
-  /// look-ups in open space but fall back to scanning more often near obstacles, and a scan is cheap
-  /// (8 cells per load). Does not change which cells are checked. 16 (4 m on a 0.25 m map): a
-  /// full-size swept footprint (~3800 cells) is ~33 blocks. Measured mean motionFree over random free
-  /// start states on the three paper maps (bench_runtime BM_PaperMotionFree's query mix; ranges over
-  /// maps and runs): B = 4: 570-680 ns, 8: 205-320 ns, 12: 175-255 ns, 16: 105-175 ns, 24: 90-210 ns,
-  /// 32: 95-230 ns; 16 is best on the cluttered parking lot. Memory: 8: 0.46 M blocks (12.0 MB table),
-  /// 16: 0.17 M (7.3 MB).
-  int block_cells = 16;
-  /// Worker threads for the build (motions are independent; the table is identical for any count).
-  /// 0: std::thread::hardware_concurrency(). Set 1 when the caller runs builds in parallel itself.
-  int threads = 0;
-  /// Map the cells of a motion that is the exact grid-symmetry image of another one instead of
-  /// rasterising it (header, "Symmetric reuse"); only applies at origin phase 0. false: rasterise all
-  /// (same cells for a factory library, ~8x the build time).
-  bool reuse_symmetries = true;
-};
 
 /// Cells dx_begin <= dx < dx_end of row dy, offsets in map cells.
 struct FootprintRun {

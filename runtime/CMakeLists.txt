@@ -21,8 +21,12 @@ add_library(g2t_runtime
   src/planner.cpp)
 add_library(g2t::runtime ALIAS g2t_runtime)
 set_target_properties(g2t_runtime PROPERTIES EXPORT_NAME runtime)
+# include/: the installed API (library loading, context, planner and options, states, grid, path, statuses).
+# internal/: the planning internals (search, checker, footprints, heuristics), same g2t/runtime/ paths, seen
+# by this project's tests and benchmarks at build time and never installed.
 target_include_directories(g2t_runtime PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(g2t_runtime PUBLIC g2t_model Threads::Threads PRIVATE $<BUILD_INTERFACE:g2t_warnings>)
 target_compile_features(g2t_runtime PUBLIC cxx_std_17)
 if(TARGET g2t_schema)

@@ -13,6 +13,8 @@ endif()
 option(G2T_BUILD_FACTORY "Build the primitive factory (needs Ipopt, TBB, yaml-cpp, CLI11)" ON)
 option(G2T_BUILD_TESTS "Build the GoogleTest suite (run with ctest)" ON)
 option(G2T_BUILD_BENCH "Build the Google Benchmark programs under bench/" ON)
+option(G2T_BUILD_SHARED "Build the g2t libraries as shared objects (installed and exported as such)" OFF)
+set(BUILD_SHARED_LIBS ${G2T_BUILD_SHARED})
 option(G2T_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(G2T_SANITIZE)

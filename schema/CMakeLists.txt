@@ -1,6 +1,6 @@
 # g2t_schema: the HDF5 primitive-library format (write + read + validation). HDF5 (C) and Eigen only:
 # the runtime links it, so no yaml, Ipopt or TBB here.
-add_library(g2t_schema STATIC
+add_library(g2t_schema
   src/format_error.cpp
   src/h5_session.cpp
   src/h5_writer.cpp

@@ -29,12 +29,15 @@ int main(int argc, char** argv) {
   std::string library, scenario_path, json_path, svg_path;
   double max_time_s = 5.0;
   std::size_t max_expansions = 2'000'000;
+  double margin_m = 0.0;
   app.add_option("--library", library, "primitive library (HDF5) from lattice-factory")->required()->check(CLI::ExistingFile);
   app.add_option("scenario", scenario_path, "scenario file (configs/scenarios/*.scenario.yaml)")->required()->check(CLI::ExistingFile);
   app.add_option("--json", json_path, "write the plan as JSON (format: schema/plan_format.md)");
   app.add_option("--svg", svg_path, "write a picture of the plan (SVG)");
   app.add_option("--max-time", max_time_s, "search time limit, s")->check(CLI::PositiveNumber);
   app.add_option("--max-expansions", max_expansions, "search expansion limit")->check(CLI::PositiveNumber);
+  app.add_option("--margin", margin_m, "safety margin, m: every body rectangle grown by it in the collision check")
+      ->check(CLI::Range(0.0, 10.0));
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -47,6 +50,7 @@ int main(int argc, char** argv) {
     g2t::runtime::PlannerOptions opts;
     opts.limits.max_time_s = max_time_s;
     opts.limits.max_expansions = max_expansions;
+    opts.footprint.margin_m = margin_m;
     g2t::runtime::Planner planner(lib, opts);
     const auto t_fp = Clock::now();
     planner.prepareMap(grid);  // the per-map precomputation, reported apart from planning
@@ -64,6 +68,8 @@ int main(int argc, char** argv) {
     rep.planning_time_ms = plan_ms;
     rep.expanded_states = static_cast<std::int64_t>(r.stats.expanded);
     rep.evaluated_edges = static_cast<std::int64_t>(r.stats.evaluated_edges);
+    rep.margin_m = margin_m;
+    rep.clearance_m = found ? r.clearance_m : std::nan("");
     rep.start = endpoint(lib.lattice, r.start, sc.start);
     rep.goal = endpoint(lib.lattice, r.goal, sc.goal);
     int switches = 0;
@@ -78,9 +84,9 @@ int main(int argc, char** argv) {
     if (!svg_path.empty()) g2t::io::writePlanSvg(rep, grid, lib.vehicle, svg_path);
 
     std::printf("%s: status %s, cost %.2f, planning %.2f ms, expanded %zu, edges %zu, primitives %zu, switches %d, "
-                "path %.1f m (library load %.0f ms, map preparation %.0f ms)\n",
+                "path %.1f m, clearance %.2f m (library load %.0f ms, map preparation %.0f ms)\n",
                 sc.name.c_str(), rep.status.c_str(), found ? r.cost : 0.0, plan_ms, r.stats.expanded, r.stats.evaluated_edges,
-                r.motions.size(), switches, r.path.empty() ? 0.0 : r.path.back().s_m, load_ms, footprint_ms);
+                r.motions.size(), switches, r.path.empty() ? 0.0 : r.path.back().s_m, found ? r.clearance_m : 0.0, load_ms, footprint_ms);
     return found ? 0 : 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lattice-plan: error: %s\n", e.what());

@@ -4,11 +4,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "checker_grid.hpp"
+#include "g2t/model/body_poses.hpp"
 #include "g2t/runtime/astar.hpp"
 #include "g2t/runtime/collision_checker.hpp"
 #include "g2t/runtime/heuristic.hpp"
@@ -40,6 +42,39 @@ double resolveCheckerResolution(const schema::Library& lib, double requested) {
                                 " m (0: half of it)");
   }
   return r / k;
+}
+
+/// Lower bound on the smallest distance, m, from the rig's own rectangles at the path samples to an occupied
+/// cell or the outside of the map (PlanResult::clearance_m): boundary points of each rectangle at most c
+/// apart (the nearest obstacle to a convex body outside it is nearest to its boundary; every boundary point
+/// is within c / 2 of a sampled one), each charged the checker's distance transform at its cell minus
+/// sqrt 2 c (the point may sit anywhere in its cell, the nearest occupied cell anywhere around its centre):
+/// clearance >= min (sqrt(clearance2) - sqrt 2 - 1/2) c. The checker grid over-approximates the map, which
+/// only lowers the figure. Off the checker grid: 0.
+double pathClearance(const model::VehicleParams& v, const CollisionChecker& checker, const std::vector<PathSample>& path) {
+  const OccupancyGrid& g = checker.grid();
+  const double c = g.resolution();
+  double best2 = std::numeric_limits<double>::infinity();  // smallest clearance2 seen, cells^2
+  for (const PathSample& q : path) {
+    model::Pose<double> pose;
+    pose << q.x3, q.y3, q.theta3, q.beta3, q.beta2;
+    const model::FootprintPolygons fp = model::footprintPolygons(v, pose);
+    for (const auto* corners : {&fp.trailer, &fp.dolly, &fp.truck}) {
+      for (int k = 0; k < 4; ++k) {
+        const auto& a = (*corners)[k];
+        const auto& b = (*corners)[(k + 1) % 4];
+        const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y) / c)));
+        for (int i = 0; i < n; ++i) {
+          const double t = static_cast<double>(i) / n;
+          const int ix = g.cellX(a.x + t * (b.x - a.x)), iy = g.cellY(a.y + t * (b.y - a.y));
+          if (ix < 0 || iy < 0 || ix >= g.width() || iy >= g.height()) return 0.0;
+          best2 = std::min(best2, static_cast<double>(checker.clearance2(ix, iy)));
+        }
+      }
+    }
+  }
+  if (!std::isfinite(best2)) return 0.0;
+  return std::max(0.0, (std::sqrt(best2) - std::sqrt(2.0) - 0.5) * c);
 }
 
 }  // namespace
@@ -223,6 +258,7 @@ PlanResult Planner::plan(const OccupancyGrid& grid, const LatticeState& start, c
   } else {
     r.path = samplePath(lib, r.motions, options_.path_spacing_m);
   }
+  r.clearance_m = pathClearance(lib.vehicle, *st.checker, r.path);
   return r;
 }
 

@@ -52,6 +52,10 @@ SweptFootprints::SweptFootprints(const PrimitiveSet& set, double map_resolution_
     throw std::invalid_argument("swept footprint: block_cells = " + std::to_string(options.block_cells) +
                                 " must be in [1, 64]");
   }
+  if (!(std::isfinite(options.margin_m) && options.margin_m >= 0.0 && options.margin_m <= 10.0)) {
+    throw std::invalid_argument("swept footprint: margin_m = " + std::to_string(options.margin_m) +
+                                " must be in [0, 10] m");
+  }
   if (options.threads < 0) {
     throw std::invalid_argument("swept footprint: threads = " + std::to_string(options.threads) +
                                 " must be >= 0 (0: all cores)");
@@ -78,6 +82,11 @@ SweptFootprints::SweptFootprints(const PrimitiveSet& set, const OccupancyGrid& g
 void SweptFootprints::build(const SweptFootprintOptions& options) {
   const schema::Library& lib = set_->library();
   const auto& motions = set_->motions();
+  // The safety margin: every body rectangle grown by margin_m on every side, standing and moving.
+  model::VehicleParams vehicle = lib.vehicle;
+  for (model::BodyRect* r : {&vehicle.footprint.trailer, &vehicle.footprint.dolly, &vehicle.footprint.truck}) {
+    *r = {r->x_min - options.margin_m, r->x_max + options.margin_m, r->width + 2 * options.margin_m};
+  }
   block_cells_ = options.block_cells;
   int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
   threads = std::max(1, std::min(threads, 64));
@@ -91,12 +100,12 @@ void SweptFootprints::build(const SweptFootprintOptions& options) {
       std::count_if(source.begin(), source.end(), [](const detail::MotionSource& s) { return s.motion >= 0; }));
   double margin = 0.0;
   if (reused_motions_ > 0) {
-    const detail::FootprintRasterizer probe(lib.vehicle, map_resolution_, phase_x_, phase_y_,
+    const detail::FootprintRasterizer probe(vehicle, map_resolution_, phase_x_, phase_y_,
                                             options.max_point_step_cells, 0.0);
-    margin = detail::symmetryMargin(lib.vehicle.geometry, probe.cornerRadii(), kSymmetryTolerance);
+    margin = detail::symmetryMargin(vehicle.geometry, probe.cornerRadii(), kSymmetryTolerance);
   }
   auto rasterizer = [&] {
-    return detail::FootprintRasterizer(lib.vehicle, map_resolution_, phase_x_, phase_y_, options.max_point_step_cells,
+    return detail::FootprintRasterizer(vehicle, map_resolution_, phase_x_, phase_y_, options.max_point_step_cells,
                                        margin);
   };
 

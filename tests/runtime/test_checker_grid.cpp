@@ -143,3 +143,38 @@ TEST(CheckerGrid, MaxTimeBoundsThePreparationToo) {
   Planner patient(context);
   EXPECT_EQ(patient.plan(grid, LatticeState{20, 20, 0, 1}, LatticeState{60, 20, 0, 1}).status, PlanStatus::kFound);
 }
+
+TEST(SafetyMargin, ClearanceIsALowerBoundAndTheMarginKeepsItsDistance) {
+  const g2t::schema::Library lib = synth::makeSyntheticLibrary();
+  const auto& fp = lib.vehicle.footprint;
+  const double half_width = 0.5 * std::max({fp.trailer.width, fp.dolly.width, fp.truck.width});
+  // A corridor along y = 10 m: a wall whose lower edge is `gap` m beside the widest body of a rig driving
+  // straight along it (trailer axle at y = 10, heading 0), on a 0.1 m map off the checker grid.
+  const double gap = 1.5, res = 0.1;
+  const int nx = 400, ny = 250;
+  std::vector<uint8_t> cells(static_cast<std::size_t>(nx) * ny, 0);
+  const double ox = 0.03, oy = 0.0, wall_y = 10.0 + half_width + gap;
+  for (int iy = 0; iy < ny; ++iy) {
+    if (oy + iy * res < wall_y - 1e-9) continue;
+    for (int ix = 0; ix < nx; ++ix) cells[static_cast<std::size_t>(iy) * nx + ix] = 1;
+  }
+  const OccupancyGrid grid(nx, ny, res, ox, oy, cells);
+  const LatticeState start{12, 20, 0, 1}, goal{50, 20, 0, 1};
+  for (const double margin : {0.0, 1.0}) {
+    PlannerOptions opt;
+    opt.footprint.margin_m = margin;
+    Planner planner(lib, opt);
+    const PlanResult r = planner.plan(grid, start, goal);
+    ASSERT_EQ(r.status, PlanStatus::kFound) << margin;
+    // The straight plan keeps `gap` to the wall; the figure is a lower bound within 3.6 checker cells.
+    const double c = planner.context().checkerResolution();
+    EXPECT_LE(r.clearance_m, gap + 1e-9) << margin;
+    EXPECT_GE(r.clearance_m, gap - (1.5 * std::sqrt(2.0) + 1.5) * c) << margin;
+  }
+  // A margin wider than the gap: the start itself is too close.
+  PlannerOptions wide;
+  wide.footprint.margin_m = gap + 0.3;
+  EXPECT_EQ(Planner(lib, wide).plan(grid, start, goal).status, PlanStatus::kInvalidStart);
+  wide.footprint.margin_m = -0.1;
+  EXPECT_THROW(Planner(lib, wide), std::invalid_argument);
+}

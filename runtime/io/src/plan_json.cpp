@@ -44,6 +44,8 @@ void writePlanJson(const PlanReport& r, const std::string& path) {
                     {"planning_time_ms", finiteOrNull(r.planning_time_ms)},
                     {"expanded_states", r.expanded_states},
                     {"evaluated_edges", r.evaluated_edges},
+                    {"margin_m", r.margin_m},
+                    {"clearance_m", finiteOrNull(r.clearance_m)},
                     {"path_length_m", r.path.empty() ? 0.0 : r.path.back().s - r.path.front().s},
                     {"start", endpoint(r.start)},
                     {"goal", endpoint(r.goal)},

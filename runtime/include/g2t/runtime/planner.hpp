@@ -49,6 +49,12 @@ struct PlanResult {
   std::vector<PathSample> path;        ///< dense world-frame path (only when found)
   SearchStats stats;
   SnapResult start, goal;              ///< the lattice states planned between and how far snapping moved
+  /// Smallest clearance of the plan, m (only when found): a lower bound on the distance from the rig's
+  /// own rectangles (without ContextOptions::footprint.margin_m) at every path sample to the nearest
+  /// occupied map cell or the map's edge; at most (1.5 sqrt 2 + 0.5) c ~ 2.6 c below the true figure on a
+  /// map checked as it is, one c more on a derived checker grid (c: the checker resolution;
+  /// runtime/README.md). 0 when the rig comes that close to an obstacle's cell or the map edge.
+  double clearance_m = 0.0;
   double map_prepare_s = 0.0;          ///< time spent on a new map (checker grid, collision checker, field masks), s
   double heuristic_prepare_s = 0.0;    ///< time spent on the obstacle-distance field for a new (map, goal), s
 };

@@ -59,6 +59,11 @@ struct SweptFootprintOptions {
   /// rasterising it (header, "Symmetric reuse"); only applies at origin phase 0. false: rasterise all
   /// (same cells for a factory library, ~8x the build time).
   bool reuse_symmetries = true;
+  /// Safety margin, m in [0, 10]: every body rectangle (trailer, dolly, truck) is grown by it on every
+  /// side in the collision check - standing and moving - so an accepted plan keeps at least this distance
+  /// (up to the check's own conservative rounding, which only adds to it) from every occupied cell and the
+  /// map's edge. 0: the rig's own rectangles.
+  double margin_m = 0.0;
 };
 
 /// Tunables of InformedHeuristic. Both bounds are admissible, so the defaults turn them on; turning one

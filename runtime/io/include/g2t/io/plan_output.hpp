@@ -50,6 +50,8 @@ struct PlanReport {
   double planning_time_ms = 0.0;  ///< wall-clock planning time, ms
   std::int64_t expanded_states = 0;
   std::int64_t evaluated_edges = 0;
+  double margin_m = 0.0;     ///< safety margin the collision check grew every body rectangle by, m
+  double clearance_m = 0.0;  ///< lower bound on the plan's smallest clearance to an obstacle, m; not finite when none
   PlanEndpoint start;
   PlanEndpoint goal;
   std::vector<PlanPrimitive> primitives;

@@ -15,6 +15,7 @@ option(G2T_BUILD_TESTS "Build the GoogleTest suite (run with ctest)" ON)
 option(G2T_BUILD_BENCH "Build the Google Benchmark programs under bench/" ON)
 option(G2T_BUILD_SHARED "Build the g2t libraries as shared objects (installed and exported as such)" OFF)
 set(BUILD_SHARED_LIBS ${G2T_BUILD_SHARED})
+
 option(G2T_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(G2T_SANITIZE)
@@ -27,6 +28,10 @@ add_library(g2t_warnings INTERFACE)
 target_compile_options(g2t_warnings INTERFACE -Wall -Wextra)
 
 include(GNUInstallDirs)
+if(G2T_BUILD_SHARED)
+  # Installed libraries find each other, and the installed programs find them, without LD_LIBRARY_PATH.
+  set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)

@@ -4,11 +4,11 @@
 #      figures, and OMPL's SST, KPIECE1, RRT on the same problem (ratios ours / OMPL);
 #   2. bench_runtime and bench_ocp (Google Benchmark): collision check, A* (per expansion), HLUT look-up,
 #      OCP solve, medians over repetitions;
+#   3. bench/factory factory_speedup: primitives and OCPs per second with 1 and all workers, beside a pure
+#      compute loop's speed-up (the machine's ceiling), and the per-OCP solve-time distribution;
 #   4. bench/runtime bench_context and startup_memory.sh: first plan on a fresh map vs a repeated plan at
 #      0.05-0.25 m with origin offsets, plans per second on 1 and 2 threads sharing one PlanningContext
 #      beside the compute-loop ceiling, lattice-plan's process start to first plan and peak memory;
-#   3. bench/factory factory_speedup: primitives and OCPs per second with 1 and all workers, beside a pure
-#      compute loop's speed-up (the machine's ceiling), and the per-OCP solve-time distribution;
 # and folds everything (bench/report/make_report.py) into results/benchmark.md and results/benchmark.csv
 # (results/ is git-ignored), headed by the machine, the load average and the git revision.
 # Full run: about 25 min of both cores, most of it OMPL runs that hit their limit. Quick try (a minute

@@ -18,6 +18,7 @@ packages=(
   libgtest-dev libgmock-dev   # tests
   libbenchmark-dev            # benchmarks
   libompl-dev                 # benchmarks: OMPL peer (bench/ompl, optional; never linked by the runtime)
+  time                        # benchmarks: GNU time for bench/runtime/startup_memory.sh (peak RSS)
 )
 
 missing=()

@@ -3,6 +3,7 @@
 // stage (ctest label `threaded`).
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <random>
 #include <thread>
 
@@ -120,3 +121,17 @@ void planConcurrently(int threads) {
 
 TEST(SharedContext, TwoThreadsGiveTheSingleThreadPlans) { planConcurrently(2); }
 TEST(SharedContext, FourThreadsGiveTheSingleThreadPlans) { planConcurrently(4); }
+
+TEST(SharedContext, OwnsASharedLibraryAndOutlivesTheCallersCopy) {
+  const Scenario& sc = shared().scenarios.front();
+  auto lib = std::make_shared<const g2t::schema::Library>(shared().lib);
+  const PlanningContext owning(lib);
+  lib.reset();  // the context keeps it alive
+  Planner a(owning), b(shared().context);
+  const PlanResult ra = a.plan(sc.grid, sc.start, sc.goal), rb = b.plan(sc.grid, sc.start, sc.goal);
+  expectSame(ra, rb, 0);
+  EXPECT_THROW(PlanningContext(std::shared_ptr<const g2t::schema::Library>()), std::invalid_argument);
+  ContextOptions bad;
+  bad.checker_resolution_m = 0.3;  // does not divide the 0.5 m lattice
+  EXPECT_THROW(PlanningContext(shared().lib, bad), std::invalid_argument);
+}

@@ -54,12 +54,24 @@ double resolveCheckerResolution(const schema::Library& lib, double requested) {
 double pathClearance(const model::VehicleParams& v, const CollisionChecker& checker, const std::vector<PathSample>& path) {
   const OccupancyGrid& g = checker.grid();
   const double c = g.resolution();
+  const double kZeroClearance2 = (std::sqrt(2.0) + 0.5) * (std::sqrt(2.0) + 0.5);
   double best2 = std::numeric_limits<double>::infinity();  // smallest clearance2 seen, cells^2
   for (const PathSample& q : path) {
     model::Pose<double> pose;
     pose << q.x3, q.y3, q.theta3, q.beta3, q.beta2;
     const model::FootprintPolygons fp = model::footprintPolygons(v, pose);
     for (const auto* corners : {&fp.trailer, &fp.dolly, &fp.truck}) {
+      // Pruning that cannot change the result: a boundary point q is within R (half the diagonal) of the
+      // centre p0, so its cell centre is within R + sqrt 2 c of p0's and sqrt(clearance2(q)) >=
+      // sqrt(clearance2(p0)) - R / c - sqrt 2; skip the rectangle when that is no better than the best.
+      const double px = 0.25 * ((*corners)[0].x + (*corners)[1].x + (*corners)[2].x + (*corners)[3].x);
+      const double py = 0.25 * ((*corners)[0].y + (*corners)[1].y + (*corners)[2].y + (*corners)[3].y);
+      const int cx = g.cellX(px), cy = g.cellY(py);
+      if (cx >= 0 && cy >= 0 && cx < g.width() && cy < g.height() && std::isfinite(best2)) {
+        const double reach = std::hypot((*corners)[0].x - px, (*corners)[0].y - py) / c + std::sqrt(2.0);
+        const double lower = std::sqrt(static_cast<double>(checker.clearance2(cx, cy))) - reach;
+        if (lower > 0.0 && lower * lower >= best2) continue;
+      }
       for (int k = 0; k < 4; ++k) {
         const auto& a = (*corners)[k];
         const auto& b = (*corners)[(k + 1) % 4];
@@ -69,6 +81,7 @@ double pathClearance(const model::VehicleParams& v, const CollisionChecker& chec
           const int ix = g.cellX(a.x + t * (b.x - a.x)), iy = g.cellY(a.y + t * (b.y - a.y));
           if (ix < 0 || iy < 0 || ix >= g.width() || iy >= g.height()) return 0.0;
           best2 = std::min(best2, static_cast<double>(checker.clearance2(ix, iy)));
+          if (best2 <= kZeroClearance2) return 0.0;  // the bound below is 0 already
         }
       }
     }

@@ -10,6 +10,9 @@
 #      off-lattice variants (results/refine.md, results/refine.csv);
 #   5. g2t-check-plans: the paper library's plans of the three scenarios judged by the independent checker
 #      (tests/support/plan_check.hpp), appended to results/benchmark.md (a failed check is warned about);
+#   6. bench/runtime bench_context and startup_memory.sh: first plan on a fresh map vs a repeated plan at
+#      0.05-0.25 m with origin offsets, plans per second on 1 and 2 threads sharing one PlanningContext
+#      beside the compute-loop ceiling, lattice-plan's process start to first plan and peak memory;
 # and folds everything (bench/report/make_report.py) into results/benchmark.md and results/benchmark.csv
 # (results/ is git-ignored), headed by the machine, the load average and the git revision.
 # Full run: about 25 min of both cores, most of it OMPL runs that hit their limit. Quick try (a minute
@@ -95,7 +98,7 @@ for t in factory_speedup bench_ocp bench_runtime lattice-factory g2t-check-plans
   has_target "$t" || die "target $t is not configured in $build (see the cmake messages above)"
 done
 cmake --build "$build" -j "$jobs" --target peer_benchmark factory_speedup bench_runtime bench_ocp bench_refine lattice-factory \
-  g2t-check-plans
+  g2t-check-plans bench_context lattice-plan
 
 if [ ! -f "$library" ]; then
   echo "run_bench: $library missing; building it with lattice-factory (configs/paper.yaml)"
@@ -131,6 +134,11 @@ echo "run_bench: bench_refine, ${G2T_REFINE_VARIANTS:-20} variants per scenario"
 mkdir -p "$results"
 "$build/bench/refine/bench_refine" --csv "$results/refine.csv" >"$results/refine.md"
 
+# ---- 6. the runtime in the vehicle: fresh maps, threads on one context, start-up, memory ----
+echo "run_bench: bench_context and startup_memory.sh"
+"$build/bench/runtime/bench_context" >"$raw/context.md"
+bash bench/runtime/startup_memory.sh "$build" "$library" 5 >"$raw/startup.md"
+
 # ---- one report ----
 settings=(G2T_BENCH_REPS G2T_OMPL_RUNS G2T_OMPL_TIME_LIMIT G2T_OMPL_PLANNERS G2T_SCENARIOS G2T_OUR_TIME_LIMIT
           G2T_OMPL_STEP_M G2T_OMPL_CONTROL_M G2T_OMPL_GOAL_BIAS G2T_OMPL_SEED)
@@ -144,6 +152,7 @@ setting_args+=(--setting "G2T_MICRO_REPS=$micro_reps" --setting "G2T_MICRO_MIN_T
 PYTHONDONTWRITEBYTECODE=1 python3 bench/report/make_report.py --peer-dir "$raw/peer" \
   --factory-md "$raw/factory.md" --factory-csv "$raw/factory.csv" \
   --micro-json "$raw/bench_runtime.json" --micro-json "$raw/bench_ocp.json" \
+  --extra-md "$raw/context.md" --extra-md "$raw/startup.md" \
   --load "$load_at_start (script start), $load_at_measure (measurements start, after the build)" \
   --source "$source_rev" --dirty "$dirty" "${setting_args[@]}" --out-dir "$results" >/dev/null
 # ---- 5. the plans of the paper scenarios, judged by the independent checker (tests/support/plan_check.hpp) ----

@@ -19,6 +19,7 @@ packages=(
   libbenchmark-dev            # benchmarks
   libompl-dev                 # benchmarks: OMPL peer (bench/ompl, optional; never linked by the runtime)
   slurmctld slurmd slurm-client munge python3   # tests/slurm: a single-node Slurm for the sharded-sweep test
+  time                        # benchmarks: GNU time for bench/runtime/startup_memory.sh (peak RSS)
 )
 
 missing=()

@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
     if (only && *only && std::string(only) != name) continue;
     const io::Scenario sc = io::loadScenario(dir + name + ".scenario.yaml");
     const runtime::OccupancyGrid grid = io::loadMap(sc.map_path);
-    planner.footprintsFor(grid);
+    planner.prepareMap(grid);
     std::mt19937 rng(seed * 7919u + static_cast<unsigned>(rows.size()));
     std::uniform_real_distribution<double> U(-1.0, 1.0);
     const runtime::GoalPose goal{sc.goal.x, sc.goal.y, sc.goal.heading, sc.goal.steering};

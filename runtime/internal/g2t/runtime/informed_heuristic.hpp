@@ -52,6 +52,7 @@
 #include "g2t/runtime/lattice_state.hpp"
 #include "g2t/runtime/obstacle_field.hpp"
 #include "g2t/runtime/occupancy_grid.hpp"
+#include "g2t/runtime/planner_options.hpp"
 #include "g2t/runtime/primitive_set.hpp"
 #include "g2t/schema/library.hpp"
 
@@ -78,6 +79,7 @@ class DirectionalBound {
   /// switch cost, which D_u then includes.
   double estimate(const LatticeState& from, const LatticeState& goal, int arrival = 0, int last = 0) const;
   int directions() const { return k_; }
+  std::size_t memoryBytes() const { return d_.capacity() * sizeof(float); }
 
  private:
   int k_ = 0, starts_ = 0, alphas_ = 0;
@@ -89,36 +91,49 @@ class DirectionalBound {
   std::vector<float> d_;
 };
 
-/// Tunables of InformedHeuristic. Both bounds are admissible, so the defaults turn them on; turning one
-/// off only serves comparisons (it can only increase expansions).
-struct InformedHeuristicOptions {
-  bool heading_bound = true;
-  bool obstacle_distance = true;
-  /// Directions of the directional bound; 0 turns it off. Each estimate takes the max over all of them
-  /// (one dot product and one look-up each), so more directions give a slightly tighter bound (the best
-  /// u is the direction to the goal) for a linearly growing cost per estimate. 16 (22.5 degrees): the
-  /// bound at the best of 16 is within cos(11.25 deg) = 98% of the distance term at the exact direction.
-  int directions = 16;
-  /// Coarsening c of the obstacle field (obstacle_field.hpp): vertices every c-th lattice point. The
-  /// per-goal cost falls by c^2, the bound loses at most c r sqrt 2 and walls thinner than c r no longer
-  /// block it (nor seal a region off). Measured on the paper maps (r = 0.5 m), per-goal field time
-  /// c = 1: 1.1-1.9 ms, 2: 0.24-0.39 ms, 4: 0.06-0.12 ms, with the same expansions (the lateral and
-  /// directional bounds carry those scenarios). 2 (1 m cells): a quarter of the time, and walls of 1 m
-  /// and more still block.
-  int obstacle_coarsening = 2;
-  /// Cross offsets P (cells) of the lateral bound (lateral_bound.hpp); 0 turns it off. Trade-off: memory
-  /// (classes^2 x 3 x (2P + 1) floats) and construction time grow linearly with P; offsets beyond P get
-  /// the bound of offset P. Measured on the paper library (r = 0.5 m; expansions open area / reverse
-  /// parking / parking lot): P = 12: 143 / 235 / 5564, 32: 111 / 168 / 836, 48: 81 / 111 / 310,
-  /// 64: 53 / 77 / 122, 96: 49 / 74 / 121. 64 cells (32 m) is where it levels off: 3.4 MB, ~0.2 s of
-  /// Planner construction.
-  int lateral_offset_cells = 64;
-  /// Worker threads for constructing the directional and lateral bounds (0: one per hardware thread);
-  /// the bounds are the same for any count. 1 keeps the constructor on the calling thread.
-  int construction_threads = 0;
-  /// Goal arrival restriction (item 4; needs the directional bound and a checker in prepare()): ~100
-  /// collision checks per goal, worth it whenever obstacles decide how the goal must be entered.
-  bool goal_arrival = true;
+/// The per-library part of InformedHeuristic: the base estimate (look-up table or Euclidean), the heading,
+/// directional and lateral bounds, built once. Immutable after construction: any number of
+/// InformedHeuristics (one per planning thread) may read one InformedBounds at once. `base` (and `set`)
+/// must outlive it.
+class InformedBounds {
+ public:
+  InformedBounds(const schema::Library& lib, const Heuristic& base, const InformedHeuristicOptions& options = {});
+  /// With the directional and lateral bounds and the goal-arrival check (they need the motion set).
+  InformedBounds(const PrimitiveSet& set, const Heuristic& base, const InformedHeuristicOptions& options = {});
+
+  /// max(base, heading, directional, lateral) from `from` (reached by a motion of direction `last`) to
+  /// `goal` under arrival restriction `arrival` (0 any, 1 forward, 2 backward; 3 none free is the
+  /// caller's); the map-free part of InformedHeuristic::estimateAfter.
+  double estimate(const LatticeState& from, int last, const LatticeState& goal, int arrival) const;
+  /// Goal arrival (item 4): 0 any, 1 only forward, 2 only backward, 3 none of the motions into `goal` is
+  /// free on `checker`'s map. 0 without a motion set.
+  int goalArrival(const CollisionChecker& checker, const LatticeState& goal) const;
+
+  const InformedHeuristicOptions& options() const { return options_; }
+  double headingRate() const { return kappa_; }
+  double scale() const { return scale_; }
+  double resolution() const { return resolution_; }
+  /// The obstacle bound's precondition: the trailer axle lies inside the trailer rectangle.
+  bool axleInsideTrailer() const { return axle_inside_trailer_; }
+  /// Heap memory of the bounds (heading, directional and lateral tables), bytes.
+  std::size_t memoryBytes() const;
+
+ private:
+  const Heuristic* base_;
+  const LookupTableHeuristic* table_ = nullptr;  // base_ when it is the look-up table
+  double exact_below_ = 0.0;  // table values below this are exact free-space optima (cap, shrunk)
+  InformedHeuristicOptions options_;
+  double scale_;             // min(1, backward_factor)
+  double resolution_;        // lattice resolution, m
+  double heading_factor_;    // scale / kappa_max, m per rad (0 if unusable)
+  double kappa_;
+  bool axle_inside_trailer_;  // precondition of the obstacle bound
+  std::vector<double> heading_angles_;
+  int headings_ = 0;
+  std::vector<double> heading_bound_;  // [from heading][goal heading], m; empty when off
+  std::unique_ptr<DirectionalBound> directional_;
+  std::unique_ptr<LateralBound> lateral_;
+  const PrimitiveSet* set_ = nullptr;  // for the arrival check; null with the Library-only constructor
 };
 
 /// max(base estimate, heading bound, directional bound, lateral bound, obstacle distance) - the planner's
@@ -127,12 +142,15 @@ struct InformedHeuristicOptions {
 /// a value below its cost cap - the exact free-space optimum - the free-space bounds (Euclid, heading,
 /// directional) cannot add to it and are skipped: inside the window an estimate is one table read plus
 /// the field. prepare() computes the obstacle field for one (map, goal); estimate() for any other goal
-/// ignores the field. Not thread-safe across prepare().
+/// ignores the field. Thread safety: the per-library bounds (InformedBounds) may be shared; the
+/// per-(map, goal) state here may not - one InformedHeuristic per thread.
 class InformedHeuristic final : public Heuristic {
  public:
+  /// Builds and owns its bounds (InformedBounds with the same arguments).
   InformedHeuristic(const schema::Library& lib, const Heuristic& base, const InformedHeuristicOptions& options = {});
-  /// With the directional bound (needs the search's motion set).
   InformedHeuristic(const PrimitiveSet& set, const Heuristic& base, const InformedHeuristicOptions& options = {});
+  /// Reads shared bounds (which must outlive this object); options are bounds.options().
+  explicit InformedHeuristic(const InformedBounds& bounds);
 
   /// (Re)computes the obstacle field for `goal` on `grid` unless it is already the cached one (same grid
   /// contents, geometry and goal position), and - with `checker` (for `grid`) - the goal's arrival
@@ -154,28 +172,16 @@ class InformedHeuristic final : public Heuristic {
     arrival_for_goal_ = false;
   }
 
-  double headingRate() const { return kappa_; }
+  double headingRate() const { return bounds_->headingRate(); }
   const ObstacleDistanceField& field() const { return field_; }
+  const InformedBounds& bounds() const { return *bounds_; }
+  /// Heap memory of the per-(map, goal) state (obstacle field), bytes; the bounds are not included.
+  std::size_t memoryBytes() const { return field_.memoryBytes(); }
 
  private:
-  const Heuristic* base_;
-  const LookupTableHeuristic* table_ = nullptr;  // base_ when it is the look-up table
-  double exact_below_ = 0.0;  // table values below this are exact free-space optima (cap, shrunk)
-  InformedHeuristicOptions options_;
-  double scale_;             // min(1, backward_factor)
-  double resolution_;        // lattice resolution, m
-  double heading_factor_;    // scale / kappa_max, m per rad (0 if unusable)
-  double kappa_;
-  bool axle_inside_trailer_;  // precondition of the obstacle bound
-  std::vector<double> heading_angles_;
-  int headings_ = 0;
-  std::vector<double> heading_bound_;  // [from heading][goal heading], m; empty when off
-  std::unique_ptr<DirectionalBound> directional_;
-  std::unique_ptr<LateralBound> lateral_;
+  std::unique_ptr<InformedBounds> owned_;  // set by the owning constructors
+  const InformedBounds* bounds_;
   ObstacleDistanceField field_;
-  // Goal arrival (item 4): 0 any, 1 only forward, 2 only backward, 3 none (no motion into the goal is free).
-  int goalArrival(const CollisionChecker& checker, const LatticeState& goal) const;
-  const PrimitiveSet* set_ = nullptr;  // for the arrival check; null with the Library-only constructor
   int arrival_ = 0;
   bool arrival_for_goal_ = false;
   LatticeState arrival_goal_{};

@@ -464,7 +464,7 @@ bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<
 RefinedPlan planAndRefine(runtime::Planner& planner, Refiner* refiner, const runtime::OccupancyGrid& grid,
                           const runtime::VehicleState& start, const runtime::GoalPose& goal) {
   RefinedPlan out;
-  const model::VehicleParams& veh = planner.primitives().library().vehicle;
+  const model::VehicleParams& veh = planner.context().library().vehicle;
   if (std::string p = runtime::startStateProblem(start, veh); !p.empty()) {
     out.status = "invalid_start";
     out.reason = p;

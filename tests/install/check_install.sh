@@ -18,7 +18,7 @@ if ldd "$work/build/consumer" | grep -Ei 'ipopt|tbb|yaml|mumps'; then fail "the 
 grep -Eiq 'ipopt|tbb|yaml' "$work/prefix/lib/cmake/g2t/g2tTargets.cmake" && fail "exported runtime targets mention factory or io dependencies"
 # The installed runtime headers are the public API only.
 installed="$(cd "$work/prefix/include/g2t/runtime" && ls | sort | xargs)"
-expected="lattice_state.hpp library_loader.hpp library_validation.hpp occupancy_grid.hpp path.hpp plan_status.hpp planner.hpp planner_options.hpp"
+expected="lattice_state.hpp library_loader.hpp library_validation.hpp occupancy_grid.hpp path.hpp plan_status.hpp planner.hpp planner_options.hpp vehicle_state.hpp"
 [ "$installed" = "$expected" ] || fail "installed runtime headers: $installed (expected: $expected)"
 
 # A scenario on a 36 m x 20 m map of 0.1 m cells, origin off the lattice, with a wall the rig must pass.
@@ -31,7 +31,7 @@ awk 'BEGIN { w = 360; h = 200; print "P2"; print w, h; print 255;
 printf 'image: map.pgm\nresolution: 0.1\norigin: [0.03, -0.04, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n' > "$work/map.yaml"
 printf 'name: wall_gap\nmap: map.yaml\nstart: {x: 4.0, y: 10.0, heading: 0, steering: 0}\ngoal: {x: 22.0, y: 10.0, heading: 0, steering: 0}\n' \
   > "$work/wall_gap.scenario.yaml"
-reference="$("$lattice_plan" --library "$work/lib.h5" "$work/wall_gap.scenario.yaml")" || fail "lattice-plan failed: $reference"
+reference="$("$lattice_plan" --no-refine --library "$work/lib.h5" "$work/wall_gap.scenario.yaml")" || fail "lattice-plan failed: $reference"
 got="$("$work/build/consumer_io" "$work/lib.h5" "$work/wall_gap.scenario.yaml")" || fail "consumer_io failed: $got"
 want="$(sed -E 's/.*status ([a-z_]+), cost ([0-9.]+),.* primitives ([0-9]+),.*/status \1 cost \2 primitives \3/' <<<"$reference")"
 [ "$got" = "$want" ] || fail "consumer_io printed '$got', lattice-plan '$want'"

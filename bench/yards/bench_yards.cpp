@@ -1,0 +1,386 @@
+// bench_yards: the cluttered-yard benchmark (issue 15). For every yard class of the seeds file
+// (bench/yards/seeds.txt: "class base_seed count" lines) it generates the instances (yard_generator.hpp),
+// writes each as ROS map + scenario files and loads them back through the project's loaders, then plans
+// with
+//   ours      the default Planner (every admissible bound, lazy edges);
+//   paper     the paper's method: look-up table + straight line only, eager edge checks;
+//   reference on every --check-every'th instance: A* with the straight-line bound only, eager checks, no
+//             other bound, limits --check-limit-s / 1e8 expansions - an exhaustive search in the sense
+//             that it exhausts the reachable lattice before answering no_path and needs nothing but the
+//             straight line to be a lower bound.
+// and reports per class: instances, found / no_path / other, success rate on reachable instances
+// (reachable = some planner found a plan), median / p95 / max planning time (search + per-goal
+// heuristic preparation; the per-map checker is reported apart) and expansions over found instances,
+// the time to decide no_path, the ratio ours / paper on instances both found (median and p95 of the
+// per-instance ratio), and the reference check (outcomes agree, costs equal within 1e-6).
+//
+// Usage: bench_yards [--library F] [--seeds F] [--classes a,b] [--count N] [--check-every K]
+//        [--check-limit-s S] [--paper-every K] [--paper-limit-s S] [--files DIR] [--generate-only]
+//        [--md F] [--csv F] [--instances-csv F]
+// Exit status: 0 when every checked outcome agrees, 1 on a disagreement, 2 on bad arguments / input.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "g2t/io/map_loader.hpp"
+#include "g2t/io/scenario_loader.hpp"
+#include "g2t/runtime/library_loader.hpp"
+#include "g2t/runtime/planner.hpp"
+#include "yard_generator.hpp"
+
+using namespace g2t;
+using runtime::PlanResult;
+using runtime::PlanStatus;
+using runtime::Planner;
+using runtime::PlannerOptions;
+
+namespace {
+
+struct Args {
+  std::string library = std::getenv("G2T_LIBRARY") && *std::getenv("G2T_LIBRARY") ? std::getenv("G2T_LIBRARY")
+                                                                                 : "/work/libs/paper.h5";
+  std::string seeds = std::string(G2T_SOURCE_DIR) + "/bench/yards/seeds.txt";
+  std::vector<std::string> classes;  // empty: all in the seeds file
+  int count = -1;                    // -1: the seeds file's
+  int check_every = 10;
+  double check_limit_s = 60.0;
+  int paper_every = 1;
+  double paper_limit_s = 10.0;
+  std::string files;  // empty: a temporary directory, removed at the end
+  bool generate_only = false;
+  std::string md, csv, instances_csv;
+};
+
+[[noreturn]] void usage(const std::string& msg) {
+  std::cerr << "bench_yards: " << msg << "\n"
+            << "usage: bench_yards [--library F] [--seeds F] [--classes a,b] [--count N] [--check-every K]\n"
+               "       [--check-limit-s S] [--paper-every K] [--paper-limit-s S] [--files DIR] [--generate-only]\n"
+               "       [--md F] [--csv F] [--instances-csv F]\n";
+  std::exit(2);
+}
+
+double number(const std::string& flag, const std::string& v, double lo) {
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end || !std::isfinite(d) || d < lo) usage(flag + " " + v + ": expected a number >= " + std::to_string(lo));
+  return d;
+}
+
+Args parse(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string f = argv[i];
+    auto val = [&]() -> std::string {
+      if (i + 1 >= argc) usage(f + " needs a value");
+      return argv[++i];
+    };
+    if (f == "--library") a.library = val();
+    else if (f == "--seeds") a.seeds = val();
+    else if (f == "--classes") {
+      std::stringstream ss(val());
+      for (std::string c; std::getline(ss, c, ',');) a.classes.push_back(c);
+    } else if (f == "--count") a.count = static_cast<int>(number(f, val(), 1));
+    else if (f == "--check-every") a.check_every = static_cast<int>(number(f, val(), 0));
+    else if (f == "--check-limit-s") a.check_limit_s = number(f, val(), 1e-3);
+    else if (f == "--paper-every") a.paper_every = static_cast<int>(number(f, val(), 0));
+    else if (f == "--paper-limit-s") a.paper_limit_s = number(f, val(), 1e-3);
+    else if (f == "--files") a.files = val();
+    else if (f == "--generate-only") a.generate_only = true;
+    else if (f == "--md") a.md = val();
+    else if (f == "--csv") a.csv = val();
+    else if (f == "--instances-csv") a.instances_csv = val();
+    else usage("unknown argument " + f);
+  }
+  return a;
+}
+
+struct SeedLine {
+  yards::YardClass cls;
+  uint64_t base;
+  int count;
+};
+
+std::vector<SeedLine> readSeeds(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) usage("seeds file " + path + " cannot be read");
+  std::vector<SeedLine> out;
+  std::string line;
+  for (int no = 1; std::getline(in, line); ++no) {
+    if (const auto h = line.find('#'); h != std::string::npos) line.erase(h);
+    std::stringstream ss(line);
+    std::string name, extra;
+    uint64_t base = 0;
+    int count = 0;
+    if (!(ss >> name)) continue;
+    if (!(ss >> base >> count) || (ss >> extra) || count < 1) {
+      usage(path + ":" + std::to_string(no) + ": expected 'class base_seed count' (count >= 1)");
+    }
+    try {
+      out.push_back({yards::parseYardClass(name), base, count});
+    } catch (const std::invalid_argument& e) {
+      usage(path + ":" + std::to_string(no) + ": " + e.what());
+    }
+  }
+  return out;
+}
+
+struct Run {
+  PlanStatus status = PlanStatus::kNoPath;
+  double time_s = 0, cost = 0;
+  std::size_t expanded = 0;
+  bool ran = false;
+};
+
+struct Row {
+  std::string name;
+  yards::YardClass cls = yards::YardClass::kRect5;
+  uint64_t seed = 0;
+  double occupied = 0;
+  bool by_construction = false;
+  double map_s = 0;
+  Run ours, paper, ref;
+};
+
+Run planOnce(Planner& p, const runtime::OccupancyGrid& grid, const io::Scenario& sc) {
+  p.checkerFor(grid);
+  p.forgetGoalCache();
+  const runtime::ContinuousState s{sc.start.x, sc.start.y, sc.start.heading, sc.start.steering};
+  const runtime::ContinuousState g{sc.goal.x, sc.goal.y, sc.goal.heading, sc.goal.steering};
+  const PlanResult r = p.plan(grid, s, g);
+  Run run;
+  run.ran = true;
+  run.status = r.status;
+  run.time_s = r.stats.time_s + r.heuristic_prepare_s;
+  run.cost = r.cost;
+  run.expanded = r.stats.expanded;
+  return run;
+}
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(std::floor(pos));
+  const double f = pos - static_cast<double>(i);
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+std::string fmt(double v, int digits = 1) {
+  if (std::isnan(v)) return "n/a";
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+
+PlannerOptions paperOptions(double limit_s) {
+  PlannerOptions o;
+  o.lazy_edges = false;
+  o.informed.heading_bound = false;
+  o.informed.obstacle_distance = false;
+  o.informed.directions = 0;
+  o.informed.lateral_offset_cells = 0;
+  o.informed.goal_arrival = false;
+  o.limits.max_time_s = limit_s;
+  o.limits.max_expansions = 100'000'000;
+  o.limits.max_states = 60'000'000;
+  return o;
+}
+
+void writeOut(const std::string& path, const std::string& text) {
+  if (path.empty()) return;
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream o(tmp);
+    o << text;
+    if (!o) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args args = parse(argc, argv);
+  std::vector<SeedLine> seeds = readSeeds(args.seeds);
+  if (!args.classes.empty()) {
+    std::vector<SeedLine> keep;
+    for (const std::string& c : args.classes) {
+      yards::YardClass k;
+      try {
+        k = yards::parseYardClass(c);
+      } catch (const std::invalid_argument& e) {
+        usage(std::string("--classes: ") + e.what());
+      }
+      bool found = false;
+      for (const SeedLine& s : seeds) if (s.cls == k) keep.push_back(s), found = true;
+      if (!found) usage("--classes: " + c + " has no line in " + args.seeds);
+    }
+    seeds = keep;
+  }
+  if (!std::filesystem::exists(args.library)) usage("library " + args.library + " not found (--library or G2T_LIBRARY)");
+  const schema::Library lib = runtime::loadLibrary(args.library);
+  const auto t_con = std::chrono::steady_clock::now();
+  Planner ours(lib);
+  const double construct_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_con).count();
+  Planner paper(lib, paperOptions(args.paper_limit_s));
+  PlannerOptions ref_opt = paperOptions(args.check_limit_s);
+  ref_opt.use_lookup_table = false;
+  Planner reference(lib, ref_opt);
+
+  yards::YardOptions yopt;
+  const runtime::OccupancyGrid probe(4, 4, yopt.resolution_m, 0.0, 0.0, std::vector<uint8_t>(16, 0));
+  const yards::YardGenerator gen(ours.primitives(), ours.footprintsFor(probe), yopt);
+
+  std::filesystem::path dir = args.files;
+  const bool temp_dir = dir.empty();
+  if (temp_dir) {
+    dir = std::filesystem::temp_directory_path() / ("g2t_yards_" + std::to_string(::getpid()));
+  }
+  std::vector<Row> rows;
+  int disagreements = 0;
+  for (const SeedLine& sl : seeds) {
+    const int n = args.count > 0 ? args.count : sl.count;
+    for (int i = 0; i < n; ++i) {
+      const uint64_t seed = yards::instanceSeed(sl.base, i);
+      const yards::YardInstance y = gen.make(sl.cls, seed);
+      const std::string sc_path = yards::writeYard(y, dir.string());
+      if (args.generate_only) continue;
+      const io::Scenario sc = io::loadScenario(sc_path);
+      const runtime::OccupancyGrid grid = io::loadMap(sc.map_path);
+      if (grid.contentHash() != y.grid.contentHash()) {
+        std::cerr << "bench_yards: " << sc.map_path << " does not load back to the generated map\n";
+        return 1;
+      }
+      Row row;
+      row.name = y.name;
+      row.cls = y.cls;
+      row.seed = seed;
+      row.occupied = y.occupied_fraction;
+      row.by_construction = y.unreachable_by_construction;
+      const auto t_map = std::chrono::steady_clock::now();
+      ours.checkerFor(grid);
+      row.map_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_map).count();
+      row.ours = planOnce(ours, grid, sc);
+      if (args.paper_every > 0 && i % args.paper_every == 0) row.paper = planOnce(paper, grid, sc);
+      if (args.check_every > 0 && i % args.check_every == 0) {
+        row.ref = planOnce(reference, grid, sc);
+        const bool decided = row.ref.status == PlanStatus::kFound || row.ref.status == PlanStatus::kNoPath;
+        if (decided && (row.ref.status != row.ours.status ||
+                        (row.ref.status == PlanStatus::kFound && std::abs(row.ref.cost - row.ours.cost) > 1e-6))) {
+          ++disagreements;
+          std::cerr << "bench_yards: " << y.name << ": ours " << runtime::toString(row.ours.status) << " cost "
+                    << row.ours.cost << ", reference " << runtime::toString(row.ref.status) << " cost "
+                    << row.ref.cost << "\n";
+        }
+      }
+      std::fprintf(stderr, "%-24s ours %-13s %8.1f ms %7zu exp | paper %-13s %8.1f ms %8zu exp%s\n", y.name.c_str(),
+                   runtime::toString(row.ours.status), row.ours.time_s * 1e3, row.ours.expanded,
+                   row.paper.ran ? runtime::toString(row.paper.status) : "-", row.paper.time_s * 1e3,
+                   row.paper.expanded,
+                   row.ref.ran ? (std::string(" | ref ") + runtime::toString(row.ref.status) + " " +
+                                  fmt(row.ref.time_s * 1e3) + " ms").c_str()
+                               : "");
+      rows.push_back(row);
+    }
+  }
+  if (temp_dir) std::filesystem::remove_all(dir);
+  if (args.generate_only) {
+    std::cout << "bench_yards: wrote the instances to " << dir.string() << "\n";
+    return 0;
+  }
+
+  // ---- per-class summary ----
+  std::ostringstream md, csv, inst;
+  const std::vector<std::string> head = {"class", "n", "found", "no_path", "other", "reachable found", "median ms",
+                                         "p95 ms", "max ms", "median exp", "p95 exp", "max exp", "no_path max ms",
+                                         "paper found", "paper median ms", "paper p95 ms", "time ours/paper median",
+                                         "time ours/paper p95", "exp ours/paper median", "checked", "agree"};
+  md << "|";
+  for (const auto& h : head) md << " " << h << " |";
+  md << "\n|";
+  for (std::size_t i = 0; i < head.size(); ++i) md << "---|";
+  md << "\n";
+  csv << "class,metric,value\n";
+  inst << "name,class,seed,occupied,map_ms,ours_status,ours_ms,ours_expanded,ours_cost,paper_status,paper_ms,"
+          "paper_expanded,paper_cost,ref_status,ref_ms,ref_cost\n";
+  for (const Row& r : rows) {
+    auto st = [](const Run& x) { return x.ran ? runtime::toString(x.status) : "-"; };
+    inst << r.name << "," << yards::toString(r.cls) << "," << r.seed << "," << fmt(r.occupied, 4) << ","
+         << fmt(r.map_s * 1e3, 2) << "," << st(r.ours) << "," << fmt(r.ours.time_s * 1e3, 3) << "," << r.ours.expanded
+         << "," << fmt(r.ours.cost, 6) << "," << st(r.paper) << "," << fmt(r.paper.time_s * 1e3, 3) << ","
+         << r.paper.expanded << "," << fmt(r.paper.cost, 6) << "," << st(r.ref) << "," << fmt(r.ref.time_s * 1e3, 3)
+         << "," << fmt(r.ref.cost, 6) << "\n";
+  }
+  for (const SeedLine& sl : seeds) {
+    std::vector<double> t, e, nt, ratio, eratio, pt;
+    int n = 0, found = 0, nopath = 0, other = 0, reachable = 0, checked = 0, agree = 0, pfound = 0;
+    for (const Row& r : rows) {
+      if (r.cls != sl.cls) continue;
+      ++n;
+      const bool reach = r.ours.status == PlanStatus::kFound || (r.paper.ran && r.paper.status == PlanStatus::kFound) ||
+                         (r.ref.ran && r.ref.status == PlanStatus::kFound);
+      reachable += reach;
+      if (r.ours.status == PlanStatus::kFound) {
+        ++found;
+        t.push_back(r.ours.time_s * 1e3);
+        e.push_back(static_cast<double>(r.ours.expanded));
+      } else if (r.ours.status == PlanStatus::kNoPath) {
+        ++nopath;
+        nt.push_back(r.ours.time_s * 1e3);
+      } else {
+        ++other;
+      }
+      if (r.paper.ran && r.paper.status == PlanStatus::kFound) {
+        ++pfound;
+        pt.push_back(r.paper.time_s * 1e3);
+        if (r.ours.status == PlanStatus::kFound) {
+          ratio.push_back(r.ours.time_s / std::max(r.paper.time_s, 1e-9));
+          eratio.push_back(static_cast<double>(std::max<std::size_t>(r.ours.expanded, 1)) /
+                           static_cast<double>(std::max<std::size_t>(r.paper.expanded, 1)));
+        }
+      }
+      if (r.ref.ran && (r.ref.status == PlanStatus::kFound || r.ref.status == PlanStatus::kNoPath)) {
+        ++checked;
+        agree += r.ref.status == r.ours.status &&
+                 (r.ref.status != PlanStatus::kFound || std::abs(r.ref.cost - r.ours.cost) <= 1e-6);
+      }
+    }
+    const std::string name = yards::toString(sl.cls);
+    const std::vector<std::string> cells = {
+        name, std::to_string(n), std::to_string(found), std::to_string(nopath), std::to_string(other),
+        std::to_string(found) + "/" + std::to_string(reachable), fmt(quantile(t, 0.5), 2), fmt(quantile(t, 0.95), 1),
+        fmt(t.empty() ? std::nan("") : *std::max_element(t.begin(), t.end()), 1), fmt(quantile(e, 0.5), 0),
+        fmt(quantile(e, 0.95), 0), fmt(e.empty() ? std::nan("") : *std::max_element(e.begin(), e.end()), 0),
+        fmt(nt.empty() ? std::nan("") : *std::max_element(nt.begin(), nt.end()), 1), std::to_string(pfound),
+        fmt(quantile(pt, 0.5), 1), fmt(quantile(pt, 0.95), 1), fmt(quantile(ratio, 0.5), 3), fmt(quantile(ratio, 0.95), 3),
+        fmt(quantile(eratio, 0.5), 4), std::to_string(checked), std::to_string(agree)};
+    md << "|";
+    for (const auto& c : cells) md << " " << c << " |";
+    md << "\n";
+    for (std::size_t i = 1; i < head.size(); ++i) csv << name << "," << head[i] << "," << cells[i] << "\n";
+  }
+  md << "\nPlanning time = search + per-goal heuristic preparation (the per-map checker and field masks are "
+        "apart; median per map "
+     << fmt(quantile([&] { std::vector<double> v; for (const Row& r : rows) v.push_back(r.map_s * 1e3); return v; }(), 0.5), 1)
+     << " ms). Planner construction " << fmt(construct_s * 1e3, 0) << " ms. Paper's method limit " << args.paper_limit_s
+     << " s, reference limit " << args.check_limit_s << " s. Disagreements with the reference: " << disagreements
+     << ".\n";
+  std::cout << md.str();
+  writeOut(args.md, md.str());
+  writeOut(args.csv, csv.str());
+  writeOut(args.instances_csv, inst.str());
+  return disagreements == 0 ? 0 : 1;
+}

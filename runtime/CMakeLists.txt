@@ -12,6 +12,7 @@ add_library(g2t_runtime
   src/collision_checker.cpp
   src/heuristic.cpp
   src/obstacle_field.cpp
+  src/axle_clearance.cpp
   src/informed_heuristic.cpp
   src/lateral_bound.cpp
   src/lookup_heuristic.cpp

@@ -4,10 +4,11 @@
 // with
 //   ours      the default Planner (every admissible bound, lazy edges);
 //   paper     the paper's method: look-up table + straight line only, eager edge checks;
-//   reference on every --check-every'th instance: A* with the straight-line bound only, eager checks, no
-//             other bound, limits --check-limit-s / 1e8 expansions - an exhaustive search in the sense
-//             that it exhausts the reachable lattice before answering no_path and needs nothing but the
-//             straight line to be a lower bound.
+//   reference on every --check-every'th instance: the paper's method again with a large limit
+//             (--check-limit-s, 1e8 expansions): none of the informed bounds under test, so its found /
+//             no_path (it exhausts the reachable lattice first) and its optimal cost check ours. (A
+//             straight-line-only A* - the plain exhaustive search - hits even a 60 s limit on most of these
+//             200 m maps.)
 // and reports per class: instances, found / no_path / other, success rate on reachable instances
 // (reachable = some planner found a plan), median / p95 / max planning time (search + per-goal
 // heuristic preparation; the per-map checker is reported apart) and expansions over found instances,
@@ -236,9 +237,7 @@ int main(int argc, char** argv) {
   Planner ours(lib);
   const double construct_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_con).count();
   Planner paper(lib, paperOptions(args.paper_limit_s));
-  PlannerOptions ref_opt = paperOptions(args.check_limit_s);
-  ref_opt.use_lookup_table = false;
-  Planner reference(lib, ref_opt);
+  Planner reference(lib, paperOptions(args.check_limit_s));
 
   yards::YardOptions yopt;
   const runtime::OccupancyGrid probe(4, 4, yopt.resolution_m, 0.0, 0.0, std::vector<uint8_t>(16, 0));

@@ -2,6 +2,7 @@
 
 #include "g2t/runtime/collision_checker.hpp"
 #include "g2t/runtime/lookup_heuristic.hpp"
+#include "axle_clearance.hpp"
 #include "float_bounds.hpp"
 #include "parallel_for.hpp"
 
@@ -61,6 +62,7 @@ InformedHeuristic::InformedHeuristic(const schema::Library& lib, const Heuristic
   }
   const model::BodyRect& t = lib.vehicle.footprint.trailer;
   axle_inside_trailer_ = t.x_min <= 0.0 && t.x_max >= 0.0 && t.width > 0.0;
+  if (options_.axle_clearance) clearance_ = std::make_unique<detail::AxleClearanceMap>(t);
   table_ = dynamic_cast<const LookupTableHeuristic*>(&base);
   exact_below_ = table_ ? table_->costCap() * (1.0 - 1e-6) : 0.0;
 }
@@ -76,6 +78,8 @@ InformedHeuristic::InformedHeuristic(const PrimitiveSet& set, const Heuristic& b
   }
   set_ = &set;
 }
+
+InformedHeuristic::~InformedHeuristic() = default;
 
 DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int threads) : k_(directions) {
   if (threads <= 0) threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -210,12 +214,19 @@ int InformedHeuristic::goalArrival(const CollisionChecker& checker, const Lattic
   return 3;
 }
 
-void InformedHeuristic::prepareMap(const OccupancyGrid& grid) {
-  if (options_.obstacle_distance && axle_inside_trailer_) field_.prepareMap(grid, resolution_, options_.obstacle_coarsening);
+const OccupancyGrid& InformedHeuristic::fieldGrid(const OccupancyGrid& grid, const CollisionChecker* checker) {
+  if (clearance_ && checker && &checker->grid() == &grid) return clearance_->prepare(*checker);
+  return grid;
+}
+
+void InformedHeuristic::prepareMap(const OccupancyGrid& grid, const CollisionChecker* checker) {
+  if (options_.obstacle_distance && axle_inside_trailer_) {
+    field_.prepareMap(fieldGrid(grid, checker), resolution_, options_.obstacle_coarsening);
+  }
 }
 
 bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& goal, const CollisionChecker* checker) {
-  const uint64_t hash = grid.contentHash();
+  uint64_t hash = grid.contentHash();
   if (!checker || !options_.goal_arrival) {
     arrival_for_goal_ = false;
   } else if (!(arrival_for_goal_ && goal == arrival_goal_ && checker == arrival_checker_ && hash == arrival_grid_hash_)) {
@@ -229,8 +240,10 @@ bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& g
     field_for_goal_ = false;
     return false;
   }
+  const OccupancyGrid& fgrid = fieldGrid(grid, checker);
+  hash = fgrid.contentHash();
   if (field_for_goal_ && hash == field_grid_hash_ && goal.x == field_goal_.x && goal.y == field_goal_.y) return false;
-  field_for_goal_ = field_.compute(grid, resolution_, scale_, goal.x, goal.y, options_.obstacle_coarsening);
+  field_for_goal_ = field_.compute(fgrid, resolution_, scale_, goal.x, goal.y, options_.obstacle_coarsening);
   field_grid_hash_ = hash;
   field_goal_ = goal;
   return true;

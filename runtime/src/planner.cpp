@@ -58,7 +58,7 @@ const CollisionChecker& Planner::checkerFor(const OccupancyGrid& grid) {
     checker_grid_ = &grid;
     checker_cells_ = grid.cells().data();
     checker_hash_ = hash;
-    heuristic_->prepareMap(grid);
+    heuristic_->prepareMap(grid, checker_.get());
     last_map_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   return *checker_;

@@ -13,7 +13,7 @@ g2t_add_test(test_runtime_footprint
 # The footprint build's internal pieces (runtime/src/footprint_*.hpp, rasterize.hpp) are tested directly.
 target_include_directories(test_runtime_footprint PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 g2t_add_test(test_runtime_search
-  SOURCES test_heuristic.cpp test_lateral_bound.cpp test_astar.cpp
+  SOURCES test_heuristic.cpp test_lateral_bound.cpp test_astar.cpp test_yard_bounds.cpp
   LIBS g2t_runtime g2t_runtime_testing)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)

@@ -59,6 +59,9 @@ namespace g2t::runtime {
 
 class CollisionChecker;
 class LookupTableHeuristic;
+namespace detail {
+class AxleClearanceMap;  // runtime/src/axle_clearance.hpp
+}
 
 /// kappa_max of the library's (non-reduced) primitives, rad per metre of trailer path; 0 when no
 /// primitive turns; +infinity if a primitive turns with zero length (the bound is then useless).
@@ -119,6 +122,12 @@ struct InformedHeuristicOptions {
   /// Goal arrival restriction (item 4; needs the directional bound and a checker in prepare()): ~100
   /// collision checks per goal, worth it whenever obstacles decide how the goal must be entered.
   bool goal_arrival = true;
+  /// Obstacle field and its components on the map eroded by the largest disk about the trailer axle
+  /// inside the trailer (radius 1.3 m for the paper rig; runtime/src/axle_clearance.hpp): the axle cannot
+  /// come nearer to an obstacle, so gaps narrower than the trailer block the bound and prove goals behind
+  /// them unreachable. Needs the checker in prepareMap()/prepare() (the planner passes it); ~3 ms per
+  /// 800 x 800-cell map.
+  bool axle_clearance = true;
 };
 
 /// max(base estimate, heading bound, directional bound, lateral bound, obstacle distance) - the planner's
@@ -133,6 +142,7 @@ class InformedHeuristic final : public Heuristic {
   InformedHeuristic(const schema::Library& lib, const Heuristic& base, const InformedHeuristicOptions& options = {});
   /// With the directional bound (needs the search's motion set).
   InformedHeuristic(const PrimitiveSet& set, const Heuristic& base, const InformedHeuristicOptions& options = {});
+  ~InformedHeuristic() override;
 
   /// (Re)computes the obstacle field for `goal` on `grid` unless it is already the cached one (same grid
   /// contents, geometry and goal position), and - with `checker` (for `grid`) - the goal's arrival
@@ -140,8 +150,9 @@ class InformedHeuristic final : public Heuristic {
   bool prepare(const OccupancyGrid& grid, const LatticeState& goal, const CollisionChecker* checker = nullptr);
 
   /// The per-map part of prepare() (the obstacle field's masks and components) for `grid`, cached while
-  /// it is unchanged; the planner calls it with its other per-map work.
-  void prepareMap(const OccupancyGrid& grid);
+  /// it is unchanged; the planner calls it with its other per-map work. With `checker` (for `grid`) and
+  /// options.axle_clearance, on the map eroded about the trailer axle.
+  void prepareMap(const OccupancyGrid& grid, const CollisionChecker* checker = nullptr);
 
   double estimate(const LatticeState& from, const LatticeState& goal) const override;
   /// With the direction of the motion that reached `from` (the directional bound charges the switch).
@@ -173,6 +184,10 @@ class InformedHeuristic final : public Heuristic {
   std::unique_ptr<DirectionalBound> directional_;
   std::unique_ptr<LateralBound> lateral_;
   ObstacleDistanceField field_;
+  // Per library: the axle's clearance radius; per map: the eroded map (axle_clearance.hpp).
+  std::unique_ptr<detail::AxleClearanceMap> clearance_;
+  /// The map the obstacle field works on: the eroded one when available, else `grid`.
+  const OccupancyGrid& fieldGrid(const OccupancyGrid& grid, const CollisionChecker* checker);
   // Goal arrival (item 4): 0 any, 1 only forward, 2 only backward, 3 none (no motion into the goal is free).
   int goalArrival(const CollisionChecker& checker, const LatticeState& goal) const;
   const PrimitiveSet* set_ = nullptr;  // for the arrival check; null with the Library-only constructor

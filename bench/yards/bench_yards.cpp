@@ -17,7 +17,9 @@
 //
 // Usage: bench_yards [--library F] [--seeds F] [--classes a,b] [--count N] [--check-every K]
 //        [--check-limit-s S] [--paper-every K] [--paper-limit-s S] [--files DIR] [--generate-only]
-//        [--md F] [--csv F] [--instances-csv F]
+//        [--weight W] [--md F] [--csv F] [--instances-csv F]
+// --weight W runs ours in the bounded-suboptimal mode (cost <= W x optimum); the reference check then
+// accepts costs in [optimum, W x optimum].
 // Exit status: 0 when every checked outcome agrees, 1 on a disagreement, 2 on bad arguments / input.
 #include <algorithm>
 #include <chrono>
@@ -62,6 +64,7 @@ struct Args {
   double paper_limit_s = 10.0;
   std::string files;  // empty: a temporary directory, removed at the end
   bool generate_only = false;
+  double weight = 1.0;  // ours: PlannerOptions::suboptimality_bound
   std::string md, csv, instances_csv;
 };
 
@@ -69,7 +72,7 @@ struct Args {
   std::cerr << "bench_yards: " << msg << "\n"
             << "usage: bench_yards [--library F] [--seeds F] [--classes a,b] [--count N] [--check-every K]\n"
                "       [--check-limit-s S] [--paper-every K] [--paper-limit-s S] [--files DIR] [--generate-only]\n"
-               "       [--md F] [--csv F] [--instances-csv F]\n";
+               "       [--weight W] [--md F] [--csv F] [--instances-csv F]\n";
   std::exit(2);
 }
 
@@ -100,6 +103,7 @@ Args parse(int argc, char** argv) {
     else if (f == "--paper-limit-s") a.paper_limit_s = number(f, val(), 1e-3);
     else if (f == "--files") a.files = val();
     else if (f == "--generate-only") a.generate_only = true;
+    else if (f == "--weight") a.weight = number(f, val(), 1.0);
     else if (f == "--md") a.md = val();
     else if (f == "--csv") a.csv = val();
     else if (f == "--instances-csv") a.instances_csv = val();
@@ -170,6 +174,11 @@ Run planOnce(Planner& p, const runtime::OccupancyGrid& grid, const io::Scenario&
   return run;
 }
 
+/// Ours against the reference optimum: equal within 1e-6, or within [optimum, w x optimum] for w > 1.
+bool costAgrees(double ours, double optimum, double w) {
+  return ours >= optimum - 1e-6 && ours <= w * optimum + 1e-6;
+}
+
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return std::nan("");
   std::sort(v.begin(), v.end());
@@ -234,7 +243,9 @@ int main(int argc, char** argv) {
   if (!std::filesystem::exists(args.library)) usage("library " + args.library + " not found (--library or G2T_LIBRARY)");
   const schema::Library lib = runtime::loadLibrary(args.library);
   const auto t_con = std::chrono::steady_clock::now();
-  Planner ours(lib);
+  PlannerOptions ours_opt;
+  ours_opt.suboptimality_bound = args.weight;
+  Planner ours(lib, ours_opt);
   const double construct_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_con).count();
   Planner paper(lib, paperOptions(args.paper_limit_s));
   Planner reference(lib, paperOptions(args.check_limit_s));
@@ -278,7 +289,7 @@ int main(int argc, char** argv) {
         row.ref = planOnce(reference, grid, sc);
         const bool decided = row.ref.status == PlanStatus::kFound || row.ref.status == PlanStatus::kNoPath;
         if (decided && (row.ref.status != row.ours.status ||
-                        (row.ref.status == PlanStatus::kFound && std::abs(row.ref.cost - row.ours.cost) > 1e-6))) {
+                        (row.ref.status == PlanStatus::kFound && !costAgrees(row.ours.cost, row.ref.cost, args.weight)))) {
           ++disagreements;
           std::cerr << "bench_yards: " << y.name << ": ours " << runtime::toString(row.ours.status) << " cost "
                     << row.ours.cost << ", reference " << runtime::toString(row.ref.status) << " cost "
@@ -354,7 +365,7 @@ int main(int argc, char** argv) {
       if (r.ref.ran && (r.ref.status == PlanStatus::kFound || r.ref.status == PlanStatus::kNoPath)) {
         ++checked;
         agree += r.ref.status == r.ours.status &&
-                 (r.ref.status != PlanStatus::kFound || std::abs(r.ref.cost - r.ours.cost) <= 1e-6);
+                 (r.ref.status != PlanStatus::kFound || costAgrees(r.ours.cost, r.ref.cost, args.weight));
       }
     }
     const std::string name = yards::toString(sl.cls);
@@ -375,7 +386,8 @@ int main(int argc, char** argv) {
         "apart; median per map "
      << fmt(quantile([&] { std::vector<double> v; for (const Row& r : rows) v.push_back(r.map_s * 1e3); return v; }(), 0.5), 1)
      << " ms). Planner construction " << fmt(construct_s * 1e3, 0) << " ms. Paper's method limit " << args.paper_limit_s
-     << " s, reference limit " << args.check_limit_s << " s. Disagreements with the reference: " << disagreements
+     << " s, reference limit " << args.check_limit_s << " s. Ours with suboptimality bound " << args.weight
+     << ". Disagreements with the reference: " << disagreements
      << ".\n";
   std::cout << md.str();
   writeOut(args.md, md.str());

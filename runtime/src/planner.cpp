@@ -6,6 +6,7 @@
 #include <string>
 
 #include "g2t/runtime/lookup_heuristic.hpp"
+#include "weighted_heuristic.hpp"
 
 namespace g2t::runtime {
 
@@ -13,6 +14,13 @@ namespace {
 std::unique_ptr<Heuristic> makeHeuristic(const schema::Library& lib, bool use_table) {
   if (use_table && lib.heuristic) return std::make_unique<LookupTableHeuristic>(lib);
   return std::make_unique<EuclideanHeuristic>(lib);
+}
+std::unique_ptr<Heuristic> makeWeighted(const Heuristic& h, double w) {
+  if (!(std::isfinite(w) && w >= 1.0)) {
+    throw std::invalid_argument("planner: suboptimality_bound = " + std::to_string(w) + " must be finite and >= 1");
+  }
+  if (w == 1.0) return nullptr;
+  return std::make_unique<detail::WeightedHeuristic>(h, w);
 }
 }  // namespace
 
@@ -22,7 +30,8 @@ Planner::Planner(const schema::Library& lib, const PlannerOptions& options)
       set_(lib, options.validation),
       base_heuristic_(makeHeuristic(lib, options.use_lookup_table)),
       heuristic_(std::make_unique<InformedHeuristic>(set_, *base_heuristic_, options.informed)),
-      search_(set_, *heuristic_, options.limits) {
+      weighted_(makeWeighted(*heuristic_, options.suboptimality_bound)),
+      search_(set_, weighted_ ? *weighted_ : static_cast<const Heuristic&>(*heuristic_), options.limits) {
   search_.setLazy(options.lazy_edges);
   if (!(std::isfinite(options.path_spacing_m) && options.path_spacing_m > 0.0)) {
     throw std::invalid_argument("planner: path_spacing_m = " + std::to_string(options.path_spacing_m) +
@@ -75,6 +84,7 @@ PlanResult Planner::plan(const OccupancyGrid& grid, const ContinuousState& start
 
 PlanResult Planner::plan(const OccupancyGrid& grid, const LatticeState& start, const LatticeState& goal) {
   PlanResult r;
+  r.suboptimality_bound = options_.suboptimality_bound;
   r.start.state = start;
   r.goal.state = goal;
   const CollisionChecker& checker = checkerFor(grid);

@@ -74,6 +74,9 @@ void compare(const OccupancyGrid& grid, unsigned seed, int starts, int goals, in
   PlannerOptions fine_opt;
   fine_opt.informed.obstacle_coarsening = 1;
   Planner fine(sh.lib, fine_opt);
+  PlannerOptions w_opt;  // bounded-suboptimal mode
+  w_opt.suboptimality_bound = 1.5;
+  Planner weighted(sh.lib, w_opt);
   const CollisionChecker checker(ours.footprintsFor(grid), grid);
   const double r = sh.lib.lattice.resolution_m;
   const int ny = static_cast<int>(grid.height() * grid.resolution() / r);
@@ -85,6 +88,15 @@ void compare(const OccupancyGrid& grid, unsigned seed, int starts, int goals, in
     for (int gi = 0; gi < goals; ++gi) {
       const LatticeState goal = freeState(rng, checker, gx0, gx1, 0, ny);
       const auto it = dist.find({goal.x, goal.y, goal.heading, goal.alpha});
+      const PlanResult wr = weighted.plan(grid, start, goal);
+      EXPECT_EQ(wr.suboptimality_bound, 1.5);
+      if (it == dist.end()) {
+        EXPECT_EQ(wr.status, PlanStatus::kNoPath);
+      } else {
+        ASSERT_EQ(wr.status, PlanStatus::kFound);
+        EXPECT_LE(wr.cost, 1.5 * it->second + 1e-9) << "weighted A* beyond its bound";
+        EXPECT_GE(wr.cost, it->second - 1e-9);
+      }
       for (Planner* p : {&ours, &fine}) {
         const PlanResult res = p->plan(grid, start, goal);
         const double h = p->heuristic().estimate(start, goal);
@@ -96,6 +108,7 @@ void compare(const OccupancyGrid& grid, unsigned seed, int starts, int goals, in
         ASSERT_EQ(res.status, PlanStatus::kFound) << toString(res.status) << " seed " << seed;
         EXPECT_NEAR(res.cost, it->second, 1e-6) << (p == &ours ? "default" : "fine field") << " A* not optimal";
         EXPECT_LE(h, it->second + 1e-9) << "heuristic not admissible at the start";
+        EXPECT_EQ(res.suboptimality_bound, 1.0);
         ++n.found;
       }
     }
@@ -179,5 +192,13 @@ TEST(YardBounds, RoomBehindNarrowOpeningIsNoPathAtOnce) {
     } else {
       EXPECT_GT(found, 0);
     }
+  }
+}
+
+TEST(YardBounds, SuboptimalityBoundIsChecked) {
+  for (const double w : {0.99, 0.0, -1.0, std::nan(""), HUGE_VAL}) {
+    PlannerOptions o;
+    o.suboptimality_bound = w;
+    EXPECT_THROW(Planner(shared().lib, o), std::invalid_argument) << w;
   }
 }

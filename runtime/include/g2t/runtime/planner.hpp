@@ -38,6 +38,11 @@ struct PlannerOptions {
   /// Densest spacing of the output path's samples, m of trailer travel. 0.1 m: finer than any
   /// controller's look-ahead needs, and a 100 m plan is still only ~1000 samples.
   double path_spacing_m = 0.1;
+  /// w >= 1. 1 (default): A* returns the lattice optimum. Above 1: weighted A* (f = g + w h), which returns
+  /// a plan costing at most w x the optimum - PlanResult::suboptimality_bound reports w - and usually
+  /// expands far fewer states where obstacles force manoeuvres the bounds do not see (bench/README.md,
+  /// cluttered yards). no_path answers stay exact (the search still exhausts what it must).
+  double suboptimality_bound = 1.0;
 };
 
 struct PlanResult {
@@ -50,6 +55,7 @@ struct PlanResult {
   double footprint_build_s = 0.0;      ///< time spent (re)building the swept-footprint table, s
   double map_prepare_s = 0.0;          ///< time spent on a new map's collision checker and obstacle-field masks, s
   double heuristic_prepare_s = 0.0;    ///< time spent on the obstacle-distance field for a new (map, goal), s
+  double suboptimality_bound = 1.0;    ///< cost <= this x the lattice optimum (PlannerOptions::suboptimality_bound)
 };
 
 class Planner {
@@ -81,6 +87,7 @@ class Planner {
   PrimitiveSet set_;
   std::unique_ptr<Heuristic> base_heuristic_;
   std::unique_ptr<InformedHeuristic> heuristic_;
+  std::unique_ptr<Heuristic> weighted_;  // w x heuristic_ when suboptimality_bound > 1, else null
   std::unique_ptr<SweptFootprints> footprints_;
   std::unique_ptr<CollisionChecker> checker_;
   const OccupancyGrid* checker_grid_ = nullptr;

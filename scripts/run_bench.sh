@@ -6,6 +6,9 @@
 #      OCP solve, medians over repetitions;
 #   3. bench/factory factory_speedup: primitives and OCPs per second with 1 and all workers, beside a pure
 #      compute loop's speed-up (the machine's ceiling), and the per-OCP solve-time distribution;
+#   4. bench/yards bench_yards (issue 15): generated cluttered yards (bench/yards/seeds.txt, 7 classes x 100),
+#      ours beside the paper's method, outcomes checked on a subset; written to results/yards.md, .csv and
+#      yards_instances.csv (a table of its own, not folded into benchmark.md);
 # and folds everything (bench/report/make_report.py) into results/benchmark.md and results/benchmark.csv
 # (results/ is git-ignored), headed by the machine, the load average and the git revision.
 # Full run: about 25 min of both cores, most of it OMPL runs that hit their limit. Quick try (a minute
@@ -42,6 +45,13 @@
 #   G2T_FACTORY_WORKERS  [nproc] "all workers"
 #   G2T_FACTORY_REPEATS  [1] build pairs (1 worker, all workers); one pair of the paper library already
 #                        takes minutes; 3 gives medians robust to one disturbed build
+#   Cluttered yards (bench/yards; about 45 min of one core at the defaults, most of it the paper's method and
+#   the reference hitting their limits):
+#   G2T_YARDS_COUNT        [seeds file: 100] instances per class; 3 for a quick try
+#   G2T_YARDS_PAPER_EVERY  [5] the paper's method on every k-th instance (0: never)
+#   G2T_YARDS_PAPER_LIMIT  [5] s per paper-method plan
+#   G2T_YARDS_CHECK_EVERY  [25] the reference check on every k-th instance (0: never)
+#   G2T_YARDS_CHECK_LIMIT  [60] s per reference plan
 # Needs: cmake, a C++17 compiler, the project's dependencies, libbenchmark-dev, libompl-dev and python3
 # (scripts/setup.sh installs them).
 set -euo pipefail
@@ -87,10 +97,11 @@ if ! has_target peer_benchmark; then
       "libompl-dev (OMPL 1.5, headers in /usr/include/ompl-1.5, libompl.so): apt-get install libompl-dev" \
       "(scripts/setup.sh does), then run this again."
 fi
-for t in factory_speedup bench_ocp bench_runtime lattice-factory; do
+for t in factory_speedup bench_ocp bench_runtime lattice-factory bench_yards; do
   has_target "$t" || die "target $t is not configured in $build (see the cmake messages above)"
 done
-cmake --build "$build" -j "$jobs" --target peer_benchmark factory_speedup bench_runtime bench_ocp lattice-factory
+cmake --build "$build" -j "$jobs" --target peer_benchmark factory_speedup bench_runtime bench_ocp lattice-factory \
+  bench_yards
 
 if [ ! -f "$library" ]; then
   echo "run_bench: $library missing; building it with lattice-factory (configs/paper.yaml)"
@@ -121,6 +132,16 @@ echo "run_bench: factory_speedup $factory_config, 1 and $factory_workers workers
 "$build/bench/factory/factory_speedup" --config "$factory_config" --workers "$factory_workers" \
   --repeats "$factory_repeats" --csv "$raw/factory.csv" >"$raw/factory.md"
 
+# ---- 4. cluttered yards ----
+echo "run_bench: bench_yards (bench/yards/seeds.txt)"
+yards_args=(--library "$library" --paper-every "${G2T_YARDS_PAPER_EVERY:-5}" --paper-limit-s "${G2T_YARDS_PAPER_LIMIT:-5}"
+            --check-every "${G2T_YARDS_CHECK_EVERY:-25}" --check-limit-s "${G2T_YARDS_CHECK_LIMIT:-60}")
+if [ -n "${G2T_YARDS_COUNT:-}" ]; then yards_args+=(--count "$G2T_YARDS_COUNT"); fi
+mkdir -p "$results"
+"$build/bench/yards/bench_yards" "${yards_args[@]}" --md "$results/yards.md" --csv "$results/yards.csv" \
+  --instances-csv "$results/yards_instances.csv" 2>"$raw/yards.log" >/dev/null ||
+  die "bench_yards failed or found a disagreement with the reference (see $results/yards.md; log: G2T_RAW_DIR)"
+
 # ---- one report ----
 settings=(G2T_BENCH_REPS G2T_OMPL_RUNS G2T_OMPL_TIME_LIMIT G2T_OMPL_PLANNERS G2T_SCENARIOS G2T_OUR_TIME_LIMIT
           G2T_OMPL_STEP_M G2T_OMPL_CONTROL_M G2T_OMPL_GOAL_BIAS G2T_OMPL_SEED)
@@ -136,4 +157,4 @@ PYTHONDONTWRITEBYTECODE=1 python3 bench/report/make_report.py --peer-dir "$raw/p
   --micro-json "$raw/bench_runtime.json" --micro-json "$raw/bench_ocp.json" \
   --load "$load_at_start (script start), $load_at_measure (measurements start, after the build)" \
   --source "$source_rev" --dirty "$dirty" "${setting_args[@]}" --out-dir "$results" >/dev/null
-echo "run_bench: wrote $results/benchmark.md and $results/benchmark.csv"
+echo "run_bench: wrote $results/benchmark.md, $results/benchmark.csv and $results/yards.{md,csv}"

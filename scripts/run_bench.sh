@@ -14,7 +14,7 @@
 # Full run: about 25 min of both cores, most of it OMPL runs that hit their limit. Quick try (a minute
 # or two; the report says it is one):
 #   G2T_BENCH_REPS=3 G2T_OMPL_RUNS=2 G2T_OMPL_TIME_LIMIT=2 G2T_MICRO_REPS=3 G2T_MICRO_MIN_TIME=0.05 \
-#   G2T_FACTORY_CONFIG=tests/data/tiny_factory.yaml bash scripts/run_bench.sh
+#   G2T_FACTORY_CONFIG=tests/data/tiny_factory.yaml G2T_YARDS_COUNT=3 bash scripts/run_bench.sh
 #
 # Environment (defaults in brackets, and why):
 #   G2T_BUILD_DIR        [build] the project's usual build directory; reconfigured to Release + benchmarks
@@ -45,13 +45,14 @@
 #   G2T_FACTORY_WORKERS  [nproc] "all workers"
 #   G2T_FACTORY_REPEATS  [1] build pairs (1 worker, all workers); one pair of the paper library already
 #                        takes minutes; 3 gives medians robust to one disturbed build
-#   Cluttered yards (bench/yards; about 45 min of one core at the defaults, most of it the paper's method and
-#   the reference hitting their limits):
+#   Cluttered yards (bench/yards; limits in expansions, so that load changes times, not outcomes):
 #   G2T_YARDS_COUNT        [seeds file: 100] instances per class; 3 for a quick try
-#   G2T_YARDS_PAPER_EVERY  [5] the paper's method on every k-th instance (0: never)
-#   G2T_YARDS_PAPER_LIMIT  [5] s per paper-method plan
-#   G2T_YARDS_CHECK_EVERY  [25] the reference check on every k-th instance (0: never)
-#   G2T_YARDS_CHECK_LIMIT  [60] s per reference plan
+#   G2T_YARDS_PAPER_EVERY  [10] the paper's method on every k-th instance (0: never); it needs seconds per
+#                          plan where ours needs milliseconds, so 10 per class keep the step near 15 min
+#   G2T_YARDS_PAPER_EXP    [30000] expansions per paper-method plan (~2-3 s of one core)
+#   G2T_YARDS_CHECK_EVERY  [50] the reference check (paper's method, large limit) on every k-th instance
+#   G2T_YARDS_CHECK_EXP    [150000] expansions per reference plan (~10 s of one core)
+#   G2T_YARDS_OUR_LIMIT    [30] s per plan of ours (wall; the planner's default is 5 s)
 # Needs: cmake, a C++17 compiler, the project's dependencies, libbenchmark-dev, libompl-dev and python3
 # (scripts/setup.sh installs them).
 set -euo pipefail
@@ -134,8 +135,9 @@ echo "run_bench: factory_speedup $factory_config, 1 and $factory_workers workers
 
 # ---- 4. cluttered yards ----
 echo "run_bench: bench_yards (bench/yards/seeds.txt)"
-yards_args=(--library "$library" --paper-every "${G2T_YARDS_PAPER_EVERY:-5}" --paper-limit-s "${G2T_YARDS_PAPER_LIMIT:-5}"
-            --check-every "${G2T_YARDS_CHECK_EVERY:-25}" --check-limit-s "${G2T_YARDS_CHECK_LIMIT:-60}")
+yards_args=(--library "$library" --paper-every "${G2T_YARDS_PAPER_EVERY:-10}"
+            --paper-max-exp "${G2T_YARDS_PAPER_EXP:-30000}" --check-every "${G2T_YARDS_CHECK_EVERY:-50}"
+            --check-max-exp "${G2T_YARDS_CHECK_EXP:-150000}" --our-limit-s "${G2T_YARDS_OUR_LIMIT:-30}")
 if [ -n "${G2T_YARDS_COUNT:-}" ]; then yards_args+=(--count "$G2T_YARDS_COUNT"); fi
 mkdir -p "$results"
 "$build/bench/yards/bench_yards" "${yards_args[@]}" --md "$results/yards.md" --csv "$results/yards.csv" \

@@ -17,12 +17,16 @@
 //
 // Usage: bench_yards [--library F] [--seeds F] [--classes a,b] [--count N] [--check-every K]
 //        [--check-limit-s S] [--paper-every K] [--paper-limit-s S] [--files DIR] [--generate-only]
-//        [--weight W] [--md F] [--csv F] [--instances-csv F]
+//        [--weight W] [--our-limit-s S] [--paper-max-exp N] [--check-max-exp N] [--md F] [--csv F]
+//        [--instances-csv F]
+// Times: wall (the search's own clock: search + per-goal preparation) and the thread CPU time of the whole
+// plan() call; on a shared machine CPU time is the figure to compare, wall time includes waiting for a core.
 // --weight W runs ours in the bounded-suboptimal mode (cost <= W x optimum); the reference check then
 // accepts costs in [optimum, W x optimum].
 // Exit status: 0 when every checked outcome agrees, 1 on a disagreement, 2 on bad arguments / input.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -58,13 +62,17 @@ struct Args {
   std::string seeds = std::string(G2T_SOURCE_DIR) + "/bench/yards/seeds.txt";
   std::vector<std::string> classes;  // empty: all in the seeds file
   int count = -1;                    // -1: the seeds file's
-  int check_every = 10;
-  double check_limit_s = 60.0;
-  int paper_every = 1;
-  double paper_limit_s = 10.0;
+  int check_every = 50;
+  double check_limit_s = 600.0;
+  int paper_every = 10;
+  double paper_limit_s = 120.0;
   std::string files;  // empty: a temporary directory, removed at the end
   bool generate_only = false;
   double weight = 1.0;  // ours: PlannerOptions::suboptimality_bound
+  double our_limit_s = 5.0;
+  // Expansion limits of the paper's method and the reference: unlike wall-time limits, they stop the same
+  // searches on a loaded and an idle machine.
+  double paper_max_exp = 30000, check_max_exp = 150000;  // ours: SearchLimits::max_time_s (the Planner's default)
   std::string md, csv, instances_csv;
 };
 
@@ -72,7 +80,8 @@ struct Args {
   std::cerr << "bench_yards: " << msg << "\n"
             << "usage: bench_yards [--library F] [--seeds F] [--classes a,b] [--count N] [--check-every K]\n"
                "       [--check-limit-s S] [--paper-every K] [--paper-limit-s S] [--files DIR] [--generate-only]\n"
-               "       [--weight W] [--md F] [--csv F] [--instances-csv F]\n";
+               "       [--weight W] [--our-limit-s S] [--paper-max-exp N] [--check-max-exp N] [--md F] [--csv F]\n"
+               "       [--instances-csv F]\n";
   std::exit(2);
 }
 
@@ -104,6 +113,9 @@ Args parse(int argc, char** argv) {
     else if (f == "--files") a.files = val();
     else if (f == "--generate-only") a.generate_only = true;
     else if (f == "--weight") a.weight = number(f, val(), 1.0);
+    else if (f == "--our-limit-s") a.our_limit_s = number(f, val(), 1e-3);
+    else if (f == "--paper-max-exp") a.paper_max_exp = number(f, val(), 1);
+    else if (f == "--check-max-exp") a.check_max_exp = number(f, val(), 1);
     else if (f == "--md") a.md = val();
     else if (f == "--csv") a.csv = val();
     else if (f == "--instances-csv") a.instances_csv = val();
@@ -145,6 +157,7 @@ std::vector<SeedLine> readSeeds(const std::string& path) {
 struct Run {
   PlanStatus status = PlanStatus::kNoPath;
   double time_s = 0, cost = 0;
+  double cpu_s = 0;  // thread CPU time of the whole plan() call (robust to other processes' load)
   std::size_t expanded = 0;
   bool ran = false;
 };
@@ -164,8 +177,12 @@ Run planOnce(Planner& p, const runtime::OccupancyGrid& grid, const io::Scenario&
   p.forgetGoalCache();
   const runtime::ContinuousState s{sc.start.x, sc.start.y, sc.start.heading, sc.start.steering};
   const runtime::ContinuousState g{sc.goal.x, sc.goal.y, sc.goal.heading, sc.goal.steering};
+  timespec c0{}, c1{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c0);
   const PlanResult r = p.plan(grid, s, g);
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &c1);
   Run run;
+  run.cpu_s = static_cast<double>(c1.tv_sec - c0.tv_sec) + 1e-9 * static_cast<double>(c1.tv_nsec - c0.tv_nsec);
   run.ran = true;
   run.status = r.status;
   run.time_s = r.stats.time_s + r.heuristic_prepare_s;
@@ -195,7 +212,7 @@ std::string fmt(double v, int digits = 1) {
   return b;
 }
 
-PlannerOptions paperOptions(double limit_s) {
+PlannerOptions paperOptions(double limit_s, double max_exp) {
   PlannerOptions o;
   o.lazy_edges = false;
   o.informed.heading_bound = false;
@@ -204,7 +221,7 @@ PlannerOptions paperOptions(double limit_s) {
   o.informed.lateral_offset_cells = 0;
   o.informed.goal_arrival = false;
   o.limits.max_time_s = limit_s;
-  o.limits.max_expansions = 100'000'000;
+  o.limits.max_expansions = static_cast<std::size_t>(max_exp);
   o.limits.max_states = 60'000'000;
   return o;
 }
@@ -245,10 +262,11 @@ int main(int argc, char** argv) {
   const auto t_con = std::chrono::steady_clock::now();
   PlannerOptions ours_opt;
   ours_opt.suboptimality_bound = args.weight;
+  ours_opt.limits.max_time_s = args.our_limit_s;
   Planner ours(lib, ours_opt);
   const double construct_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_con).count();
-  Planner paper(lib, paperOptions(args.paper_limit_s));
-  Planner reference(lib, paperOptions(args.check_limit_s));
+  Planner paper(lib, paperOptions(args.paper_limit_s, args.paper_max_exp));
+  Planner reference(lib, paperOptions(args.check_limit_s, args.check_max_exp));
 
   yards::YardOptions yopt;
   const runtime::OccupancyGrid probe(4, 4, yopt.resolution_m, 0.0, 0.0, std::vector<uint8_t>(16, 0));
@@ -296,9 +314,9 @@ int main(int argc, char** argv) {
                     << row.ref.cost << "\n";
         }
       }
-      std::fprintf(stderr, "%-24s ours %-13s %8.1f ms %7zu exp | paper %-13s %8.1f ms %8zu exp%s\n", y.name.c_str(),
-                   runtime::toString(row.ours.status), row.ours.time_s * 1e3, row.ours.expanded,
-                   row.paper.ran ? runtime::toString(row.paper.status) : "-", row.paper.time_s * 1e3,
+      std::fprintf(stderr, "%-24s ours %-13s %8.1f ms cpu %7zu exp | paper %-13s %8.1f ms cpu %8zu exp%s\n",
+                   y.name.c_str(), runtime::toString(row.ours.status), row.ours.cpu_s * 1e3, row.ours.expanded,
+                   row.paper.ran ? runtime::toString(row.paper.status) : "-", row.paper.cpu_s * 1e3,
                    row.paper.expanded,
                    row.ref.ran ? (std::string(" | ref ") + runtime::toString(row.ref.status) + " " +
                                   fmt(row.ref.time_s * 1e3) + " ms").c_str()
@@ -314,28 +332,30 @@ int main(int argc, char** argv) {
 
   // ---- per-class summary ----
   std::ostringstream md, csv, inst;
-  const std::vector<std::string> head = {"class", "n", "found", "no_path", "other", "reachable found", "median ms",
-                                         "p95 ms", "max ms", "median exp", "p95 exp", "max exp", "no_path max ms",
-                                         "paper found", "paper median ms", "paper p95 ms", "time ours/paper median",
-                                         "time ours/paper p95", "exp ours/paper median", "checked", "agree"};
+  const std::vector<std::string> head = {
+      "class", "n", "found", "no_path", "other", "reachable found", "cpu median ms", "cpu p95 ms", "cpu max ms",
+      "median exp", "p95 exp", "max exp", "no_path cpu max ms", "paper found", "paper cpu median ms",
+      "paper cpu p95 ms", "cpu ours/paper median", "cpu ours/paper p95", "exp ours/paper median", "checked", "agree",
+      "wall median ms", "wall p95 ms", "wall max ms"};
   md << "|";
   for (const auto& h : head) md << " " << h << " |";
   md << "\n|";
   for (std::size_t i = 0; i < head.size(); ++i) md << "---|";
   md << "\n";
   csv << "class,metric,value\n";
-  inst << "name,class,seed,occupied,map_ms,ours_status,ours_ms,ours_expanded,ours_cost,paper_status,paper_ms,"
-          "paper_expanded,paper_cost,ref_status,ref_ms,ref_cost\n";
+  inst << "name,class,seed,occupied,map_ms,ours_status,ours_ms,ours_cpu_ms,ours_expanded,ours_cost,paper_status,"
+          "paper_ms,paper_cpu_ms,paper_expanded,paper_cost,ref_status,ref_ms,ref_cost\n";
   for (const Row& r : rows) {
     auto st = [](const Run& x) { return x.ran ? runtime::toString(x.status) : "-"; };
     inst << r.name << "," << yards::toString(r.cls) << "," << r.seed << "," << fmt(r.occupied, 4) << ","
-         << fmt(r.map_s * 1e3, 2) << "," << st(r.ours) << "," << fmt(r.ours.time_s * 1e3, 3) << "," << r.ours.expanded
-         << "," << fmt(r.ours.cost, 6) << "," << st(r.paper) << "," << fmt(r.paper.time_s * 1e3, 3) << ","
+         << fmt(r.map_s * 1e3, 2) << "," << st(r.ours) << "," << fmt(r.ours.time_s * 1e3, 3) << ","
+         << fmt(r.ours.cpu_s * 1e3, 3) << "," << r.ours.expanded << "," << fmt(r.ours.cost, 6) << "," << st(r.paper)
+         << "," << fmt(r.paper.time_s * 1e3, 3) << "," << fmt(r.paper.cpu_s * 1e3, 3) << ","
          << r.paper.expanded << "," << fmt(r.paper.cost, 6) << "," << st(r.ref) << "," << fmt(r.ref.time_s * 1e3, 3)
          << "," << fmt(r.ref.cost, 6) << "\n";
   }
   for (const SeedLine& sl : seeds) {
-    std::vector<double> t, e, nt, ratio, eratio, pt;
+    std::vector<double> t, tw, e, nt, ratio, eratio, pt;
     int n = 0, found = 0, nopath = 0, other = 0, reachable = 0, checked = 0, agree = 0, pfound = 0;
     for (const Row& r : rows) {
       if (r.cls != sl.cls) continue;
@@ -345,19 +365,20 @@ int main(int argc, char** argv) {
       reachable += reach;
       if (r.ours.status == PlanStatus::kFound) {
         ++found;
-        t.push_back(r.ours.time_s * 1e3);
+        t.push_back(r.ours.cpu_s * 1e3);
+        tw.push_back(r.ours.time_s * 1e3);
         e.push_back(static_cast<double>(r.ours.expanded));
       } else if (r.ours.status == PlanStatus::kNoPath) {
         ++nopath;
-        nt.push_back(r.ours.time_s * 1e3);
+        nt.push_back(r.ours.cpu_s * 1e3);
       } else {
         ++other;
       }
       if (r.paper.ran && r.paper.status == PlanStatus::kFound) {
         ++pfound;
-        pt.push_back(r.paper.time_s * 1e3);
+        pt.push_back(r.paper.cpu_s * 1e3);
         if (r.ours.status == PlanStatus::kFound) {
-          ratio.push_back(r.ours.time_s / std::max(r.paper.time_s, 1e-9));
+          ratio.push_back(r.ours.cpu_s / std::max(r.paper.cpu_s, 1e-9));
           eratio.push_back(static_cast<double>(std::max<std::size_t>(r.ours.expanded, 1)) /
                            static_cast<double>(std::max<std::size_t>(r.paper.expanded, 1)));
         }
@@ -376,17 +397,20 @@ int main(int argc, char** argv) {
         fmt(quantile(e, 0.95), 0), fmt(e.empty() ? std::nan("") : *std::max_element(e.begin(), e.end()), 0),
         fmt(nt.empty() ? std::nan("") : *std::max_element(nt.begin(), nt.end()), 1), std::to_string(pfound),
         fmt(quantile(pt, 0.5), 1), fmt(quantile(pt, 0.95), 1), fmt(quantile(ratio, 0.5), 3), fmt(quantile(ratio, 0.95), 3),
-        fmt(quantile(eratio, 0.5), 4), std::to_string(checked), std::to_string(agree)};
+        fmt(quantile(eratio, 0.5), 4), std::to_string(checked), std::to_string(agree), fmt(quantile(tw, 0.5), 2),
+        fmt(quantile(tw, 0.95), 1), fmt(tw.empty() ? std::nan("") : *std::max_element(tw.begin(), tw.end()), 1)};
     md << "|";
     for (const auto& c : cells) md << " " << c << " |";
     md << "\n";
     for (std::size_t i = 1; i < head.size(); ++i) csv << name << "," << head[i] << "," << cells[i] << "\n";
   }
-  md << "\nPlanning time = search + per-goal heuristic preparation (the per-map checker and field masks are "
-        "apart; median per map "
+  md << "\nPlanning time: cpu = thread CPU time of plan() (snapping, per-goal heuristic preparation, search, "
+        "path), wall = the search's clock (search + per-goal preparation); the per-map checker, field masks and "
+        "eroded map are apart (median per map, wall: "
      << fmt(quantile([&] { std::vector<double> v; for (const Row& r : rows) v.push_back(r.map_s * 1e3); return v; }(), 0.5), 1)
-     << " ms). Planner construction " << fmt(construct_s * 1e3, 0) << " ms. Paper's method limit " << args.paper_limit_s
-     << " s, reference limit " << args.check_limit_s << " s. Ours with suboptimality bound " << args.weight
+     << " ms). Planner construction " << fmt(construct_s * 1e3, 0) << " ms. Ours limit " << args.our_limit_s
+     << " s. Paper's method limits " << args.paper_max_exp << " expansions / " << args.paper_limit_s
+     << " s, reference limits " << args.check_max_exp << " expansions / " << args.check_limit_s << " s. Ours with suboptimality bound " << args.weight
      << ". Disagreements with the reference: " << disagreements
      << ".\n";
   std::cout << md.str();

@@ -42,6 +42,16 @@
 ///    displacement across u as well, so that an aligned trailer beside its goal pays for the lane change.
 ///    Outside the table's window it removes the long cost plateaus of aisles (parking lot: 6883 -> 122
 ///    expansions, with items 3 and 4).
+///
+/// 6. Axle clearance (runtime/src/axle_clearance.hpp; issue 15). Item 2 and its connected components are
+///    computed on the map eroded by the largest disk about the trailer axle inside the trailer (1.3 m
+///    for the paper rig): the axle never comes nearer to an obstacle, so a gap narrower than the trailer
+///    blocks the field, and a goal behind it gets +infinity everywhere - no_path without a search.
+///
+/// State, for sharing (issue 12): per library and immutable after construction - the heading table, D_u,
+/// the lateral bound, the axle's clearance radius; per map (prepareMap) - the eroded map, the field's
+/// masks and components; per goal (prepare) - the field and the arrival restriction. estimate() is const
+/// and reads all three; prepare()/prepareMap() must not run concurrently with it.
 
 #include <cstdint>
 #include <memory>

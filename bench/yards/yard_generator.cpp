@@ -58,6 +58,17 @@ struct Canvas {
       for (int i = i0; i < i1; ++i) cells[static_cast<std::size_t>(j) * n + i] = v;
     }
   }
+  /// Clears every cell lying entirely inside [x0, x1) x [y0, y1), m (so that a cleared opening is never
+  /// wider than asked).
+  void clearInside(double x0, double y0, double x1, double y1) {
+    const int i0 = std::max(0, static_cast<int>(std::ceil(x0 / res)));
+    const int j0 = std::max(0, static_cast<int>(std::ceil(y0 / res)));
+    const int i1 = std::min(n, static_cast<int>(std::floor(x1 / res)));
+    const int j1 = std::min(n, static_cast<int>(std::floor(y1 / res)));
+    for (int j = j0; j < j1; ++j) {
+      for (int i = i0; i < i1; ++i) cells[static_cast<std::size_t>(j) * n + i] = 0;
+    }
+  }
   void border(double t) {
     const double s = n * res;
     rect(0, 0, s, t);
@@ -328,20 +339,21 @@ YardInstance YardGenerator::make(YardClass cls, uint64_t seed) const {
       }
       case YardClass::kUnreachable: {
         // A room (1 m walls, inside 30-45 m x 14-20 m) holding the goal; closed, or with one opening of
-        // 0.5-2.2 m (narrower than the 2.6 m trailer); 5 % clutter outside it.
+        // 0.5-2.2 m (narrower than the 2.6 m trailer): only cells entirely inside the opening's width are
+        // cleared, through the whole wall; 5 % clutter outside it.
         const double w = rng.range(30.0, 45.0), h = rng.range(14.0, 20.0);
         const double x0 = rng.range(10.0, S - 10.0 - w - 2), y0 = rng.range(10.0, S - 10.0 - h - 2);
         const Box room{x0, y0, x0 + w + 2, y0 + h + 2};  // outer
         scatterRects(cv, rng, 0.05, S, {{room.x0 - 3, room.y0 - 3, room.x1 + 3, room.y1 + 3}});
         cv.rect(room.x0, room.y0, room.x1, room.y1);
-        cv.rect(room.x0 + 1, room.y0 + 1, room.x1 - 1, room.y1 - 1, 0);
+        cv.clearInside(room.x0 + 1, room.y0 + 1, room.x1 - 1, room.y1 - 1);
         if (rng.chance(0.5)) {
           const double g = rng.range(0.5, 2.2);
           switch (rng.pick(0, 3)) {
-            case 0: { const double gx = rng.range(room.x0 + 3, room.x1 - 3 - g); cv.rect(gx, room.y0, gx + g, room.y0 + 1, 0); break; }
-            case 1: { const double gx = rng.range(room.x0 + 3, room.x1 - 3 - g); cv.rect(gx, room.y1 - 1, gx + g, room.y1, 0); break; }
-            case 2: { const double gy = rng.range(room.y0 + 3, room.y1 - 3 - g); cv.rect(room.x0, gy, room.x0 + 1, gy + g, 0); break; }
-            default: { const double gy = rng.range(room.y0 + 3, room.y1 - 3 - g); cv.rect(room.x1 - 1, gy, room.x1, gy + g, 0); break; }
+            case 0: { const double gx = rng.range(room.x0 + 3, room.x1 - 3 - g); cv.clearInside(gx, room.y0 - res, gx + g, room.y0 + 1 + res); break; }
+            case 1: { const double gx = rng.range(room.x0 + 3, room.x1 - 3 - g); cv.clearInside(gx, room.y1 - 1 - res, gx + g, room.y1 + res); break; }
+            case 2: { const double gy = rng.range(room.y0 + 3, room.y1 - 3 - g); cv.clearInside(room.x0 - res, gy, room.x0 + 1 + res, gy + g); break; }
+            default: { const double gy = rng.range(room.y0 + 3, room.y1 - 3 - g); cv.clearInside(room.x1 - 1 - res, gy, room.x1 + res, gy + g); break; }
           }
         }
         goal_box = {room.x0 + 1, room.y0 + 1, room.x1 - 1, room.y1 - 1};

@@ -5,7 +5,7 @@
 //   ours      the default Planner (every admissible bound, lazy edges);
 //   paper     the paper's method: look-up table + straight line only, eager edge checks;
 //   reference on every --check-every'th instance: the paper's method again with a large limit
-//             (--check-limit-s, 1e8 expansions): none of the informed bounds under test, so its found /
+//             (--check-max-exp expansions, --check-limit-s): none of the informed bounds under test, so its found /
 //             no_path (it exhausts the reachable lattice first) and its optimal cost check ours. (A
 //             straight-line-only A* - the plain exhaustive search - hits even a 60 s limit on most of these
 //             200 m maps.)

@@ -19,6 +19,7 @@
 #include "g2t/runtime/vehicle_state.hpp"
 #include "g2t/runtime/primitive_set.hpp"
 #include "g2t/runtime/swept_footprint.hpp"
+#include "weighted_heuristic.hpp"
 
 namespace g2t::runtime {
 
@@ -91,6 +92,14 @@ double pathClearance(const model::VehicleParams& v, const CollisionChecker& chec
   return std::max(0.0, (std::sqrt(best2) - std::sqrt(2.0) - 0.5) * c);
 }
 
+std::unique_ptr<Heuristic> makeWeighted(const Heuristic& h, double w) {
+  if (!(std::isfinite(w) && w >= 1.0)) {
+    throw std::invalid_argument("planner: suboptimality_bound = " + std::to_string(w) + " must be finite and >= 1");
+  }
+  if (w == 1.0) return nullptr;
+  return std::make_unique<detail::WeightedHeuristic>(h, w);
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------------------
@@ -123,10 +132,14 @@ std::size_t PlanningContext::memoryBytes() const {
 /// One planner's mutable state: search buffers, the prepared map, the per-goal heuristic.
 struct Planner::State {
   explicit State(const PlanningContext& ctx, const SearchOptions& o)
-      : heuristic(internal::Access::bounds(ctx)), search(internal::Access::primitives(ctx), heuristic, o.limits) {
+      : heuristic(internal::Access::bounds(ctx)),
+        weighted(makeWeighted(heuristic, o.suboptimality_bound)),
+        search(internal::Access::primitives(ctx), weighted ? *weighted : static_cast<const Heuristic&>(heuristic),
+               o.limits) {
     search.setLazy(o.lazy_edges);
   }
   InformedHeuristic heuristic;
+  std::unique_ptr<Heuristic> weighted;  // w x heuristic when suboptimality_bound > 1, else null
   AStarSearch search;
   // The prepared map: key, checker grid (when the map is not checker-aligned), checker, field masks.
   const OccupancyGrid* grid = nullptr;
@@ -168,7 +181,7 @@ bool Planner::State::prepareMap(const PlanningContext& ctx, const OccupancyGrid&
     if (Clock::now() > deadline) return false;
   }
   if (!field_masks) {
-    heuristic.prepareMap(g);  // the obstacle field reads the map itself (any resolution)
+    heuristic.prepareMap(g, checker.get());  // the obstacle field reads the map itself (any resolution)
     field_masks = true;
   }
   return Clock::now() <= deadline;
@@ -240,6 +253,7 @@ PlanResult Planner::plan(const OccupancyGrid& grid, const LatticeState& start, c
   const schema::Library& lib = context_->library();
   State& st = *state_;
   PlanResult r;
+  r.suboptimality_bound = options_.suboptimality_bound;
   r.start.state = start;
   r.goal.state = goal;
   const bool map_ready = st.prepareMap(*context_, grid, deadline);

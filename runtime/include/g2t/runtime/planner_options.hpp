@@ -96,6 +96,11 @@ struct InformedHeuristicOptions {
   /// Goal arrival restriction (item 4; needs the directional bound and a checker in prepare()): ~100
   /// collision checks per goal, worth it whenever obstacles decide how the goal must be entered.
   bool goal_arrival = true;
+  /// Obstacle field and its components on the map eroded by the largest disk about the trailer axle
+  /// inside the trailer (radius 1.3 m for the paper rig; runtime/src/axle_clearance.hpp): the axle cannot
+  /// come nearer to an obstacle, so gaps narrower than the trailer block the bound and prove goals behind
+  /// them unreachable. Applied when the map is checked as it is (checker-aligned); ~3 ms per 800 x 800-cell map.
+  bool axle_clearance = true;
 };
 
 /// What a PlanningContext is built with (all per library).
@@ -125,6 +130,11 @@ struct SearchOptions {
   /// Densest spacing of the output path's samples, m of trailer travel. 0.1 m: finer than any
   /// controller's look-ahead needs, and a 100 m plan is still only ~1000 samples.
   double path_spacing_m = 0.1;
+  /// w >= 1 (std::invalid_argument otherwise). 1 (default): A* returns the lattice optimum. Above 1:
+  /// weighted A* (f = g + w h), which returns a plan costing at most w x the optimum -
+  /// PlanResult::suboptimality_bound reports w - and usually expands far fewer states where obstacles force
+  /// manoeuvres the bounds do not see (bench/README.md, cluttered yards). no_path answers stay exact.
+  double suboptimality_bound = 1.0;
 };
 
 /// Both, for a Planner that builds its own context.

@@ -42,6 +42,16 @@
 ///    displacement across u as well, so that an aligned trailer beside its goal pays for the lane change.
 ///    Outside the table's window it removes the long cost plateaus of aisles (parking lot: 6883 -> 122
 ///    expansions, with items 3 and 4).
+///
+/// 6. Axle clearance (runtime/src/axle_clearance.hpp; issue 15). Item 2 and its connected components are
+///    computed on the map eroded by the largest disk about the trailer axle inside the trailer (1.3 m
+///    for the paper rig): the axle never comes nearer to an obstacle, so a gap narrower than the trailer
+///    blocks the field, and a goal behind it gets +infinity everywhere - no_path without a search.
+///
+/// State, for sharing (issue 12): per library and immutable after construction - the heading table, D_u,
+/// the lateral bound, the axle's clearance radius; per map (prepareMap) - the eroded map, the field's
+/// masks and components; per goal (prepare) - the field and the arrival restriction. estimate() is const
+/// and reads all three; prepare()/prepareMap() must not run concurrently with it.
 
 #include <cstdint>
 #include <memory>
@@ -60,6 +70,9 @@ namespace g2t::runtime {
 
 class CollisionChecker;
 class LookupTableHeuristic;
+namespace detail {
+class AxleClearanceMap;  // runtime/src/axle_clearance.hpp
+}
 
 /// kappa_max of the library's (non-reduced) primitives, rad per metre of trailer path; 0 when no
 /// primitive turns; +infinity if a primitive turns with zero length (the bound is then useless).
@@ -115,6 +128,8 @@ class InformedBounds {
   double resolution() const { return resolution_; }
   /// The obstacle bound's precondition: the trailer axle lies inside the trailer rectangle.
   bool axleInsideTrailer() const { return axle_inside_trailer_; }
+  /// The trailer rectangle (body frame), for the axle-clearance erosion (item 6).
+  const model::BodyRect& trailer() const { return trailer_; }
   /// Heap memory of the bounds (heading, directional and lateral tables), bytes.
   std::size_t memoryBytes() const;
 
@@ -128,6 +143,7 @@ class InformedBounds {
   double heading_factor_;    // scale / kappa_max, m per rad (0 if unusable)
   double kappa_;
   bool axle_inside_trailer_;  // precondition of the obstacle bound
+  model::BodyRect trailer_;
   std::vector<double> heading_angles_;
   int headings_ = 0;
   std::vector<double> heading_bound_;  // [from heading][goal heading], m; empty when off
@@ -151,6 +167,7 @@ class InformedHeuristic final : public Heuristic {
   InformedHeuristic(const PrimitiveSet& set, const Heuristic& base, const InformedHeuristicOptions& options = {});
   /// Reads shared bounds (which must outlive this object); options are bounds.options().
   explicit InformedHeuristic(const InformedBounds& bounds);
+  ~InformedHeuristic() override;
 
   /// (Re)computes the obstacle field for `goal` on `grid` unless it is already the cached one (same grid
   /// contents, geometry and goal position), and - with `checker` (for `grid`) - the goal's arrival
@@ -158,8 +175,9 @@ class InformedHeuristic final : public Heuristic {
   bool prepare(const OccupancyGrid& grid, const LatticeState& goal, const CollisionChecker* checker = nullptr);
 
   /// The per-map part of prepare() (the obstacle field's masks and components) for `grid`, cached while
-  /// it is unchanged; the planner calls it with its other per-map work.
-  void prepareMap(const OccupancyGrid& grid);
+  /// it is unchanged; the planner calls it with its other per-map work. With `checker` (for `grid`) and
+  /// options.axle_clearance, on the map eroded about the trailer axle.
+  void prepareMap(const OccupancyGrid& grid, const CollisionChecker* checker = nullptr);
 
   double estimate(const LatticeState& from, const LatticeState& goal) const override;
   /// With the direction of the motion that reached `from` (the directional bound charges the switch).
@@ -182,6 +200,11 @@ class InformedHeuristic final : public Heuristic {
   std::unique_ptr<InformedBounds> owned_;  // set by the owning constructors
   const InformedBounds* bounds_;
   ObstacleDistanceField field_;
+  // Per library: the axle's clearance radius; per map: the eroded map (axle_clearance.hpp).
+  std::unique_ptr<detail::AxleClearanceMap> clearance_;
+  /// The map the obstacle field works on: the eroded one when available, else `grid`.
+  const OccupancyGrid& fieldGrid(const OccupancyGrid& grid, const CollisionChecker* checker);
+  void initClearance();
   int arrival_ = 0;
   bool arrival_for_goal_ = false;
   LatticeState arrival_goal_{};

@@ -14,9 +14,19 @@ option(G2T_BUILD_FACTORY "Build the primitive factory (needs Ipopt, TBB, yaml-cp
 option(G2T_BUILD_TESTS "Build the GoogleTest suite (run with ctest)" ON)
 option(G2T_BUILD_BENCH "Build the Google Benchmark programs under bench/" ON)
 option(G2T_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(G2T_SANITIZE_THREAD "Build everything with ThreadSanitizer (run: ctest -L threaded)" OFF)
+option(G2T_FUZZ "Build the libFuzzer targets in fuzz/ (clang; ASan + UBSan)" OFF)
 
 if(G2T_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(G2T_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+if(G2T_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -28,6 +38,14 @@ include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 
+# Version of the source tree: recorded in every library's provenance, printed by --version.
+execute_process(COMMAND git describe --always --dirty --tags WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE G2T_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT G2T_GIT_DESCRIBE)
+  set(G2T_GIT_DESCRIBE "${PROJECT_VERSION}")
+endif()
+
+add_subdirectory(common)
 add_subdirectory(model)
 add_subdirectory(schema)
 add_subdirectory(runtime)
@@ -40,6 +58,9 @@ if(G2T_BUILD_TESTS)
 endif()
 if(G2T_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(G2T_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # The exported package: find_package(g2t) then link g2t::runtime.

@@ -13,13 +13,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/ocp/CMakeLists.txt)
   add_subdirectory(src/ocp)
 endif()
 
-# Version of the source tree, recorded in every library's provenance.
-execute_process(COMMAND git describe --always --dirty --tags WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  OUTPUT_VARIABLE G2T_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT G2T_GIT_DESCRIBE)
-  set(G2T_GIT_DESCRIBE "${PROJECT_VERSION}")
-endif()
-
 add_library(g2t_factory STATIC
   src/config.cpp
   src/targets.cpp
@@ -34,14 +27,15 @@ add_library(g2t_factory STATIC
   src/reduction.cpp
   src/heuristic_table.cpp
   src/sweep.cpp
-  src/text_file.cpp)
+  src/text_file.cpp
+  src/library_check.cpp)
 target_include_directories(g2t_factory PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_definitions(g2t_factory PRIVATE G2T_GIT_DESCRIBE="${G2T_GIT_DESCRIBE}")
 target_link_libraries(g2t_factory
   PUBLIC g2t_model g2t_schema g2t_ocp
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json TBB::tbb OpenSSL::Crypto PkgConfig::IPOPT ${HDF5_C_LIBRARIES} g2t_warnings)
+  PRIVATE g2t_common yaml-cpp nlohmann_json::nlohmann_json TBB::tbb OpenSSL::Crypto PkgConfig::IPOPT ${HDF5_C_LIBRARIES} g2t_warnings)
 target_include_directories(g2t_factory PRIVATE ${HDF5_C_INCLUDE_DIRS})
 
 add_executable(lattice-factory apps/lattice_factory.cpp)
-target_link_libraries(lattice-factory PRIVATE g2t_factory CLI11::CLI11 g2t_warnings)
+target_link_libraries(lattice-factory PRIVATE g2t_factory g2t_common CLI11::CLI11 g2t_warnings)
 install(TARGETS lattice-factory RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

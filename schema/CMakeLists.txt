@@ -22,7 +22,7 @@ else()
   target_link_libraries(g2t_schema PUBLIC g2t_model PRIVATE ${HDF5_C_LIBRARIES})
 endif()
 # g2t_warnings is build-only (not exported).
-target_link_libraries(g2t_schema PRIVATE $<BUILD_INTERFACE:g2t_warnings>)
+target_link_libraries(g2t_schema PRIVATE g2t_common $<BUILD_INTERFACE:g2t_warnings>)
 install(TARGETS g2t_schema EXPORT g2tTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

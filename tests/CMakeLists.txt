@@ -12,7 +12,7 @@ function(g2t_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(part model schema runtime factory install)
+foreach(part common model schema runtime factory install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     if(part STREQUAL "factory" AND NOT G2T_BUILD_FACTORY)
       continue()

@@ -1,8 +1,14 @@
-// lattice-factory: builds, inspects and plots primitive libraries.
+// lattice-factory: builds, inspects, verifies and plots primitive libraries.
 //   lattice-factory build CONFIG -o LIB.h5 [-j N]
 //   lattice-factory inspect LIB.h5
+//   lattice-factory verify LIB.h5
 //   lattice-factory plot LIB.h5 --heading-index I --steering-index J -o prims.svg
+//   lattice-factory sweep SWEEP -o DIR [-j N]
 //   lattice-factory worker            (internal: one solver process, driven over stdin/stdout)
+// Exit codes (also in --help and README.md): 0 done; 1 error (bad input, unreadable or invalid library,
+// write failure: a message names the file and the problem); 3 done but incomplete (build:
+// OCPs whose worker crashed, or no primitive at all; sweep: failed points); 4 verify found failures;
+// 64 usage error (bad or missing arguments).
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -15,11 +21,26 @@
 #include "g2t/factory/build.hpp"
 #include "g2t/factory/config.hpp"
 #include "g2t/factory/inspect.hpp"
+#include "g2t/factory/library_check.hpp"
+#include "g2t/factory/provenance.hpp"
 #include "g2t/factory/sweep.hpp"
 #include "g2t/factory/worker_protocol.hpp"
+#include "g2t/common/files.hpp"
 #include "g2t/schema/library_io.hpp"
+#include "g2t/schema/validate.hpp"
 
 namespace {
+
+constexpr int kExitError = 1, kExitIncomplete = 3, kExitVerifyFailed = 4, kExitUsage = 64;
+constexpr const char* kExitCodes =
+    "Exit codes: 0 done; 1 error (bad input, invalid library, write failure); 3 done but "
+    "incomplete (build: crashed OCPs or no primitive; sweep: failed points); 4 verify found failures; 64 usage error.";
+
+/// Library outputs go to regular files (or devices); "-" would mix the HDF5 bytes with the summary.
+void checkLibraryOutput(const std::string& out) {
+  if (out.empty()) throw std::invalid_argument("-o: the output path is empty");
+  if (out == "-") throw std::invalid_argument("-o -: libraries are not written to standard output; give a file name");
+}
 
 /// A progress bar on a terminal; a plain line every 10 % otherwise.
 class Progress {
@@ -50,6 +71,7 @@ class Progress {
 
 int build(const std::string& config_path, const std::string& out, int jobs) {
   const g2t::factory::FactoryConfig config = g2t::factory::loadConfig(config_path);
+  g2t::common::removeStaleTemporaries(out);  // left by a killed earlier run
   g2t::factory::BuildOptions opts;
   opts.workers = jobs > 0 ? jobs : std::max(1u, std::thread::hardware_concurrency());
   Progress progress(::isatty(2));
@@ -64,7 +86,19 @@ int build(const std::string& config_path, const std::string& out, int jobs) {
               report.timeouts, report.crashed, report.rejected, report.wall_time_s, opts.workers, report.solve_wall_s,
               report.reduction_s, report.heuristic_s, report.heuristic_bytes / 1e6);
   std::printf("%s\n", report.reduction_summary.c_str());
+  // A crashed worker is a fault, not an answer about the OCP: the library is complete only without them.
+  if (report.crashed > 0 || report.primitives == 0) {
+    std::fprintf(stderr, "lattice-factory: incomplete: %d of %d OCPs crashed their worker, %d primitives%s\n", report.crashed,
+                 report.ocps, report.primitives, report.primitives == 0 ? " (none solved: check the config's values)" : "");
+    return kExitIncomplete;
+  }
   return 0;
+}
+
+int verify(const std::string& path) {
+  const g2t::factory::LibraryCheckReport report = g2t::factory::checkLibraryFile(path);
+  std::cout << g2t::factory::toText(report);
+  return report.ok() ? 0 : kExitVerifyFailed;
 }
 
 }  // namespace
@@ -72,6 +106,8 @@ int build(const std::string& config_path, const std::string& out, int jobs) {
 int main(int argc, char** argv) {
   CLI::App app{"lattice-factory: motion-primitive libraries for a general 2-trailer truck (Ljungqvist et al.)"};
   app.require_subcommand(1);
+  app.footer(kExitCodes);
+  app.set_version_flag("--version", "lattice-factory (g2t) " + g2t::factory::factoryVersion());
 
   std::string config_path, out_path, lib_path, svg_path;
   int jobs = 0, heading = 0, steering = 0;
@@ -82,6 +118,10 @@ int main(int argc, char** argv) {
 
   auto* in = app.add_subcommand("inspect", "summarise a library: counts per start state and provenance");
   in->add_option("library", lib_path, "library (HDF5)")->required()->check(CLI::ExistingFile);
+
+  auto* ve = app.add_subcommand("verify", "re-check a received library independently: re-simulate every primitive, bounds, "
+                                          "symmetry closure, heuristic table, reduction; exit 4 on any failure");
+  ve->add_option("library", lib_path, "library (HDF5)")->required()->check(CLI::ExistingFile);
 
   auto* pl = app.add_subcommand("plot", "SVG of the primitives from one start state (paper Fig. 4)");
   pl->add_option("library", lib_path, "library (HDF5)")->required()->check(CLI::ExistingFile);
@@ -98,11 +138,20 @@ int main(int argc, char** argv) {
   auto* w = app.add_subcommand("worker", "internal: a solver process reading problems on stdin");
   w->group("");  // hidden
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kExitUsage;
+  }
   try {
     if (*w) return g2t::factory::runWorker(0, 1);
-    if (*b) return build(config_path, out_path, jobs);
+    if (*b) {
+      checkLibraryOutput(out_path);
+      return build(config_path, out_path, jobs);
+    }
+    if (*ve) return verify(lib_path);
     if (*sw) {
+      if (sweep_out.empty()) throw std::invalid_argument("-o: the output folder is empty");
       g2t::factory::SweepOptions so;
       so.workers = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
       const auto t0 = std::chrono::steady_clock::now();
@@ -111,20 +160,23 @@ int main(int argc, char** argv) {
       for (const auto& e : entries) failed += e.status == "failed";
       std::printf("sweep: %zu points, %d failed, %.1f s with %d workers; index in %s/index.csv\n", entries.size(), failed,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), so.workers, sweep_out.c_str());
-      return failed ? 3 : 0;
+      return failed ? kExitIncomplete : 0;
     }
     if (*in) {
-      std::cout << g2t::factory::inspectText(g2t::schema::readLibrary(lib_path));
+      const g2t::schema::Library lib = g2t::schema::readLibrary(lib_path);
+      g2t::schema::validateForPlanning(lib, lib_path);  // the planner's rule set: inspect refuses what it refuses
+      std::cout << g2t::factory::inspectText(lib);
       return 0;
     }
     if (*pl) {
+      if (svg_path.empty()) throw std::invalid_argument("-o: the output path is empty");
       g2t::factory::writePrimitivesSvg(g2t::schema::readLibrary(lib_path, {true, false, false}), heading, steering, svg_path);
       std::printf("wrote %s\n", svg_path.c_str());
       return 0;
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lattice-factory: error: %s\n", e.what());
-    return 1;
+    return kExitError;
   }
   return 0;
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "g2t/model/equilibrium.hpp"
+#include "g2t/factory/targets.hpp"
 #include "g2t/factory/text_file.hpp"
 #include "g2t/model/lattice.hpp"
 
@@ -42,8 +43,12 @@ class Reader {
   /// Unknown keys (typos) are errors; `allowed` lists the keys this mapping may have.
   void checkKeys(const YAML::Node& map, const std::string& prefix, std::initializer_list<const char*> allowed) const {
     requireMap(map, prefix);
+    std::set<std::string> seen;
     for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) fail(prefix, "keys must be plain names");
+      const std::string k = kv.first.Scalar();
+      // yaml-cpp keeps both entries of a repeated key and map[key] returns the first: refuse it.
+      if (!seen.insert(k).second) fail(join(prefix, k), "is given twice");
       if (std::find_if(allowed.begin(), allowed.end(), [&](const char* a) { return k == a; }) == allowed.end()) {
         std::string list;
         for (const char* a : allowed) list += std::string(list.empty() ? "" : ", ") + a;
@@ -309,6 +314,10 @@ void validate(const FactoryConfig& c) {
   }
   const auto& phi = c.lattice.alpha_e;
   if (phi.empty()) r.fail("lattice.equilibria", "Phi is empty");
+  if (phi.size() > kMaxAlphaValues) {
+    r.fail("lattice.equilibria", std::to_string(phi.size()) + " alpha_e values: at most " + std::to_string(kMaxAlphaValues) +
+                                     " (the OCP count grows with their square)");
+  }
   const double amax = maxEquilibriumSteering(g);
   for (std::size_t i = 0; i < phi.size(); ++i) {
     const double a = phi[i];
@@ -341,25 +350,49 @@ void validate(const FactoryConfig& c) {
     if (!seen.insert(d).second) r.fail("primitives.heading_changes", "lists " + std::to_string(d) + " twice");
   }
   if (c.primitives.levels.empty()) r.fail("primitives.levels", "needs at least one level");
+  if (c.primitives.levels.size() > kMaxLevels) {
+    r.fail("primitives.levels", std::to_string(c.primitives.levels.size()) + " levels: at most " + std::to_string(kMaxLevels));
+  }
+  double tightest_turn = 1e300;
+  for (const auto& l : c.primitives.levels) tightest_turn = std::min(tightest_turn, l.turn_radius_m);
   for (std::size_t i = 0; i < c.primitives.levels.size(); ++i) {
     const auto& l = c.primitives.levels[i];
     const std::string k = "primitives.levels[" + std::to_string(i) + "]";
-    if (!(l.turn_radius_m > 0.0)) r.fail(k + ".turn_radius_m", "must be positive, got " + fmt(l.turn_radius_m));
+    if (!(l.turn_radius_m > 0.0 && l.turn_radius_m <= kMaxLength_m)) {
+      r.fail(k + ".turn_radius_m", "must be in (0, " + fmt(kMaxLength_m) + "] m, got " + fmt(l.turn_radius_m));
+    }
     if (!(l.curvature_ramp_L3 > 0.0 && l.curvature_ramp_L3 <= 20.0)) {
       r.fail(k + ".curvature_ramp_L3", "must be in (0, 20] trailer lengths, got " + fmt(l.curvature_ramp_L3));
     }
-    if (!(l.straight_length_m > 0.0)) r.fail(k + ".straight_length_m", "must be positive, got " + fmt(l.straight_length_m));
+    if (!(l.straight_length_m > 0.0 && l.straight_length_m <= kMaxLength_m)) {
+      r.fail(k + ".straight_length_m", "must be in (0, " + fmt(kMaxLength_m) + "] m, got " + fmt(l.straight_length_m));
+    }
   }
-  if (!(c.cost.backward_factor >= 1.0)) {
-    r.fail("cost.backward_factor", "must be >= 1 (the planner's distance heuristic relies on it), got " + fmt(c.cost.backward_factor));
+  // The posing rule's curvature profile starts and ends at the equilibria's trailer curvature and peaks at
+  // 1 / turn_radius_m: an equilibrium curving tighter than a level's turns has no such profile (every OCP of
+  // it fails in the solver).
+  for (double a : phi) {
+    const double kappa = std::abs(trailerCurvature(g, a));
+    if (kappa * tightest_turn > 1.0 + 1e-12) {
+      r.fail("lattice.equilibria", "alpha_e = " + fmt(a) + " rad gives a trailer radius of " + fmt(1.0 / kappa) +
+                                       " m, tighter than the smallest level turn_radius_m " + fmt(tightest_turn) +
+                                       " m: the primitives could not turn out of it");
+    }
   }
-  if (!(c.cost.direction_switch_cost >= 0.0)) r.fail("cost.direction_switch_cost", "must be >= 0, got " + fmt(c.cost.direction_switch_cost));
+  if (!(c.cost.backward_factor >= 1.0 && c.cost.backward_factor <= 1000.0)) {
+    r.fail("cost.backward_factor", "must be in [1, 1000] (the planner's distance heuristic relies on >= 1), got " + fmt(c.cost.backward_factor));
+  }
+  if (!(c.cost.direction_switch_cost >= 0.0 && c.cost.direction_switch_cost <= kMaxLength_m)) {
+    r.fail("cost.direction_switch_cost", "must be in [0, " + fmt(kMaxLength_m) + "] m, got " + fmt(c.cost.direction_switch_cost));
+  }
   const auto& s = c.solver;
   if (s.intervals < 4 || s.intervals > 1000) r.fail("solver.intervals", "must be in [4, 1000], got " + std::to_string(s.intervals));
-  if (!(s.time_weight >= 0.0)) r.fail("solver.time_weight", "must be >= 0, got " + fmt(s.time_weight));
-  if (s.max_iterations < 1) r.fail("solver.max_iterations", "must be positive, got " + std::to_string(s.max_iterations));
+  if (!(s.time_weight >= 0.0 && s.time_weight <= 1e6)) r.fail("solver.time_weight", "must be in [0, 1e6], got " + fmt(s.time_weight));
+  if (s.max_iterations < 1 || s.max_iterations > 100000) {
+    r.fail("solver.max_iterations", "must be in [1, 100000], got " + std::to_string(s.max_iterations));
+  }
   if (!(s.tolerance > 0.0 && s.tolerance < 1.0)) r.fail("solver.tolerance", "must be in (0, 1), got " + fmt(s.tolerance));
-  if (!(s.time_limit_s > 0.0)) r.fail("solver.time_limit_s", "must be positive, got " + fmt(s.time_limit_s));
+  if (!(s.time_limit_s > 0.0 && s.time_limit_s <= 3600.0)) r.fail("solver.time_limit_s", "must be in (0, 3600] s, got " + fmt(s.time_limit_s));
   if (s.retry_intervals != 0 && (s.retry_intervals <= s.intervals || s.retry_intervals > 1000)) {
     r.fail("solver.retry_intervals", "must be 0 (no retry) or in (intervals, 1000], got " + std::to_string(s.retry_intervals));
   }
@@ -368,11 +401,18 @@ void validate(const FactoryConfig& c) {
   if (!(v.position_tol_m > 0.0)) r.fail("verification.position_tol_m", "must be positive, got " + fmt(v.position_tol_m));
   if (!(v.angle_tol_rad > 0.0)) r.fail("verification.angle_tol_rad", "must be positive, got " + fmt(v.angle_tol_rad));
   if (!(v.step_m > 0.0 && v.step_m <= 0.1)) r.fail("verification.step_m", "must be in (0, 0.1] m, got " + fmt(v.step_m));
-  if (!(c.reduction.m >= 1.0)) r.fail("reduction.m", "must be >= 1, got " + fmt(c.reduction.m));
+  if (!(c.reduction.m >= 1.0 && c.reduction.m <= 100.0)) r.fail("reduction.m", "must be in [1, 100], got " + fmt(c.reduction.m));
   if (!(c.reduction.heuristic_cost_cap_m >= 0.0)) {
     r.fail("reduction.heuristic_cost_cap_m", "must be >= 0 (0 = derived from the radius), got " + fmt(c.reduction.heuristic_cost_cap_m));
   }
-  if (!(c.reduction.heuristic_radius_m >= 0.0)) r.fail("reduction.heuristic_radius_m", "must be >= 0, got " + fmt(c.reduction.heuristic_radius_m));
+  if (!(c.reduction.heuristic_cost_cap_m <= 1e6)) {
+    r.fail("reduction.heuristic_cost_cap_m", "must be at most 1e6 m, got " + fmt(c.reduction.heuristic_cost_cap_m));
+  }
+  const double max_radius = kMaxHeuristicRadiusCells * res;
+  if (!(c.reduction.heuristic_radius_m >= 0.0 && c.reduction.heuristic_radius_m <= max_radius)) {
+    r.fail("reduction.heuristic_radius_m", "must be in [0, " + fmt(max_radius) + "] m (" + std::to_string(kMaxHeuristicRadiusCells) +
+                                               " cells), got " + fmt(c.reduction.heuristic_radius_m));
+  }
 }
 
 std::string resolvedYaml(const FactoryConfig& c) {

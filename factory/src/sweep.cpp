@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "g2t/factory/build.hpp"
+#include "g2t/factory/library_check.hpp"
 #include "g2t/factory/provenance.hpp"
 #include "g2t/factory/text_file.hpp"
 #include "g2t/factory/worker_pool.hpp"
@@ -242,10 +243,11 @@ std::vector<SweepEntry> runSweep(const SweepSpec& spec, const std::string& out_d
     const std::string file = (fs::path(out_dir) / e.file).string();
     if (fs::exists(file)) {
       try {
-        schema::ReadOptions ro;
-        ro.load_trajectories = false;
-        ro.load_heuristic = false;
-        const schema::Library lib = schema::readLibrary(file, ro);
+        // Trusted only after the full independent check (`lattice-factory verify`): damaged trajectories
+        // would otherwise be kept as cached.
+        schema::Library lib;
+        const LibraryCheckReport check = checkLibraryFile(file, {}, &lib);
+        if (!check.ok()) throw std::runtime_error("verify: " + check.failures.front());
         if (lib.provenance.config_sha256 == e.config_sha256) {
           e.status = "cached";
           fillCounts(e, lib);

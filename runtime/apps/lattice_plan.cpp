@@ -1,12 +1,15 @@
 // lattice-plan: plans one scenario with one primitive library and writes the plan as JSON and SVG.
 //   lattice-plan --library LIB.h5 SCENARIO.scenario.yaml [--json OUT.json] [--svg OUT.svg]
-// Prints one summary line. Exit codes: 0 plan found, 2 no plan (status says why), 1 bad input.
+// Prints one summary line. Exit codes (also in --help and README.md): 0 plan found; 1 error (bad input,
+// unreadable library, write failure: the message names the file); 2 no plan (the status says why);
+// 64 usage error (bad or missing arguments).
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
+#include "g2t/common/files.hpp"
 #include "g2t/io/map_loader.hpp"
 #include "g2t/io/plan_output.hpp"
 #include "g2t/io/scenario_loader.hpp"
@@ -14,6 +17,11 @@
 #include "g2t/runtime/planner.hpp"
 
 namespace {
+constexpr int kExitError = 1, kExitNoPlan = 2, kExitUsage = 64;
+constexpr const char* kExitCodes =
+    "Exit codes: 0 plan found; 1 error (bad input, unreadable library, write failure); 2 no plan (the status "
+    "says why: no_path, limit_reached, invalid_start, invalid_goal, ...); 64 usage error.";
+
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
@@ -26,16 +34,43 @@ g2t::io::PlanEndpoint endpoint(const g2t::schema::LatticeInfo& lat, const g2t::r
 
 int main(int argc, char** argv) {
   CLI::App app{"lattice-plan: plan a general 2-trailer manoeuvre with a primitive library (A* on an occupancy grid)"};
+  app.footer(kExitCodes);
+  app.set_version_flag("--version", std::string("lattice-plan (g2t) ") + G2T_VERSION);
   std::string library, scenario_path, json_path, svg_path;
   double max_time_s = 5.0;
   std::size_t max_expansions = 2'000'000;
+  const auto finite_positive = CLI::Validator(
+      [](std::string& v) {
+        double d = 0.0;
+        try {
+          std::size_t used = 0;
+          d = std::stod(v, &used);
+          if (used != v.size()) return std::string("not a number: ") + v;
+        } catch (const std::exception&) {
+          return std::string("not a number: ") + v;
+        }
+        return std::isfinite(d) && d > 0.0 ? std::string() : std::string("must be a finite positive number, got ") + v;
+      },
+      "POSITIVE");
   app.add_option("--library", library, "primitive library (HDF5) from lattice-factory")->required()->check(CLI::ExistingFile);
   app.add_option("scenario", scenario_path, "scenario file (configs/scenarios/*.scenario.yaml)")->required()->check(CLI::ExistingFile);
-  app.add_option("--json", json_path, "write the plan as JSON (format: schema/plan_format.md)");
-  app.add_option("--svg", svg_path, "write a picture of the plan (SVG)");
-  app.add_option("--max-time", max_time_s, "search time limit, s")->check(CLI::PositiveNumber);
-  app.add_option("--max-expansions", max_expansions, "search expansion limit")->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+  app.add_option("--json", json_path, "write the plan as JSON (format: schema/plan_format.md); - = standard output");
+  app.add_option("--svg", svg_path, "write a picture of the plan (SVG); - = standard output");
+  app.add_option("--max-time", max_time_s, "search time limit, s")->check(finite_positive);
+  app.add_option("--max-expansions", max_expansions, "search expansion limit (1 .. 10^12)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000'000'000}));
+  try {
+    app.parse(argc, argv);
+    // Outputs are checked before any work: an empty name or two outputs into one file lose a result.
+    for (const auto* o : {"--json", "--svg"}) {
+      if (app.count(o) && (o[2] == 'j' ? json_path : svg_path).empty()) throw CLI::ValidationError(o, "the output path is empty");
+    }
+    if (!json_path.empty() && !svg_path.empty() && g2t::common::sameOutput(json_path, svg_path)) {
+      throw CLI::ValidationError("--json/--svg", "both write to " + json_path + ": give two different files");
+    }
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kExitUsage;
+  }
 
   try {
     const g2t::io::Scenario sc = g2t::io::loadScenario(scenario_path);
@@ -77,13 +112,15 @@ int main(int argc, char** argv) {
     if (!json_path.empty()) g2t::io::writePlanJson(rep, json_path);
     if (!svg_path.empty()) g2t::io::writePlanSvg(rep, grid, lib.vehicle, svg_path);
 
-    std::printf("%s: status %s, cost %.2f, planning %.2f ms, expanded %zu, edges %zu, primitives %zu, switches %d, "
+    // With --json - (or --svg -) standard output carries the document: the summary goes to stderr.
+    std::FILE* summary = json_path == "-" || svg_path == "-" ? stderr : stdout;
+    std::fprintf(summary, "%s: status %s, cost %.2f, planning %.2f ms, expanded %zu, edges %zu, primitives %zu, switches %d, "
                 "path %.1f m (library load %.0f ms, footprint table %.0f ms)\n",
                 sc.name.c_str(), rep.status.c_str(), found ? r.cost : 0.0, plan_ms, r.stats.expanded, r.stats.evaluated_edges,
                 r.motions.size(), switches, r.path.empty() ? 0.0 : r.path.back().s_m, load_ms, footprint_ms);
-    return found ? 0 : 2;
+    return found ? 0 : kExitNoPlan;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lattice-plan: error: %s\n", e.what());
-    return 1;
+    return kExitError;
   }
 }

@@ -8,7 +8,6 @@ add_library(g2t_runtime_io
   src/pgm.cpp
   src/map_loader.cpp
   src/scenario_loader.cpp
-  src/atomic_file.cpp
   src/plan_checks.cpp
   src/plan_json.cpp
   src/svg_builder.cpp
@@ -22,5 +21,5 @@ target_include_directories(g2t_runtime_io PUBLIC
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(g2t_runtime_io
   PUBLIC g2t_model
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json $<BUILD_INTERFACE:g2t_warnings>)
+  PRIVATE g2t_common yaml-cpp nlohmann_json::nlohmann_json $<BUILD_INTERFACE:g2t_warnings>)
 target_compile_features(g2t_runtime_io PUBLIC cxx_std_17)

@@ -1,6 +1,7 @@
 // readLibrary(): checked reading of the layout in schema/README.md, then validateLibrary().
 #include <sys/stat.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <new>
@@ -309,6 +310,31 @@ Library readOpen(const std::string& path, hid_t file, const ReadOptions& opt) {
 
 }  // namespace
 
+namespace {
+
+Library readOpened(const std::string& name, h5::File f, const ReadOptions& options) {
+  if (!f.valid()) Reader(name, 0).fail("/", "cannot open as HDF5: corrupt or truncated");
+  try {
+    return readOpen(name, f.get(), options);
+  } catch (const std::bad_alloc&) {
+    throw FormatError(name, "/", "out of memory while reading (implausible sizes?)");
+  } catch (const std::length_error&) {
+    throw FormatError(name, "/", "implausible sizes while reading");
+  }
+}
+
+/// STRONG: closing the file also closes anything HDF5 left open internally on an error path (seen with
+/// corrupt object headers), so no identifier outlives the call.
+h5::Plist accessPlist(const std::string& name) {
+  h5::Plist fapl(H5Pcreate(H5P_FILE_ACCESS));
+  if (!fapl.valid() || H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG) < 0) {
+    Reader(name, 0).fail("/", "cannot create a file access property list");
+  }
+  return fapl;
+}
+
+}  // namespace
+
 Library readLibrary(const std::string& path, const ReadOptions& options) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) throw FormatError(path, "/", std::string("cannot open: ") + std::strerror(errno));
@@ -320,21 +346,25 @@ Library readLibrary(const std::string& path, const ReadOptions& options) {
     const std::string detail = h5::lastError();
     throw FormatError(path, "/", "not an HDF5 file (no HDF5 signature)" + (detail.empty() ? "" : " (HDF5: " + detail + ")"));
   }
-  // STRONG: closing the file also closes anything HDF5 left open internally on an error path (seen with
-  // corrupt object headers), so no identifier outlives the call.
-  h5::Plist fapl(H5Pcreate(H5P_FILE_ACCESS));
-  if (!fapl.valid() || H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG) < 0) {
-    Reader(path, 0).fail("/", "cannot create a file access property list");
+  h5::Plist fapl = accessPlist(path);
+  return readOpened(path, h5::File(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get())), options);
+}
+
+Library readLibraryImage(const void* bytes, std::size_t size, const std::string& name, const ReadOptions& options) {
+  if (size == 0) throw FormatError(name, "/", "empty file (0 bytes), not a primitive library");
+  static const char kSignature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
+  if (size < sizeof kSignature || std::memcmp(bytes, kSignature, sizeof kSignature) != 0) {
+    throw FormatError(name, "/", "not an HDF5 file (no HDF5 signature at byte 0)");
   }
-  h5::File f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get()));
-  if (!f.valid()) Reader(path, 0).fail("/", "cannot open as HDF5: corrupt or truncated");
-  try {
-    return readOpen(path, f.get(), options);
-  } catch (const std::bad_alloc&) {
-    throw FormatError(path, "/", "out of memory while reading (implausible sizes?)");
-  } catch (const std::length_error&) {
-    throw FormatError(path, "/", "implausible sizes while reading");
+  h5::Session session;
+  h5::Plist fapl = accessPlist(name);
+  // The core driver reads the caller's buffer (copied once by HDF5); nothing touches the disk.
+  if (H5Pset_fapl_core(fapl.get(), 1 << 20, 0) < 0 || H5Pset_file_image(fapl.get(), const_cast<void*>(bytes), size) < 0) {
+    Reader(name, 0).fail("/", "cannot set up the in-memory file");
   }
+  static std::atomic<unsigned> counter{0};
+  const std::string image_name = "g2t-read-image-" + std::to_string(counter++);
+  return readOpened(name, h5::File(H5Fopen(image_name.c_str(), H5F_ACC_RDONLY, fapl.get())), options);
 }
 
 }  // namespace g2t::schema

@@ -1,6 +1,7 @@
 // The consistency rules of a Library (see validate.hpp). Object paths name where the value is stored.
 #include "g2t/schema/validate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -13,6 +14,8 @@ namespace {
 constexpr double kAngleTol = 1e-9;   // heading_angles vs atan2(heading_vectors), rad
 constexpr double kOriginTol = 1e-6;  // trajectory start at the origin / start heading, m and rad
 constexpr int32_t kMaxRadius = 4096;
+constexpr double kMaxResolution = 100.0;  // m: a lattice coarser than a football pitch is a unit error
+constexpr int kMaxIndex = 32767;          // headings, alpha values, |dx|, |dy|: the planner's int16/int32 packing
 
 class Checker {
  public:
@@ -75,6 +78,66 @@ void checkLattice(const Checker& c, const LatticeInfo& l) {
     c.finite(Checker::at("/lattice/beta3e", a), l.beta3e[a]);
     c.finite(Checker::at("/lattice/beta2e", a), l.beta2e[a]);
     if (a > 0 && !(l.alpha_e[a] > l.alpha_e[a - 1])) c.fail(Checker::at("/lattice/alpha_e", a), "not strictly ascending");
+  }
+}
+
+/// validateForPlanning's lattice rules (on top of checkLattice's).
+void checkPlanningLattice(const Checker& c, const LatticeInfo& l) {
+  const std::size_t H = l.heading_vectors.size(), A = l.alpha_e.size();
+  if (!(l.resolution_m <= kMaxResolution)) {
+    c.fail("/lattice@resolution_m", "value " + Checker::num(l.resolution_m) + " must be a length in (0, " +
+                                        Checker::num(kMaxResolution) + "] m");
+  }
+  if (H > kMaxIndex) c.fail("/lattice/heading_vectors", std::to_string(H) + " headings, more than " + std::to_string(kMaxIndex));
+  if (A > kMaxIndex) c.fail("/lattice/alpha_e", std::to_string(A) + " values, more than " + std::to_string(kMaxIndex));
+  // The grid's reflections map alpha_e to -alpha_e (planner symmetry, heuristic table slabs).
+  for (std::size_t a = 0; a < A; ++a) {
+    if (std::abs(l.alpha_e[a] + l.alpha_e[A - 1 - a]) > kAngleTol) {
+      c.fail(Checker::at("/lattice/alpha_e", a), "value " + Checker::num(l.alpha_e[a]) +
+                                                     " rad has no mirror value: alpha_e must be symmetric about 0");
+    }
+  }
+}
+
+void checkClose(const Checker& c, const std::string& obj, const char* what, double got, double want, bool angle, double tol) {
+  const double e = angle ? std::remainder(got - want, 2 * M_PI) : got - want;
+  if (!(std::abs(e) <= tol)) {
+    c.fail(obj, std::string(what) + " = " + Checker::num(got) + ", its lattice state has " + Checker::num(want) +
+                    " (tolerance " + Checker::num(tol) + ")");
+  }
+}
+
+/// The first and last samples are the start and end lattice states; length and cost agree.
+void checkEnds(const Checker& c, const Library& lib, const Primitive& p, std::size_t i, std::size_t base,
+               const PlanningTolerances& tol) {
+  const LatticeInfo& l = lib.lattice;
+  const std::size_t n = p.t.size();
+  const std::string prim = " (primitive " + std::to_string(i) + ")";
+  if (n < 2) c.fail("/primitives/traj_offset" + prim, std::to_string(n) + " samples: a trajectory needs at least 2");
+  const std::string first = "/primitives/traj_states[" + std::to_string(base) + "]" + prim;
+  const std::string last = "/primitives/traj_states[" + std::to_string(base + n - 1) + "]" + prim;
+  const auto sa = static_cast<std::size_t>(p.start_alpha), ea = static_cast<std::size_t>(p.end_alpha);
+  checkClose(c, first, "beta3", p.state(0, 3), l.beta3e[sa], false, tol.angle_rad);
+  checkClose(c, first, "beta2", p.state(0, 4), l.beta2e[sa], false, tol.angle_rad);
+  checkClose(c, first, "alpha", p.state(0, 5), l.alpha_e[sa], false, tol.angle_rad);
+  const double r = l.resolution_m;
+  checkClose(c, last, "x3", p.state(n - 1, 0), p.dx * r, false, tol.position_m);
+  checkClose(c, last, "y3", p.state(n - 1, 1), p.dy * r, false, tol.position_m);
+  checkClose(c, last, "theta3", p.state(n - 1, 2), l.heading_angles[static_cast<std::size_t>(p.end_heading)], true, tol.angle_rad);
+  checkClose(c, last, "beta3", p.state(n - 1, 3), l.beta3e[ea], false, tol.angle_rad);
+  checkClose(c, last, "beta2", p.state(n - 1, 4), l.beta2e[ea], false, tol.angle_rad);
+  checkClose(c, last, "alpha", p.state(n - 1, 5), l.alpha_e[ea], false, tol.angle_rad);
+  if (p.dx == 0 && p.dy == 0 && p.start_heading == p.end_heading && p.start_alpha == p.end_alpha) {
+    c.fail(Checker::at("/primitives/dx", i), "the primitive starts and ends in the same lattice state");
+  }
+  const double displacement = std::hypot(p.dx * r, p.dy * r);
+  if (p.length_m < displacement - tol.position_m) {
+    c.fail(Checker::at("/primitives/length_m", i), "value " + Checker::num(p.length_m) +
+                                                       " m is shorter than the displacement " + Checker::num(displacement) + " m");
+  }
+  const double want = p.length_m * (p.direction == Direction::kBackward ? lib.cost.backward_factor : 1.0);
+  if (!(p.cost > 0.0) || std::abs(p.cost - want) > tol.cost_rel * std::max(1.0, want)) {
+    c.fail(Checker::at("/primitives/cost", i), "value " + Checker::num(p.cost) + " is not length_m x factor = " + Checker::num(want));
   }
 }
 
@@ -248,6 +311,44 @@ void validateLibrary(const Library& lib, const std::string& file, std::optional<
     if (v < 0) c.fail(std::string("/provenance@") + name, "value " + std::to_string(v) + " is negative");
   }
   if (lib.heuristic) checkHeuristic(c, lib, *lib.heuristic);
+}
+
+void validateForPlanning(const Library& lib, const std::string& file, const PlanningTolerances& tol) {
+  const Checker c(file);
+  if (lib.schema_version != kSchemaVersion) {
+    c.fail("/@schema_version", "schema_version " + std::to_string(lib.schema_version) + " is not supported (this code reads " +
+                                   std::to_string(kSchemaVersion) + ")");
+  }
+  try {
+    model::validate(lib.vehicle);
+  } catch (const std::invalid_argument& e) {
+    c.fail("/vehicle", std::string("invalid vehicle: ") + e.what());
+  }
+  checkLattice(c, lib.lattice);
+  checkPlanningLattice(c, lib.lattice);
+  c.finite("/cost@backward_factor", lib.cost.backward_factor);
+  if (!(lib.cost.backward_factor > 0)) c.fail("/cost@backward_factor", "must be positive");
+  c.finiteNonNegative("/cost@direction_switch_cost", lib.cost.direction_switch_cost);
+  const int64_t H = lib.lattice.headingCount(), A = lib.lattice.alphaCount();
+  std::size_t base = 0;
+  for (std::size_t i = 0; i < lib.primitives.size(); ++i) {
+    const Primitive& p = lib.primitives[i];
+    auto at = [i](const char* col) { return Checker::at(std::string("/primitives/") + col, i); };
+    c.index(at("start_heading"), p.start_heading, 0, H, "number of headings");
+    c.index(at("start_alpha"), p.start_alpha, 0, A, "number of alpha_e");
+    c.index(at("end_heading"), p.end_heading, 0, H, "number of headings");
+    c.index(at("end_alpha"), p.end_alpha, 0, A, "number of alpha_e");
+    const int d = static_cast<int>(p.direction);
+    if (d != -1 && d != 1) c.fail(at("direction"), "value " + std::to_string(d) + " is neither -1 nor 1");
+    if (std::abs(p.dx) > kMaxIndex || std::abs(p.dy) > kMaxIndex) {
+      c.fail(at("dx"), "displacement (" + std::to_string(p.dx) + ", " + std::to_string(p.dy) + ") cells is beyond +-" +
+                           std::to_string(kMaxIndex));
+    }
+    c.finiteNonNegative(at("length_m"), p.length_m);
+    checkTrajectory(c, lib, p, i, base);
+    checkEnds(c, lib, p, i, base, tol);
+    base += p.t.size();
+  }
 }
 
 }  // namespace g2t::schema

@@ -1,11 +1,8 @@
-// writeLibrary(): validation, the HDF5 layout of schema/README.md, temp file + fsync + rename.
-#include <fcntl.h>
-#include <unistd.h>
+// writeLibrary(): validation, the HDF5 layout of schema/README.md built in memory, then the one atomic writer.
+#include <atomic>
+#include <string>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-
+#include "g2t/common/files.hpp"
 #include "g2t/schema/library_io.hpp"
 #include "g2t/schema/validate.hpp"
 #include "h5_writer.hpp"
@@ -226,53 +223,45 @@ void writeContents(const h5::Writer& w, hid_t file, const Library& lib) {
   if (lib.heuristic) writeHeuristic(w, root, *lib.heuristic, lib.lattice);
 }
 
-void syncFile(const std::string& file, const std::string& path, bool directory) {
-  const int fd = ::open(path.c_str(), O_RDONLY | (directory ? O_DIRECTORY : 0));
-  if (fd < 0) {
-    if (directory) return;  // best effort for the directory entry
-    throw FormatError(file, "/", "cannot reopen " + path + " to sync it: " + std::strerror(errno));
-  }
-  const bool ok = ::fsync(fd) == 0 || directory;
-  const int err = errno;
-  ::close(fd);
-  if (!ok) throw FormatError(file, "/", "cannot sync " + path + ": " + std::strerror(err));
-}
-
-std::string directoryOf(const std::string& path) {
-  const auto slash = path.rfind('/');
-  if (slash == std::string::npos) return ".";
-  return slash == 0 ? "/" : path.substr(0, slash);
+/// The whole file as bytes: HDF5's core driver builds it in memory, so nothing touches the disk until the
+/// one atomic writer stores it (a full disk then fails in our write, never inside HDF5's own flush).
+std::string fileImage(const h5::Writer& w, const Library& lib) {
+  h5::Plist fcpl = w.fileCreationPlist();
+  h5::Plist fapl(w.check(H5Pcreate(H5P_FILE_ACCESS), "/", "cannot create a file access property list"));
+  // SEMI: closing fails loudly if any object were still open (it never should be).
+  w.check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_SEMI), "/", "cannot set the close degree");
+  w.check(H5Pset_fapl_core(fapl.get(), 1 << 20, /*backing_store=*/0), "/", "cannot select the in-memory driver");
+  static std::atomic<unsigned> counter{0};
+  const std::string name = "g2t-image-" + std::to_string(counter++);  // never created on disk
+  h5::File f(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()));
+  if (!f.valid()) w.fail("/", "cannot create the in-memory file");
+  writeContents(w, f.get(), lib);
+  w.check(H5Fflush(f.get(), H5F_SCOPE_GLOBAL), "/", "cannot flush the in-memory file");
+  const ssize_t size = H5Fget_file_image(f.get(), nullptr, 0);
+  if (size <= 0) w.fail("/", "cannot size the file image");
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  if (H5Fget_file_image(f.get(), bytes.data(), bytes.size()) != size) w.fail("/", "cannot copy the file image");
+  w.check(f.close(), "/", "cannot close the in-memory file");
+  return bytes;
 }
 
 }  // namespace
 
 void writeLibrary(const Library& lib, const std::string& path, const WriteOptions& options) {
+  if (path.empty()) throw FormatError(path, "/", "the output path is empty");
   if (options.deflate_level < 0 || options.deflate_level > 9) {
     throw FormatError(path, "/", "deflate_level " + std::to_string(options.deflate_level) + " is not in 0..9");
   }
   validateLibrary(lib, path);
-  h5::Session session;
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  std::string bytes;
+  {
+    h5::Session session;
+    bytes = fileImage(h5::Writer(path, options.deflate_level), lib);
+  }
   try {
-    const h5::Writer w(path, options.deflate_level);
-    {
-      h5::Plist fcpl = w.fileCreationPlist();
-      h5::Plist fapl(w.check(H5Pcreate(H5P_FILE_ACCESS), "/", "cannot create a file access property list"));
-      // SEMI: closing fails loudly if any object were still open (it never should be).
-      w.check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_SEMI), "/", "cannot set the close degree");
-      h5::File f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()));
-      if (!f.valid()) w.fail("/", "cannot create temporary file " + tmp);
-      writeContents(w, f.get(), lib);
-      w.check(f.close(), "/", "cannot close temporary file");
-    }
-    syncFile(path, tmp, false);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-      throw FormatError(path, "/", "cannot rename " + tmp + " onto it: " + std::strerror(errno));
-    }
-    syncFile(path, directoryOf(path), true);
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
+    common::writeFileAtomically(path, bytes);
+  } catch (const common::FileError& e) {
+    throw FormatError(path, "/", e.what());
   }
 }
 

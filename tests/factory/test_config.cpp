@@ -94,8 +94,8 @@ TEST(Config, WrongTypesAreErrors) {
 TEST(Config, OutOfRangeValuesAreErrors) {
   expectError(replaced(paperText(), "resolution_m: 0.5", "resolution_m: -0.5"), "lattice.resolution_m", "(0, 10]");
   expectError(replaced(paperText(), "headings: 16", "headings: 12"), "lattice.headings", "multiple of 8");
-  expectError(replaced(paperText(), "m: 1.2", "m: 0.9"), "reduction.m", ">= 1");
-  expectError(replaced(paperText(), "backward_factor: 1.5", "backward_factor: 0.5"), "cost.backward_factor", ">= 1");
+  expectError(replaced(paperText(), "m: 1.2", "m: 0.9"), "reduction.m", "[1, 100]");
+  expectError(replaced(paperText(), "backward_factor: 1.5", "backward_factor: 0.5"), "cost.backward_factor", "[1, 1000]");
   expectError(replaced(paperText(), "intervals: 40", "intervals: 1"), "solver.intervals", "[4, 1000]");
   expectError(replaced(paperText(), "heading_changes: [0, 1, -1, 2, -2, 4, -4]", "heading_changes: [0, 1, 1]"),
               "primitives.heading_changes", "twice");
@@ -127,7 +127,7 @@ TEST(Config, ImpossibleGeometryIsAnError) {
 TEST(Config, FileErrors) {
   EXPECT_THROW(loadConfig(kConfigs + "/does_not_exist.yaml"), ConfigError);
   expectError(replaced(paperText(), "vehicle: vehicles/paper_truck.yaml", "vehicle: vehicles/nope.yaml"), "vehicle",
-              "cannot open");
+              "not found");
   EXPECT_NE(errorOf("lattice: [1, 2\n").find("not valid YAML"), std::string::npos);
   EXPECT_NE(errorOf("").find("empty"), std::string::npos);
 }

@@ -49,7 +49,7 @@ TEST(SchemaAtomicWrite, FailureDuringHdf5WriteRemovesTempAndKeepsOldFile) {
 TEST(SchemaAtomicWrite, MissingDirectoryThrows) {
   const std::string dir = scratchDir("atomic_nodir");
   const std::string msg = messageOf(syntheticLibrary(), dir + "/no/such/dir/lib.h5");
-  EXPECT_NE(msg.find("cannot create temporary file"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("cannot create the temporary file"), std::string::npos) << msg;
   EXPECT_TRUE(listDir(dir).empty());
 }
 

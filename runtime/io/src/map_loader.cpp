@@ -2,6 +2,7 @@
 /// ROS map_server YAML + PGM -> runtime::OccupancyGrid (trinary mode, unknown treated as occupied).
 #include "g2t/io/map_loader.hpp"
 
+#include <cmath>
 #include <filesystem>
 
 #include "g2t/io/errors.hpp"
@@ -11,6 +12,9 @@
 namespace g2t::io {
 
 namespace fs = std::filesystem;
+static_assert(kMaxPgmPixels == runtime::OccupancyGrid::kMaxCells, "one cell limit");
+static_assert(runtime::OccupancyGrid::kMinResolution_m == 0.01 && runtime::OccupancyGrid::kMaxCoordinate_m == 1e6,
+              "the messages below quote the limits");
 
 runtime::OccupancyGrid loadMap(const std::string& yaml_path) {
   const detail::YamlMap map(detail::loadYamlFile(yaml_path), yaml_path, "");
@@ -19,8 +23,18 @@ runtime::OccupancyGrid loadMap(const std::string& yaml_path) {
   const std::string image = map.text("image");
   if (image.empty()) map.fail("image", "must name the PGM file");
   const double resolution = map.number("resolution");
-  if (resolution <= 0.0) map.fail("resolution", "must be positive (metres per pixel)");
+  using runtime::OccupancyGrid;
+  if (!(resolution >= OccupancyGrid::kMinResolution_m)) {
+    map.fail("resolution", "must be at least 0.01 m per pixel (OccupancyGrid::kMinResolution_m, the planner's limit), got " +
+                               map.text("resolution"));
+  }
   const std::vector<double> origin = map.numbers("origin", 3);
+  for (int i : {0, 1}) {
+    if (!(std::abs(origin[i]) <= OccupancyGrid::kMaxCoordinate_m)) {
+      map.fail("origin", std::string(i ? "y" : "x") + " = " + std::to_string(origin[i]) +
+                             " m: must be within 1e6 m (OccupancyGrid::kMaxCoordinate_m) of the world origin");
+    }
+  }
   if (origin[2] != 0.0) {
     map.fail("origin", "yaw = " + std::to_string(origin[2]) + " rad: rotated maps are not supported, yaw must be 0");
   }
@@ -57,7 +71,11 @@ runtime::OccupancyGrid loadMap(const std::string& yaml_path) {
       cells[static_cast<std::size_t>(iy) * img.width + ix] = free ? 0 : 1;
     }
   }
-  return runtime::OccupancyGrid(img.width, img.height, resolution, origin[0], origin[1], std::move(cells));
+  try {
+    return runtime::OccupancyGrid(img.width, img.height, resolution, origin[0], origin[1], std::move(cells));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(yaml_path + ": " + e.what());
+  }
 }
 
 }  // namespace g2t::io

@@ -4,10 +4,9 @@
 
 #include <cctype>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <limits>
 
+#include "g2t/common/files.hpp"
 #include "g2t/io/errors.hpp"
 
 namespace g2t::io {
@@ -65,18 +64,22 @@ class Reader {
   std::size_t pos_ = 0;
 };
 
-std::string readWholeFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": image file not found (or not a regular file)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the image for reading");
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 }  // namespace
 
-PgmImage readPgm(const std::string& path) {
-  Reader r(path, readWholeFile(path));
+PgmImage readPgm(const std::string& path, std::int64_t max_pixels) {
+  // ASCII needs at most ~6 bytes a sample plus comments; binary 2. Larger files are refused unread.
+  const std::size_t max_bytes = static_cast<std::size_t>(max_pixels) * 8 + (1u << 20);
+  std::string bytes;
+  try {
+    bytes = common::readFileCapped(path, max_bytes, "image");
+  } catch (const common::FileError& e) {
+    throw InputError(e.what());
+  }
+  return parsePgm(std::move(bytes), path, max_pixels);
+}
+
+PgmImage parsePgm(std::string bytes, const std::string& path, std::int64_t max_pixels) {
+  Reader r(path, std::move(bytes));
   if (r.remaining() < 2 || r.data()[0] != 'P' || (r.data()[1] != '5' && r.data()[1] != '2')) {
     r.fail("not a PGM image: the file must start with 'P5' (binary) or 'P2' (ASCII)");
   }
@@ -94,6 +97,10 @@ PgmImage readPgm(const std::string& path) {
     r.fail("image size " + std::to_string(img.width) + " x " + std::to_string(img.height) + ": both must be positive");
   }
   if (img.maxval == 0) r.fail("maxval is 0: must be in 1..65535");
+  if (static_cast<std::int64_t>(img.width) * img.height > max_pixels) {
+    r.fail("image size " + std::to_string(img.width) + " x " + std::to_string(img.height) + ": more than the limit of " +
+           std::to_string(max_pixels) + " pixels");
+  }
   const std::size_t count = static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height);
   const std::string size = std::to_string(img.width) + " x " + std::to_string(img.height);
 

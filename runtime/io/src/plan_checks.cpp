@@ -8,6 +8,13 @@
 namespace g2t::io::detail {
 
 void checkReport(const PlanReport& r) {
+  bool known = false;
+  for (const char* s : kPlanStatuses) known = known || r.status == s;
+  if (!known) {
+    std::string list;
+    for (const char* s : kPlanStatuses) list += std::string(list.empty() ? "" : ", ") + s;
+    throw std::invalid_argument("plan report: status '" + r.status + "' is not one of the documented values (" + list + ")");
+  }
   for (std::size_t i = 0; i < r.primitives.size(); ++i) {
     const int d = r.primitives[i].direction;
     if (d != 1 && d != -1) {

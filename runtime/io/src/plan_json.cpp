@@ -3,7 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.hpp"
+#include "output_file.hpp"
 #include "g2t/io/plan_output.hpp"
 #include "plan_checks.hpp"
 
@@ -49,7 +49,7 @@ void writePlanJson(const PlanReport& r, const std::string& path) {
                     {"goal", endpoint(r.goal)},
                     {"primitives", prims},
                     {"path", samples}};
-  detail::writeFileAtomically(path, doc.dump(1) + "\n");
+  detail::writeOutputFile(path, doc.dump(1) + "\n");
 }
 
 }  // namespace g2t::io

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
+#include "output_file.hpp"
 #include "g2t/io/plan_output.hpp"
 #include "g2t/model/body_poses.hpp"
 #include "g2t/model/equilibrium.hpp"
@@ -263,7 +263,7 @@ void writePlanSvg(const PlanReport& r, const runtime::OccupancyGrid& map, const 
   drawLegend(svg, f.left, band, opt.outline_spacing_m, has_offsets);
   drawScaleBar(svg, f.left + map_w, band + 4, f.scale, f.width_m);
 
-  detail::writeFileAtomically(path, svg.finish());
+  detail::writeOutputFile(path, svg.finish());
 }
 
 }  // namespace g2t::io

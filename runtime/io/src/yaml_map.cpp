@@ -3,10 +3,9 @@
 #include "yaml_map.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <set>
 
+#include "g2t/common/files.hpp"
 #include "g2t/io/errors.hpp"
 
 namespace g2t::io::detail {
@@ -19,13 +18,15 @@ std::string lineOf(const YAML::Node& n) {
 }  // namespace
 
 YAML::Node loadYamlFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": file not found (or not a regular file)");
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open for reading");
+  std::string text;
+  try {
+    text = common::readFileCapped(path, kMaxYamlBytes, "YAML file");
+  } catch (const common::FileError& e) {
+    throw InputError(e.what());
+  }
   YAML::Node root;
   try {
-    root = YAML::Load(in);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(path + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }

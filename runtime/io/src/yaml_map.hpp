@@ -11,6 +11,9 @@
 
 namespace g2t::io::detail {
 
+/// Largest map or scenario YAML file read (real ones are well below 1 KiB).
+constexpr std::size_t kMaxYamlBytes = 1u << 20;
+
 /// Parses a YAML file whose top level must be a mapping. Throws InputError for a missing or unreadable
 /// file, a syntax error (with its line) or a top level that is not a mapping.
 YAML::Node loadYamlFile(const std::string& path);

@@ -33,7 +33,7 @@ inline void drive(PlanReport& r, const model::VehicleParams& veh, double alpha, 
 inline PlanReport syntheticPlan(const model::VehicleParams& veh, double x, double y, double heading,
                                 const std::vector<std::tuple<double, int, double>>& legs) {
   PlanReport r;
-  r.status = "success";
+  r.status = "found";
   r.cost = 123.456;
   r.planning_time_ms = 76.5;
   r.expanded_states = 233;

@@ -65,7 +65,7 @@ TEST_F(MapErrors, WrongTypes) {
   expectError("image: [unclosed\n", {"syntax error", "line"});
 }
 TEST_F(MapErrors, BadValues) {
-  expectError(withLine("resolution", "resolution: 0"), {"'resolution'", "positive"});
+  expectError(withLine("resolution", "resolution: 0"), {"'resolution'", "at least 0.01 m"});
   expectError(withLine("origin", "origin: [0.0, 0.0, 0.3]"), {"'origin'", "yaw"});
   expectError(withLine("negate", "negate: 2"), {"'negate'", "0 or 1"});
   expectError(withLine("occupied_thresh", "occupied_thresh: 1.5"), {"'occupied_thresh'", "[0, 1]"});

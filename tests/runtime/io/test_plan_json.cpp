@@ -26,7 +26,7 @@ TEST(PlanJson, RoundTripsAllKeys) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["format"], "g2t-plan");
-  EXPECT_EQ(j["status"], "success");
+  EXPECT_EQ(j["status"], "found");
   EXPECT_EQ(j["scenario"], "synthetic");
   EXPECT_EQ(j["library"], "paper_truck.h5");
   EXPECT_DOUBLE_EQ(j["cost"].get<double>(), 123.456);

@@ -34,7 +34,7 @@ TEST(PlanSvg, BothDirectionsMapAndTitle) {
   EXPECT_NE(svg.find("stroke=\"#1864ab\""), std::string::npos);  // forward colour
   EXPECT_NE(svg.find("stroke=\"#e8590c\""), std::string::npos);  // backward colour
   EXPECT_NE(svg.find("open_area &lt;test&gt;"), std::string::npos);  // title, escaped
-  EXPECT_NE(svg.find("success"), std::string::npos);
+  EXPECT_NE(svg.find("found"), std::string::npos);
   EXPECT_NE(svg.find("cost 123.46"), std::string::npos);
   EXPECT_NE(svg.find("76.5 ms"), std::string::npos);
   EXPECT_NE(svg.find(" m</text>"), std::string::npos);  // scale bar label

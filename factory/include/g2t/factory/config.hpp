@@ -6,6 +6,7 @@
 ///
 /// Units: metres and radians throughout (see each field).
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -26,6 +27,16 @@ class ConfigError : public std::runtime_error {
  private:
   std::string file_, key_;
 };
+
+/// Upper bounds checked by validate(), so a mistyped value is refused at once instead of running for hours:
+/// at most kMaxAlphaValues equilibria (the OCP count grows with their square) and kMaxLevels complexity
+/// levels; lengths (turn radii, straight lengths, switch cost) at most kMaxLength_m; a heuristic table of at
+/// most kMaxHeuristicRadiusCells lattice cells radius (its size grows with the square: 200 cells on the
+/// paper lattice would be ~0.3 GB).
+constexpr std::size_t kMaxAlphaValues = 33;
+constexpr std::size_t kMaxLevels = 8;
+constexpr double kMaxLength_m = 1000.0;
+constexpr int kMaxHeuristicRadiusCells = 200;
 
 /// Lattice discretisation (Section III).
 struct LatticeConfig {

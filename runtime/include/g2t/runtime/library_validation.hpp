@@ -1,16 +1,10 @@
 #pragma once
 /// @file library_validation.hpp
-/// The runtime's own consistency check of a primitive library, independent of how it was loaded.
-/// A planner that trusts a broken primitive silently returns colliding or disconnected paths, so every
-/// library is checked once, up front, and the first problem is reported with the primitive's index
-/// and the offending value.
-///
-/// Checked: lattice (resolution, heading vectors vs angles, alpha_e ascending with beta3e/beta2e),
-/// vehicle (model::validate), cost parameters, and per primitive: indices in range, sample arrays of
-/// consistent size and finite, t non-decreasing, the first sample equal to the start lattice state at the
-/// origin and the last to the end lattice state (dx * r, dy * r, theta3, beta3e, beta2e, alpha_e), cost =
-/// length_m (x backward_factor when backward) and length_m no shorter than the straight-line displacement
-/// (the Euclidean heuristic relies on it).
+/// The runtime's consistency check of a primitive library, independent of how it was loaded: the one
+/// rule set schema::validateForPlanning (schema/validate.hpp), also applied by `lattice-factory inspect`,
+/// so the planner and inspect accept and refuse the same files. A planner that trusts a broken primitive
+/// silently returns colliding or disconnected paths, so every library is checked once, up front, and the
+/// first problem is reported with the primitive's index and the offending value.
 
 #include "g2t/schema/library.hpp"
 

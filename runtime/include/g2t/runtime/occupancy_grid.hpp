@@ -5,6 +5,10 @@
 /// Frame and units: cell (ix, iy) covers [origin_x + ix * resolution, origin_x + (ix + 1) * resolution) x
 /// [origin_y + iy * resolution, ...) in metres, world frame. Row iy = 0 is the lowest y (unlike an image,
 /// whose row 0 is the top; the map parsers flip). Everything outside the grid counts as occupied.
+/// Limits (refused at construction with std::invalid_argument, before any planning work): resolution at
+/// least kMinResolution_m (1 cm), at most kMaxCells cells (2^25, e.g. 5792 x 5792: 32 MiB of cells, and the
+/// per-map tables of the planner grow with it), every corner within kMaxCoordinate_m (1000 km) of the
+/// world origin so that cell and lattice indices fit in 32 bits.
 /// Header-only, so that the map parsers (runtime/io) use it without linking the planning core.
 
 #include <cmath>
@@ -18,6 +22,10 @@ namespace g2t::runtime {
 
 class OccupancyGrid {
  public:
+  static constexpr double kMinResolution_m = 0.01;
+  static constexpr std::int64_t kMaxCells = std::int64_t{1} << 25;
+  static constexpr double kMaxCoordinate_m = 1e6;
+
   OccupancyGrid() : hash_(computeHash()) {}
   /// `occupied` has width * height entries, row-major from the lowest row; non-zero = occupied.
   OccupancyGrid(int width, int height, double resolution_m, double origin_x_m, double origin_y_m,
@@ -28,11 +36,22 @@ class OccupancyGrid {
       throw std::invalid_argument("occupancy grid size " + std::to_string(width) + " x " + std::to_string(height) +
                                   ": both must be positive");
     }
-    if (!(std::isfinite(resolution_m) && resolution_m > 0.0)) {
-      throw std::invalid_argument("occupancy grid resolution " + std::to_string(resolution_m) + " m: must be positive");
+    if (!(std::isfinite(resolution_m) && resolution_m >= kMinResolution_m)) {
+      throw std::invalid_argument("occupancy grid resolution " + std::to_string(resolution_m) +
+                                  " m: must be at least " + std::to_string(kMinResolution_m) + " m");
     }
-    if (!std::isfinite(origin_x_m) || !std::isfinite(origin_y_m)) {
-      throw std::invalid_argument("occupancy grid origin is not finite");
+    if (static_cast<std::int64_t>(width) * height > kMaxCells) {
+      throw std::invalid_argument("occupancy grid size " + std::to_string(width) + " x " + std::to_string(height) +
+                                  ": more than the limit of " + std::to_string(kMaxCells) + " cells");
+    }
+    const double far_x = origin_x_m + width * resolution_m, far_y = origin_y_m + height * resolution_m;
+    for (double c : {origin_x_m, origin_y_m, far_x, far_y}) {
+      if (!(std::abs(c) <= kMaxCoordinate_m)) {
+        throw std::invalid_argument("occupancy grid origin (" + std::to_string(origin_x_m) + ", " +
+                                    std::to_string(origin_y_m) + ") m with extent " + std::to_string(width * resolution_m) +
+                                    " x " + std::to_string(height * resolution_m) + " m: corners must lie within " +
+                                    std::to_string(kMaxCoordinate_m) + " m of the world origin");
+      }
     }
     if (cells_.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
       throw std::invalid_argument("occupancy grid has " + std::to_string(cells_.size()) + " cells, expected " +
@@ -54,8 +73,9 @@ class OccupancyGrid {
     return cells_[static_cast<std::size_t>(iy) * width_ + ix] != 0;
   }
   /// The cell containing world point (x, y), metres.
-  int cellX(double x) const { return static_cast<int>(std::floor((x - origin_x_) / resolution_)); }
-  int cellY(double y) const { return static_cast<int>(std::floor((y - origin_y_) / resolution_)); }
+  /// Points far outside (or NaN) give -1, which is outside like every other index beyond the grid.
+  int cellX(double x) const { return cellIndex((x - origin_x_) / resolution_); }
+  int cellY(double y) const { return cellIndex((y - origin_y_) / resolution_); }
   bool occupiedAt(double x, double y) const { return occupied(cellX(x), cellY(y)); }
 
   /// 64-bit FNV-1a-style hash of size, resolution, origin and cells (cache keys: "is this still the map I
@@ -63,6 +83,11 @@ class OccupancyGrid {
   uint64_t contentHash() const { return hash_; }
 
  private:
+  static int cellIndex(double cells) {
+    const double f = std::floor(cells);
+    return f >= 0.0 && f < 2147483647.0 ? static_cast<int>(f) : -1;  // no undefined float-to-int overflow
+  }
+
   uint64_t computeHash() const {
     uint64_t h = 1469598103934665603ULL;
     auto mix = [&h](uint64_t v) {

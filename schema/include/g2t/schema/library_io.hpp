@@ -6,6 +6,7 @@
 ///
 /// Units are those of library.hpp (metres, radians, "time" = metres of truck travel).
 
+#include <cstddef>
 #include <string>
 
 #include "g2t/schema/format_error.hpp"
@@ -36,9 +37,16 @@ struct WriteOptions {
   int deflate_level = 4;
 };
 
-/// Validates `lib` (see validate.hpp), then writes it to `path + ".tmp.<pid>"` and renames that onto `path`
-/// once complete, closed and synced. On failure the temporary file is removed and `path` is untouched.
+/// Validates `lib` (see validate.hpp), builds the HDF5 file in memory and stores it with
+/// g2t::common::writeFileAtomically (g2t/common/files.hpp): a regular `path` is written under a temporary
+/// name and renamed once complete and synced (stale temporaries of killed writers are removed first); a
+/// device or FIFO is written directly; "-" is standard output; "" is refused. On failure (disk full, ...)
+/// `path` is untouched and no temporary file is left. Peak memory: about the file's size.
 void writeLibrary(const Library& lib, const std::string& path, const WriteOptions& options = {});
+
+/// Reads and fully validates a library held in memory (the bytes of an HDF5 file; used for untrusted
+/// input such as fuzzing). `name` is used in messages.
+Library readLibraryImage(const void* bytes, std::size_t size, const std::string& name, const ReadOptions& options = {});
 
 /// Reads and fully validates the library at `path`: format tag, schema version, presence, rank, shape and
 /// type of every object, every index, finiteness, the vehicle (model::validate).

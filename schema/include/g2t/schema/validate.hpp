@@ -28,4 +28,23 @@ namespace g2t::schema {
 void validateLibrary(const Library& lib, const std::string& file = "",
                      std::optional<std::size_t> ocp_count = std::nullopt);
 
+/// Tolerances of validateForPlanning's end-state and cost checks. The factory imposes the boundary states
+/// as equality constraints (~1e-8) and re-integrates to ~1e-3 m: far tighter than the lattice (0.5 m,
+/// 0.39 rad), loose enough for float round-off.
+struct PlanningTolerances {
+  double position_m = 1e-3;  ///< stored (x3, y3) vs the lattice position
+  double angle_rad = 1e-3;   ///< theta3 (mod 2 pi), beta3, beta2, alpha vs the lattice values
+  double cost_rel = 1e-6;    ///< cost vs length_m x factor, relative
+};
+
+/// The one rule set a library must pass to be planned with: applied by the planner's loader
+/// (runtime::validateLibrary) and by `lattice-factory inspect`, so both accept and refuse the same files.
+/// On top of validateLibrary's lattice and vehicle rules: resolution_m <= 100 m, at most 32767 headings and
+/// alpha values, alpha_e symmetric about 0 (1e-9 rad; the grid's reflections map alpha_e to -alpha_e), and
+/// per primitive: indices in range, direction +-1, |dx|, |dy| <= 32767, trajectory as in validateLibrary
+/// with at least 2 samples, sample 0 the start lattice state (beta3e, beta2e, alpha_e) and the last sample
+/// the end lattice state (dx r, dy r, end heading, its equilibrium), start != end state, length_m >= the
+/// straight displacement, cost > 0 and = length_m (x backward_factor when backward). Needs the trajectories.
+void validateForPlanning(const Library& lib, const std::string& file = "", const PlanningTolerances& tol = {});
+
 }  // namespace g2t::schema

@@ -18,8 +18,15 @@ struct PgmImage {
   std::vector<uint16_t> samples;  ///< width * height values in 0..maxval, row-major from the top row
 };
 
-/// Reads a PGM file. Throws InputError naming the file and the problem (missing file, bad magic,
-/// zero size, bad maxval, truncated or out-of-range pixel data).
-PgmImage readPgm(const std::string& path);
+/// Largest image read: the occupancy grid's cell limit (runtime::OccupancyGrid::kMaxCells).
+constexpr std::int64_t kMaxPgmPixels = std::int64_t{1} << 25;
+
+/// Reads a PGM file. Throws InputError naming the file and the problem (missing, not a regular file,
+/// larger than max_pixels pixels or than a file of that many pixels can be, bad magic, zero size, bad
+/// maxval, truncated or out-of-range pixel data). The pixel count is checked before pixels are stored.
+PgmImage readPgm(const std::string& path, std::int64_t max_pixels = kMaxPgmPixels);
+
+/// The same for the bytes of a PGM file held in memory; `name` is used in messages.
+PgmImage parsePgm(std::string bytes, const std::string& name, std::int64_t max_pixels = kMaxPgmPixels);
 
 }  // namespace g2t::io

@@ -15,6 +15,9 @@
 
 namespace g2t::io {
 
+/// The status values of schema/plan_format.md: runtime::toString(PlanStatus) of every planner outcome.
+inline constexpr const char* kPlanStatuses[] = {"found", "no_path", "invalid_start", "invalid_goal", "limit_reached"};
+
 /// The start or goal the planner actually used (snapped to the lattice) and how far it is from the
 /// requested one: offset = snapped - requested (dheading wrapped to (-pi, pi]).
 struct PlanEndpoint {
@@ -45,7 +48,7 @@ struct PlanSample {
 };
 
 struct PlanReport {
-  std::string status;             ///< e.g. "success", "no_path", "timeout" (the planner's word)
+  std::string status;             ///< one of kPlanStatuses (schema/plan_format.md); the writers refuse others
   double cost = 0.0;              ///< planner cost of the solution; not finite when there is none
   double planning_time_ms = 0.0;  ///< wall-clock planning time, ms
   std::int64_t expanded_states = 0;

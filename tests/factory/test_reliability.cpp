@@ -1,0 +1,274 @@
+// Issue 13, factory side: bad configs refused at once (items 2, 3, 8, 9), a full disk is a clean error
+// (item 1), exit codes and --version (item 12), `lattice-factory verify` (pass a fresh library, fail a
+// damaged one) and the sweep trusting a cached library only after it (item 7); kill -9 faults.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <type_traits>
+
+#include "g2t/factory/config.hpp"
+#include "g2t/factory/library_check.hpp"
+#include "g2t/factory/sweep.hpp"
+#include "g2t/runtime/library_loader.hpp"
+#include "g2t/runtime/library_validation.hpp"
+#include "g2t/schema/library_io.hpp"
+#include "g2t/schema/validate.hpp"
+
+namespace g2t::factory {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kExe = G2T_FACTORY_EXE;
+const std::string kTiny = std::string(G2T_SOURCE_DIR) + "/tests/data/tiny_factory.yaml";
+const std::string kPaper = std::string(G2T_SOURCE_DIR) + "/configs/paper.yaml";
+
+fs::path scratch(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / "g2t_test_reliability" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+struct Outcome {
+  int rc = -1;
+  std::string out;  // stdout and stderr
+  double seconds = 0;
+};
+Outcome run(const std::string& command) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Outcome r;
+  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
+  const int status = ::pclose(p);
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+std::string errorOf(const std::string& text) {
+  try {
+    parseConfig(text, std::string(G2T_SOURCE_DIR) + "/configs/bad.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+std::vector<std::string> names(const fs::path& d) {
+  std::vector<std::string> v;
+  for (const auto& e : fs::directory_iterator(d)) v.push_back(e.path().filename().string());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+/// Adds `delta` to one stored trajectory value (dataset `ds`, flat element `at`) in place.
+void damage(const std::string& file, const char* ds, std::size_t at, double delta) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t d = H5Dopen2(f, ds, H5P_DEFAULT);
+  ASSERT_GE(d, 0);
+  const hid_t space = H5Dget_space(d);
+  std::vector<double> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  ASSERT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+  ASSERT_LT(at, v.size());
+  v[at] += delta;
+  ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+  H5Sclose(space);
+  H5Dclose(d);
+  H5Fclose(f);
+}
+
+void damageInt(const std::string& file, const char* ds, std::size_t at, int delta) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t d = H5Dopen2(f, ds, H5P_DEFAULT);
+  const hid_t space = H5Dget_space(d);
+  std::vector<int32_t> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+  ASSERT_GE(H5Dread(d, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+  v.at(at) += delta;
+  ASSERT_GE(H5Dwrite(d, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), 0);
+  H5Sclose(space);
+  H5Dclose(d);
+  H5Fclose(f);
+}
+
+/// A tiny library, built once per test binary run.
+const std::string& tinyLibrary() {
+  static const std::string path = [] {
+    const fs::path d = scratch("tiny");
+    const std::string p = (d / "tiny.h5").string();
+    const Outcome r = run(kExe + " build " + kTiny + " -o " + p + " -j 2");
+    EXPECT_EQ(r.rc, 0) << r.out;
+    return p;
+  }();
+  return path;
+}
+
+TEST(Reliability, DevicesAsConfigOrVehicleAreRefusedAtOnce) {  // item 2
+  const Outcome r = run(kExe + " build /dev/zero -o /tmp/never.h5");
+  EXPECT_EQ(r.rc, 1) << r.out;
+  EXPECT_NE(r.out.find("not a regular file"), std::string::npos) << r.out;
+  EXPECT_LT(r.seconds, 5.0);
+  const std::string msg = errorOf(replaced(slurp(kPaper), "vehicle: vehicles/paper_truck.yaml", "vehicle: /dev/zero"));
+  EXPECT_NE(msg.find("not a regular file"), std::string::npos) << msg;
+}
+
+TEST(Reliability, HugeCountsAreRefusedAtOnce) {  // item 3
+  std::string alphas = "alpha_e: [";
+  for (int i = -2000; i <= 2000; ++i) alphas += (i > -2000 ? ", " : "") + std::to_string(i * 1e-4);
+  alphas += "]";
+  std::string text = replaced(replaced(slurp(kPaper), "trailer_radii_m: [20.0]", alphas), "    straight: true\n", "");
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_NE(errorOf(text).find("4001 alpha_e values: at most 33"), std::string::npos) << errorOf(text).substr(0, 300);
+  std::string levels = "levels:\n";
+  for (int i = 0; i < 100000; ++i) levels += "    - {turn_radius_m: 24.0, curvature_ramp_L3: 2.0, straight_length_m: 8.0}\n";
+  text = replaced(slurp(kPaper), "levels:                            # three complexity levels (Fig. 3), roomiest first\n", levels);
+  EXPECT_NE(errorOf(text).find("100003 levels: at most 8"), std::string::npos) << errorOf(text).substr(0, 300);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30.0);
+}
+
+TEST(Reliability, RepeatedKeysAreRefused) {  // item 8
+  const std::string text = replaced(slurp(kPaper), "  resolution_m: 0.5", "  resolution_m: 0.5\n  resolution_m: 0.25");
+  EXPECT_NE(errorOf(text).find("lattice.resolution_m': is given twice"), std::string::npos) << errorOf(text);
+  EXPECT_NE(errorOf(slurp(kPaper) + "name: again\n").find("'name': is given twice"), std::string::npos);
+}
+
+TEST(Reliability, ValuesEveryWorkerWouldRejectAreRefused) {  // item 9
+  std::string msg = errorOf(replaced(slurp(kPaper), "trailer_radii_m: [20.0]", "trailer_radii_m: [0.01]"));
+  EXPECT_NE(msg.find("tighter than the smallest level turn_radius_m"), std::string::npos) << msg;
+  msg = errorOf(replaced(slurp(kPaper), "straight_length_m: 8.0", "straight_length_m: 1e12"));
+  EXPECT_NE(msg.find("primitives.levels[0].straight_length_m"), std::string::npos) << msg;
+  msg = errorOf(replaced(slurp(kPaper), "heuristic_radius_m: 30.0", "heuristic_radius_m: 3000"));
+  EXPECT_NE(msg.find("reduction.heuristic_radius_m"), std::string::npos) << msg;
+}
+
+TEST(Reliability, ExitCodesAndVersion) {  // item 12
+  Outcome r = run(kExe + " --version");
+  EXPECT_EQ(r.rc, 0);
+  EXPECT_NE(r.out.find("lattice-factory (g2t) "), std::string::npos) << r.out;
+  EXPECT_EQ(run(kExe + " build").rc, 64);                    // missing arguments
+  EXPECT_EQ(run(kExe + " frobnicate").rc, 64);               // unknown subcommand
+  EXPECT_EQ(run(kExe + " build " + kTiny + " -o ''").rc, 1);  // empty output path, named
+  r = run(kExe + " build " + kTiny + " -o -");
+  EXPECT_EQ(r.rc, 1);
+  EXPECT_NE(r.out.find("not written to standard output"), std::string::npos) << r.out;
+  r = run(kExe + " --help");
+  EXPECT_NE(r.out.find("Exit codes: 0 done; 1 error"), std::string::npos) << r.out;
+  EXPECT_NE(slurp(std::string(G2T_SOURCE_DIR) + "/README.md").find("Exit codes"), std::string::npos);
+}
+
+TEST(Reliability, FullDiskIsACleanErrorNotACrash) {  // item 1 (RLIMIT_FSIZE stands in for a full disk)
+  const fs::path d = scratch("fsize");
+  const std::string out = (d / "lib.h5").string();
+  const Outcome r = run("bash -c \"trap '' XFSZ; ulimit -f 8; exec " + kExe + " build " + kTiny + " -o " + out + " -j 1\"");
+  EXPECT_EQ(r.rc, 1) << r.out;  // was 139: a segfault in HDF5's cleanup at exit
+  EXPECT_NE(r.out.find("file size limit"), std::string::npos) << r.out;
+  EXPECT_TRUE(names(d).empty());  // neither the library nor a temporary
+}
+
+TEST(Reliability, VerifyPassesAFreshLibraryAndFailsOneChangedValue) {
+  const std::string lib = tinyLibrary();
+  Outcome r = run(kExe + " verify " + lib);
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("PASSED"), std::string::npos) << r.out;
+  const fs::path d = scratch("verify");
+  // One steering value in the middle of a trajectory: the re-simulation misses its end.
+  fs::copy_file(lib, d / "u.h5");
+  damage((d / "u.h5").string(), "/primitives/traj_u", 20, 0.5);
+  r = run(kExe + " verify " + (d / "u.h5").string());
+  EXPECT_EQ(r.rc, 4) << r.out;
+  EXPECT_NE(r.out.find("FAILED"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("end state"), std::string::npos) << r.out;
+  // One mid-trajectory state value (beta3 of sample 10): off the re-simulated trajectory.
+  fs::copy_file(lib, d / "x.h5");
+  damage((d / "x.h5").string(), "/primitives/traj_states", 10 * 7 + 3, 0.02);
+  r = run(kExe + " verify " + (d / "x.h5").string());
+  EXPECT_EQ(r.rc, 4) << r.out;
+  EXPECT_NE(r.out.find("samples"), std::string::npos) << r.out;
+  // inspect reads it (schema-valid) - only verify re-simulates.
+  EXPECT_EQ(run(kExe + " inspect " + (d / "x.h5").string()).rc, 0);
+}
+
+TEST(Reliability, InspectAndThePlannerRefuseTheSameLibraries) {  // item 11
+  const fs::path d = scratch("inspect");
+  fs::copy_file(tinyLibrary(), d / "dx.h5");
+  damageInt((d / "dx.h5").string(), "/primitives/dx", 0, 1);
+  // Resolution 1e300 and an asymmetric Phi: one rule set (schema::validateForPlanning) for both readers.
+  schema::Library lib = schema::readLibrary(tinyLibrary());
+  lib.lattice.resolution_m = 1e300;
+  EXPECT_THROW(schema::validateForPlanning(lib), schema::FormatError);
+  EXPECT_THROW(runtime::validateLibrary(lib), std::invalid_argument);
+  lib = schema::readLibrary(tinyLibrary());
+  lib.lattice.alpha_e = {0.0, 0.1};
+  lib.lattice.beta3e = {0.0, 0.0};
+  lib.lattice.beta2e = {0.0, 0.0};
+  EXPECT_THROW(schema::validateForPlanning(lib), schema::FormatError);
+  for (const char* f : {"dx.h5"}) {
+    const std::string p = (d / f).string();
+    EXPECT_THROW(runtime::loadLibrary(p), std::invalid_argument) << f;
+    const Outcome r = run(kExe + " inspect " + p);
+    EXPECT_EQ(r.rc, 1) << f << ": " << r.out;  // inspect accepted both before
+  }
+  EXPECT_EQ(run(kExe + " inspect " + tinyLibrary()).rc, 0);
+  EXPECT_NO_THROW(runtime::loadLibrary(tinyLibrary()));
+}
+
+TEST(Reliability, PlanUsageErrorsAreRefusedBeforeLoading) {  // item 12
+  const std::string plan = G2T_PLAN_EXE;
+  const std::string sc = std::string(G2T_SOURCE_DIR) + "/configs/scenarios/open_area.scenario.yaml";
+  const std::string base = plan + " --library " + tinyLibrary() + " " + sc;
+  Outcome r = run(plan + " --version");
+  EXPECT_EQ(r.rc, 0);
+  EXPECT_NE(r.out.find("lattice-plan (g2t) "), std::string::npos) << r.out;
+  EXPECT_EQ(run(plan).rc, 64);
+  EXPECT_EQ(run(base + " --json ''").rc, 64);
+  const fs::path d = scratch("plan");
+  r = run(base + " --json " + (d / "a").string() + " --svg " + (d / "a").string());
+  EXPECT_EQ(r.rc, 64) << r.out;
+  EXPECT_NE(r.out.find("two different files"), std::string::npos) << r.out;
+  EXPECT_EQ(run(base + " --max-time nan").rc, 64);
+  EXPECT_EQ(run(base + " --max-expansions 18446744073709551616").rc, 64);
+  EXPECT_EQ(run(base + " --max-expansions 18446744073709551615").rc, 64);
+  EXPECT_TRUE(names(d).empty());
+  r = run(plan + " --help");
+  EXPECT_NE(r.out.find("Exit codes: 0 plan found"), std::string::npos) << r.out;
+}
+
+TEST(Reliability, SweepRebuildsACachedLibraryWithDamagedTrajectories) {  // item 7
+  const fs::path out = scratch("sweep");
+  SweepOptions o;
+  o.workers = 2;
+  o.worker_executable = kExe;
+  o.verbose = false;
+  const SweepSpec spec = loadSweep(std::string(G2T_SOURCE_DIR) + "/tests/data/tiny_sweep.yaml");
+  const auto first = runSweep(spec, out.string(), o);
+  ASSERT_EQ(first[0].status, "built");
+  damage((out / first[0].file).string(), "/primitives/traj_states", 10 * 7 + 3, 0.02);
+  const auto second = runSweep(spec, out.string(), o);
+  EXPECT_EQ(second[0].status, "built");  // was "cached": the cache check skipped the trajectories
+  EXPECT_EQ(second[1].status, "cached");
+  EXPECT_TRUE(checkLibraryFile((out / first[0].file).string()).ok());
+}
+
+}  // namespace
+}  // namespace g2t::factory

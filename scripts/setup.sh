@@ -18,6 +18,7 @@ packages=(
   libgtest-dev libgmock-dev   # tests
   libbenchmark-dev            # benchmarks
   libompl-dev                 # benchmarks: OMPL peer (bench/ompl, optional; never linked by the runtime)
+  clang-14 libfuzzer-14-dev   # fuzz/: libFuzzer targets (.ci/run)
 )
 
 missing=()

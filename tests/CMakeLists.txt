@@ -12,13 +12,20 @@ function(g2t_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+# g2t_threaded_tests(TARGET "Suite.Case:Suite.Other") registers those cases once more as one ctest test
+# labelled `threaded`, which the ThreadSanitizer stage of .ci/run runs (ctest -L threaded in build-tsan/).
+function(g2t_threaded_tests target filter)
+  add_test(NAME threaded.${target} COMMAND ${target} --gtest_filter=${filter})
+  set_tests_properties(threaded.${target} PROPERTIES LABELS threaded TIMEOUT 1800)
+endfunction()
+
 foreach(part common model schema runtime factory install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     if(part STREQUAL "factory" AND NOT G2T_BUILD_FACTORY)
       continue()
     endif()
     # A sanitizer build installs instrumented libraries that an uninstrumented consumer cannot link.
-    if(part STREQUAL "install" AND G2T_SANITIZE)
+    if(part STREQUAL "install" AND (G2T_SANITIZE OR G2T_SANITIZE_THREAD))
       continue()
     endif()
     add_subdirectory(${part})

@@ -18,3 +18,6 @@ target_include_directories(test_factory_reliability PRIVATE ${HDF5_C_INCLUDE_DIR
 target_compile_definitions(test_factory_reliability PRIVATE G2T_FACTORY_EXE="$<TARGET_FILE:lattice-factory>"
   G2T_PLAN_EXE="$<TARGET_FILE:lattice-plan>")
 add_dependencies(test_factory_reliability lattice-factory lattice-plan)
+# Worker processes under TBB, the threaded reduction and heuristic table (ThreadSanitizer stage).
+g2t_threaded_tests(test_factory_build "Build.TinyLatticeSolvesAndIsIndependentOfWorkerCount:Build.CrashingWorkersAreRecordedAndTheRunGoesOn:Build.HangingWorkersTimeOut")
+g2t_threaded_tests(test_factory_reduction "Reduction.ReportIndependentOfThreadCount:HeuristicTable.IdenticalForOneAndTwoThreads")

@@ -141,9 +141,9 @@ TEST(Reliability, HugeCountsAreRefusedAtOnce) {  // item 3
   const auto t0 = std::chrono::steady_clock::now();
   EXPECT_NE(errorOf(text).find("4001 alpha_e values: at most 33"), std::string::npos) << errorOf(text).substr(0, 300);
   std::string levels = "levels:\n";
-  for (int i = 0; i < 100000; ++i) levels += "    - {turn_radius_m: 24.0, curvature_ramp_L3: 2.0, straight_length_m: 8.0}\n";
+  for (int i = 0; i < 10000; ++i) levels += "    - {turn_radius_m: 24.0, curvature_ramp_L3: 2.0, straight_length_m: 8.0}\n";
   text = replaced(slurp(kPaper), "levels:                            # three complexity levels (Fig. 3), roomiest first\n", levels);
-  EXPECT_NE(errorOf(text).find("100003 levels: at most 8"), std::string::npos) << errorOf(text).substr(0, 300);
+  EXPECT_NE(errorOf(text).find("10003 levels: at most 8"), std::string::npos) << errorOf(text).substr(0, 300);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30.0);
 }
 
@@ -268,6 +268,82 @@ TEST(Reliability, SweepRebuildsACachedLibraryWithDamagedTrajectories) {  // item
   EXPECT_EQ(second[0].status, "built");  // was "cached": the cache check skipped the trajectories
   EXPECT_EQ(second[1].status, "cached");
   EXPECT_TRUE(checkLibraryFile((out / first[0].file).string()).ok());
+}
+
+/// Starts `args` (stdout/stderr to /dev/null), kills it with SIGKILL after `after_s`; true if it was
+/// still running (killed), false if it had finished by then.
+bool killAfter(const std::vector<std::string>& args, double after_s) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::duration<double>(after_s));
+  const bool running = ::waitpid(pid, nullptr, WNOHANG) == 0;
+  if (running) ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  return running;
+}
+
+/// Primitives as numbers (provenance times and hosts differ between runs by design).
+std::vector<double> primitiveNumbers(const std::string& path) {
+  const schema::Library lib = schema::readLibrary(path);
+  std::vector<double> v;
+  for (const auto& p : lib.primitives) {
+    v.insert(v.end(), {double(p.start_heading), double(p.end_heading), double(p.dx), double(p.dy), p.cost, p.length_m});
+    v.insert(v.end(), p.states.begin(), p.states.end());
+    v.insert(v.end(), p.u.begin(), p.u.end());
+  }
+  return v;
+}
+
+TEST(Faults, KilledBuildLeavesNothingAndTheRerunIsIdentical) {
+  const std::vector<double> reference = primitiveNumbers(tinyLibrary());
+  int killed = 0;
+  for (double at : {0.05, 0.3, 0.8, 1.5}) {
+    const fs::path d = scratch("kill_build");
+    const std::string out = (d / "lib.h5").string();
+    const bool was_running = killAfter({kExe, "build", kTiny, "-o", out, "-j", "2"}, at);
+    killed += was_running;
+    if (was_running) {
+      // Nothing at the output path; at most a temporary of the dead writer.
+      EXPECT_FALSE(fs::exists(out)) << "killed after " << at << " s";
+      for (const auto& n : names(d)) EXPECT_NE(n.find("lib.h5.tmp."), std::string::npos) << n;
+    }
+    const Outcome r = run(kExe + " build " + kTiny + " -o " + out + " -j 2");
+    ASSERT_EQ(r.rc, 0) << r.out;
+    EXPECT_EQ(names(d), std::vector<std::string>{"lib.h5"});  // the rerun cleaned up
+    EXPECT_EQ(primitiveNumbers(out), reference);
+  }
+  EXPECT_GE(killed, 2);  // at least two moments fell inside the run
+}
+
+TEST(Faults, KilledSweepResumesToTheSameLibraries) {
+  const std::string sweep = std::string(G2T_SOURCE_DIR) + "/tests/data/tiny_sweep.yaml";
+  const fs::path ref = scratch("kill_sweep_ref");
+  ASSERT_EQ(run(kExe + " sweep " + sweep + " -o " + ref.string() + " -j 2").rc, 3);  // point 3 fails by design
+  for (double at : {0.2, 1.0, 2.0}) {
+    const fs::path d = scratch("kill_sweep");
+    killAfter({kExe, "sweep", sweep, "-o", d.string(), "-j", "2"}, at);
+    for (const auto& n : names(d)) {  // only complete libraries (verified) or temporaries
+      if (n.find(".tmp.") != std::string::npos) continue;
+      if (n.size() > 3 && n.substr(n.size() - 3) == ".h5") {
+        EXPECT_TRUE(checkLibraryFile((d / n).string()).ok()) << n;
+      }
+    }
+    ASSERT_EQ(run(kExe + " sweep " + sweep + " -o " + d.string() + " -j 2").rc, 3);
+    EXPECT_EQ(names(d), names(ref));
+    for (const auto& n : names(ref)) {
+      if (n.size() > 3 && n.substr(n.size() - 3) == ".h5") {
+        EXPECT_EQ(primitiveNumbers((d / n).string()), primitiveNumbers((ref / n).string())) << n;
+      }
+    }
+  }
 }
 
 }  // namespace

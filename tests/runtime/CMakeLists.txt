@@ -15,6 +15,8 @@ target_include_directories(test_runtime_footprint PRIVATE ${PROJECT_SOURCE_DIR}/
 g2t_add_test(test_runtime_search
   SOURCES test_heuristic.cpp test_lateral_bound.cpp test_astar.cpp
   LIBS g2t_runtime g2t_runtime_testing)
+# The threaded heuristic construction (runtime/src/parallel_for.hpp), for the ThreadSanitizer stage.
+g2t_threaded_tests(test_runtime_search "LateralBound.SameBoundsForAnyThreadCount")
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
   add_subdirectory(io)

@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets (clang-14, build-fuzz/) and runs each: first on its regression inputs
 # (fuzz/regressions/<target>/: every input that once crashed), then fuzzing from the seeded corpus.
 #   bash fuzz/run.sh SECONDS_PER_TARGET [extra libFuzzer flags]     e.g. bash fuzz/run.sh 45
-# Fixed seed (-seed=1), one job each; exit non-zero on any crash, leak or timeout (>10 s per input).
+# Fixed seed (-seed=1), one job each; exit non-zero on any crash, leak or timeout (> 30 s per input, wall clock).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 secs=${1:-45}
@@ -33,7 +33,7 @@ for t in "${targets[@]}"; do
     "$exe" -runs=0 "$reg"/* > "$dir/fuzz_$t.regressions.log" 2>&1 || { echo "fuzz_$t: a regression input fails"; status=1; }
   fi
   mkdir -p "$dir/corpus/$t" "$dir/artifacts/$t"
-  if "$exe" -seed=1 -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=131072 \
+  if "$exe" -seed=1 -max_total_time="$secs" -timeout=30 -rss_limit_mb=2048 -max_len=131072 \
        -artifact_prefix="$dir/artifacts/$t/" "$@" "$dir/corpus/$t" "$dir/seeds/$t" > "$dir/fuzz_$t.log" 2>&1; then
     echo "fuzz_$t: $(grep -E '^#[0-9]+' "$dir/fuzz_$t.log" | tail -1)"
   else

@@ -261,7 +261,8 @@ void writeLibrary(const Library& lib, const std::string& path, const WriteOption
   try {
     common::writeFileAtomically(path, bytes);
   } catch (const common::FileError& e) {
-    throw FormatError(path, "/", e.what());
+    const std::string msg = e.what();  // "<path>: <problem>"
+    throw FormatError(path, "/", msg.rfind(path + ": ", 0) == 0 ? msg.substr(path.size() + 2) : msg);
   }
 }
 

@@ -59,26 +59,26 @@ TEST(PrimitiveSet, RejectsEndStateOffTheLattice) {
   expectRejected(lib, "primitive 3");
   lib = synth::makeSyntheticLibrary();
   lib.primitives[4].dx += 1;
-  expectRejected(lib, "end x3");
+  expectRejected(lib, "(primitive 4): x3 = ");
   lib = synth::makeSyntheticLibrary();
   lib.primitives[4].end_heading = (lib.primitives[4].end_heading + 1) % 16;
-  expectRejected(lib, "end theta3");
+  expectRejected(lib, "(primitive 4): theta3 = ");
   lib = synth::makeSyntheticLibrary();
   auto& q = lib.primitives[7];
   q.states[(q.samples() - 1) * 7 + 3] += 0.1;
-  expectRejected(lib, "end beta3");
+  expectRejected(lib, "(primitive 7): beta3 = ");
 }
 
 TEST(PrimitiveSet, RejectsIndicesSizesAndNonFiniteSamples) {
   auto lib = synth::makeSyntheticLibrary();
   lib.primitives[2].start_heading = 16;
-  expectRejected(lib, "heading index out of range");
+  expectRejected(lib, "start_heading[2]: value 16 is out of range");
   lib = synth::makeSyntheticLibrary();
   lib.primitives[2].end_alpha = -1;
-  expectRejected(lib, "alpha index out of range");
+  expectRejected(lib, "end_alpha[2]: value -1 is out of range");
   lib = synth::makeSyntheticLibrary();
   lib.primitives[2].states.pop_back();
-  expectRejected(lib, "states has");
+  expectRejected(lib, "state values for");
   lib = synth::makeSyntheticLibrary();
   lib.primitives[2].states[7 * 3 + 4] = NAN;
   expectRejected(lib, "not finite");
@@ -94,7 +94,7 @@ TEST(PrimitiveSet, RejectsInconsistentCosts) {
   lib = synth::makeSyntheticLibrary();
   lib.primitives[1].length_m = 0.1;  // shorter than the displacement: breaks the Euclidean heuristic
   lib.primitives[1].cost = 0.1;
-  expectRejected(lib, "shorter than its displacement");
+  expectRejected(lib, "shorter than the displacement");
   lib = synth::makeSyntheticLibrary();
   lib.cost.direction_switch_cost = -1.0;
   expectRejected(lib, "direction_switch_cost");
@@ -103,7 +103,7 @@ TEST(PrimitiveSet, RejectsInconsistentCosts) {
 TEST(PrimitiveSet, RejectsBadLattice) {
   auto lib = synth::makeSyntheticLibrary();
   lib.lattice.heading_angles[3] += 0.1;
-  expectRejected(lib, "heading 3 angle");
+  expectRejected(lib, "heading_angles[3]");
   lib = synth::makeSyntheticLibrary();
   std::swap(lib.lattice.alpha_e[0], lib.lattice.alpha_e[2]);
   expectRejected(lib, "ascending");

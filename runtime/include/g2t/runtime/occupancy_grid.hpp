@@ -73,7 +73,7 @@ class OccupancyGrid {
     return cells_[static_cast<std::size_t>(iy) * width_ + ix] != 0;
   }
   /// The cell containing world point (x, y), metres.
-  /// Points far outside (or NaN) give -1, which is outside like every other index beyond the grid.
+  /// Points far outside give a saturated index (NaN: -1), outside like every other index beyond the grid.
   int cellX(double x) const { return cellIndex((x - origin_x_) / resolution_); }
   int cellY(double y) const { return cellIndex((y - origin_y_) / resolution_); }
   bool occupiedAt(double x, double y) const { return occupied(cellX(x), cellY(y)); }
@@ -83,9 +83,13 @@ class OccupancyGrid {
   uint64_t contentHash() const { return hash_; }
 
  private:
+  /// floor(cells) as an int, saturated at +-1e9 (beyond any grid: still outside) and -1 for NaN, so no
+  /// float-to-int conversion overflows (undefined behaviour).
   static int cellIndex(double cells) {
     const double f = std::floor(cells);
-    return f >= 0.0 && f < 2147483647.0 ? static_cast<int>(f) : -1;  // no undefined float-to-int overflow
+    if (std::isnan(f)) return -1;
+    constexpr double kSaturate = 1e9;
+    return static_cast<int>(f < -kSaturate ? -kSaturate : f > kSaturate ? kSaturate : f);
   }
 
   uint64_t computeHash() const {

@@ -20,6 +20,7 @@ packages=(
   libompl-dev                 # benchmarks: OMPL peer (bench/ompl, optional; never linked by the runtime)
   slurmctld slurmd slurm-client munge python3   # tests/slurm: a single-node Slurm for the sharded-sweep test
   time                        # benchmarks: GNU time for bench/runtime/startup_memory.sh (peak RSS)
+  clang-14 libfuzzer-14-dev   # fuzz/: libFuzzer targets (.ci/run)
 )
 
 missing=()

@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "g2t/factory/build.hpp"
+#include "g2t/factory/library_check.hpp"
 #include "g2t/factory/provenance.hpp"
 #include "g2t/factory/targets.hpp"
 #include "g2t/factory/text_file.hpp"
@@ -233,10 +234,11 @@ ShardPlan assign(const Resolved& r, int shards) {
 bool usableCachedLibrary(const std::string& path, SweepEntry& e, const std::function<void(const std::string&)>& log) {
   if (!fs::exists(path)) return false;
   try {
-    schema::ReadOptions ro;
-    ro.load_trajectories = false;
-    ro.load_heuristic = false;
-    const schema::Library lib = schema::readLibrary(path, ro);
+    // Trusted only after the full independent check (`lattice-factory verify`): damaged trajectories
+    // would otherwise be kept as cached.
+    schema::Library lib;
+    const LibraryCheckReport check = checkLibraryFile(path, {}, &lib);
+    if (!check.ok()) throw std::runtime_error("verify: " + check.failures.front());
     if (lib.provenance.config_sha256 != e.config_sha256) {
       log("point " + std::to_string(e.point.index) + ": existing " + e.file + " has config hash " +
           lib.provenance.config_sha256 + ", not its name's; rebuilding");

@@ -1,14 +1,17 @@
 // lattice-plan: plans one scenario with one primitive library and writes the plan as JSON and SVG.
-//   lattice-plan --library LIB.h5 SCENARIO.scenario.yaml [--json OUT.json] [--svg OUT.svg] [--no-refine]
+//   lattice-plan --library LIB.h5 SCENARIO.scenario.yaml [--json OUT.json] [--svg OUT.svg] [--no-refine] [--margin M]
 // By default the lattice plan is refined (g2t::refine) to start exactly at the scenario's start state and
 // end exactly at its goal; --no-refine gives the lattice plan between the nearest lattice states.
-// Prints one summary line. Exit codes: 0 plan found, 2 no plan (status says why), 1 bad input.
+// Prints one summary line. Exit codes (also in --help and README.md): 0 plan found; 1 error (bad input,
+// unreadable library, write failure: the message names the file); 2 no plan (the status says why);
+// 64 usage error (bad or missing arguments).
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
+#include "g2t/common/files.hpp"
 #include "g2t/io/map_loader.hpp"
 #include "g2t/io/plan_output.hpp"
 #include "g2t/io/scenario_loader.hpp"
@@ -18,6 +21,11 @@
 #include "g2t/runtime/planner.hpp"
 
 namespace {
+constexpr int kExitError = 1, kExitNoPlan = 2, kExitUsage = 64;
+constexpr const char* kExitCodes =
+    "Exit codes: 0 plan found; 1 error (bad input, unreadable library, write failure); 2 no plan (the status "
+    "says why: no_path, limit_reached, invalid_start, invalid_goal, ...); 64 usage error.";
+
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
@@ -55,21 +63,48 @@ g2t::runtime::VehicleState startState(const g2t::io::ScenarioState& s, const g2t
 
 int main(int argc, char** argv) {
   CLI::App app{"lattice-plan: plan a general 2-trailer manoeuvre with a primitive library (A* on an occupancy grid)"};
+  app.footer(kExitCodes);
+  app.set_version_flag("--version", std::string("lattice-plan (g2t) ") + G2T_VERSION);
   std::string library, scenario_path, json_path, svg_path;
   double max_time_s = 5.0;
   std::size_t max_expansions = 2'000'000;
   double margin_m = 0.0;
+  const auto finite_positive = CLI::Validator(
+      [](std::string& v) {
+        double d = 0.0;
+        try {
+          std::size_t used = 0;
+          d = std::stod(v, &used);
+          if (used != v.size()) return std::string("not a number: ") + v;
+        } catch (const std::exception&) {
+          return std::string("not a number: ") + v;
+        }
+        return std::isfinite(d) && d > 0.0 ? std::string() : std::string("must be a finite positive number, got ") + v;
+      },
+      "POSITIVE");
   app.add_option("--library", library, "primitive library (HDF5) from lattice-factory")->required()->check(CLI::ExistingFile);
   app.add_option("scenario", scenario_path, "scenario file (configs/scenarios/*.scenario.yaml)")->required()->check(CLI::ExistingFile);
-  app.add_option("--json", json_path, "write the plan as JSON (format: schema/plan_format.md)");
-  app.add_option("--svg", svg_path, "write a picture of the plan (SVG)");
-  app.add_option("--max-time", max_time_s, "search time limit, s")->check(CLI::PositiveNumber);
-  app.add_option("--max-expansions", max_expansions, "search expansion limit")->check(CLI::PositiveNumber);
+  app.add_option("--json", json_path, "write the plan as JSON (format: schema/plan_format.md); - = standard output");
+  app.add_option("--svg", svg_path, "write a picture of the plan (SVG); - = standard output");
+  app.add_option("--max-time", max_time_s, "search time limit, s")->check(finite_positive);
+  app.add_option("--max-expansions", max_expansions, "search expansion limit (1 .. 10^12)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000'000'000}));
   bool no_refine = false;
   app.add_flag("--no-refine", no_refine, "lattice plan only: no optimal-control refinement (start and goal snapped to the lattice)");
   app.add_option("--margin", margin_m, "safety margin, m: every body rectangle grown by it in the collision check")
       ->check(CLI::Range(0.0, 10.0));
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+    // Outputs are checked before any work: an empty name or two outputs into one file lose a result.
+    for (const auto* o : {"--json", "--svg"}) {
+      if (app.count(o) && (o[2] == 'j' ? json_path : svg_path).empty()) throw CLI::ValidationError(o, "the output path is empty");
+    }
+    if (!json_path.empty() && !svg_path.empty() && g2t::common::sameOutput(json_path, svg_path)) {
+      throw CLI::ValidationError("--json/--svg", "both write to " + json_path + ": give two different files");
+    }
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : kExitUsage;
+  }
 
   try {
     const g2t::io::Scenario sc = g2t::io::loadScenario(scenario_path);
@@ -145,20 +180,22 @@ int main(int argc, char** argv) {
     if (!svg_path.empty()) g2t::io::writePlanSvg(rep, grid, lib.vehicle, svg_path);
 
     const double path_m = rep.path.empty() ? 0.0 : rep.path.back().s;
-    std::printf("%s: status %s, cost %.2f, planning %.2f ms, expanded %zu, edges %zu, primitives %zu, switches %d, "
-                "path %.1f m, lattice clearance %.2f m (library load %.0f ms, map preparation %.0f ms)\n",
-                sc.name.c_str(), rep.status.c_str(), found ? rep.cost : 0.0, plan_ms, r.stats.expanded, r.stats.evaluated_edges,
-                r.motions.size(), switches, path_m, found ? r.clearance_m : 0.0, load_ms, footprint_ms);
-    if (!p.reason.empty()) std::printf("  reason: %s\n", p.reason.c_str());
+    // With --json - (or --svg -) standard output carries the document: the summary goes to stderr.
+    std::FILE* summary = json_path == "-" || svg_path == "-" ? stderr : stdout;
+    std::fprintf(summary, "%s: status %s, cost %.2f, planning %.2f ms, expanded %zu, edges %zu, primitives %zu, switches %d, "
+                 "path %.1f m, lattice clearance %.2f m (library load %.0f ms, map preparation %.0f ms)\n",
+                 sc.name.c_str(), rep.status.c_str(), found ? rep.cost : 0.0, plan_ms, r.stats.expanded, r.stats.evaluated_edges,
+                 r.motions.size(), switches, path_m, found ? r.clearance_m : 0.0, load_ms, footprint_ms);
+    if (!p.reason.empty()) std::fprintf(summary, "  reason: %s\n", p.reason.c_str());
     if (rep.refinement) {
       const g2t::io::PlanRefinement& f = *rep.refinement;
-      std::printf("  refinement %s: %d iterations, %.1f ms, cost %.2f -> %.2f, goal error %.1e m / %.1e rad%s%s\n", f.status.c_str(),
-                  f.iterations, f.time_ms, f.lattice_cost, refined ? f.refined_cost : f.lattice_cost, f.goal_error_m,
-                  f.goal_error_rad, f.reason.empty() ? "" : ": ", f.reason.c_str());
+      std::fprintf(summary, "  refinement %s: %d iterations, %.1f ms, cost %.2f -> %.2f, goal error %.1e m / %.1e rad%s%s\n",
+                   f.status.c_str(), f.iterations, f.time_ms, f.lattice_cost, refined ? f.refined_cost : f.lattice_cost,
+                   f.goal_error_m, f.goal_error_rad, f.reason.empty() ? "" : ": ", f.reason.c_str());
     }
-    return found ? 0 : 2;
+    return found ? 0 : kExitNoPlan;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lattice-plan: error: %s\n", e.what());
-    return 1;
+    return kExitError;
   }
 }

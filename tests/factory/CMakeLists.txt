@@ -13,6 +13,15 @@ g2t_add_test(test_factory_sweep SOURCES test_sweep.cpp LIBS g2t_factory nlohmann
 target_compile_definitions(test_factory_sweep PRIVATE G2T_FACTORY_EXE="$<TARGET_FILE:lattice-factory>")
 add_dependencies(test_factory_sweep lattice-factory)
 
+g2t_add_test(test_factory_reliability SOURCES test_reliability.cpp LIBS g2t_factory g2t_schema g2t_runtime ${HDF5_C_LIBRARIES})
+target_include_directories(test_factory_reliability PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(test_factory_reliability PRIVATE G2T_FACTORY_EXE="$<TARGET_FILE:lattice-factory>"
+  G2T_PLAN_EXE="$<TARGET_FILE:lattice-plan>")
+add_dependencies(test_factory_reliability lattice-factory lattice-plan)
+# Worker processes under TBB, the threaded reduction and heuristic table (ThreadSanitizer stage).
+g2t_threaded_tests(test_factory_build "Build.TinyLatticeSolvesAndIsIndependentOfWorkerCount:Build.CrashingWorkersAreRecordedAndTheRunGoesOn:Build.HangingWorkersTimeOut")
+g2t_threaded_tests(test_factory_reduction "Reduction.ReportIndependentOfThreadCount:HeuristicTable.IdenticalForOneAndTwoThreads")
+
 # The paper-scale reduction check on a library CI builds: configs/paper.yaml itself, only with a 10 m
 # heuristic table instead of 30 m (the table does not enter the reduction; 30 m costs ~140 s, 10 m ~1 s).
 # The config is derived from paper.yaml at test time, so it cannot drift from it; the sed must change

@@ -13,12 +13,15 @@
 #   6. bench/runtime bench_context and startup_memory.sh: first plan on a fresh map vs a repeated plan at
 #      0.05-0.25 m with origin offsets, plans per second on 1 and 2 threads sharing one PlanningContext
 #      beside the compute-loop ceiling, lattice-plan's process start to first plan and peak memory;
+#   7. bench/yards bench_yards (issue 15): generated cluttered yards (bench/yards/seeds.txt, 7 classes x 100),
+#      ours beside the paper's method, outcomes checked on a subset; written to results/yards.md, .csv and
+#      yards_instances.csv (a table of its own, not folded into benchmark.md);
 # and folds everything (bench/report/make_report.py) into results/benchmark.md and results/benchmark.csv
 # (results/ is git-ignored), headed by the machine, the load average and the git revision.
 # Full run: about 25 min of both cores, most of it OMPL runs that hit their limit. Quick try (a minute
 # or two; the report says it is one):
 #   G2T_BENCH_REPS=3 G2T_OMPL_RUNS=2 G2T_OMPL_TIME_LIMIT=2 G2T_MICRO_REPS=3 G2T_MICRO_MIN_TIME=0.05 \
-#   G2T_FACTORY_CONFIG=tests/data/tiny_factory.yaml bash scripts/run_bench.sh
+#   G2T_FACTORY_CONFIG=tests/data/tiny_factory.yaml G2T_YARDS_COUNT=3 bash scripts/run_bench.sh
 #
 # Environment (defaults in brackets, and why):
 #   G2T_BUILD_DIR        [build] the project's usual build directory; reconfigured to Release + benchmarks
@@ -49,6 +52,14 @@
 #   G2T_FACTORY_WORKERS  [nproc] "all workers"
 #   G2T_FACTORY_REPEATS  [1] build pairs (1 worker, all workers); one pair of the paper library already
 #                        takes minutes; 3 gives medians robust to one disturbed build
+#   Cluttered yards (bench/yards; limits in expansions, so that load changes times, not outcomes):
+#   G2T_YARDS_COUNT        [seeds file: 100] instances per class; 3 for a quick try
+#   G2T_YARDS_PAPER_EVERY  [10] the paper's method on every k-th instance (0: never); it needs seconds per
+#                          plan where ours needs milliseconds, so 10 per class keep the step near 15 min
+#   G2T_YARDS_PAPER_EXP    [30000] expansions per paper-method plan (~2-3 s of one core)
+#   G2T_YARDS_CHECK_EVERY  [50] the reference check (paper's method, large limit) on every k-th instance
+#   G2T_YARDS_CHECK_EXP    [150000] expansions per reference plan (~10 s of one core)
+#   G2T_YARDS_OUR_LIMIT    [30] s per plan of ours (wall; the planner's default is 5 s)
 # Needs: cmake, a C++17 compiler, the project's dependencies, libbenchmark-dev, libompl-dev and python3
 # (scripts/setup.sh installs them).
 set -euo pipefail
@@ -94,11 +105,11 @@ if ! has_target peer_benchmark; then
       "libompl-dev (OMPL 1.5, headers in /usr/include/ompl-1.5, libompl.so): apt-get install libompl-dev" \
       "(scripts/setup.sh does), then run this again."
 fi
-for t in factory_speedup bench_ocp bench_runtime lattice-factory g2t-check-plans; do
+for t in factory_speedup bench_ocp bench_runtime lattice-factory g2t-check-plans bench_yards; do
   has_target "$t" || die "target $t is not configured in $build (see the cmake messages above)"
 done
 cmake --build "$build" -j "$jobs" --target peer_benchmark factory_speedup bench_runtime bench_ocp bench_refine lattice-factory \
-  g2t-check-plans bench_context lattice-plan
+  g2t-check-plans bench_context lattice-plan bench_yards
 
 if [ ! -f "$library" ]; then
   echo "run_bench: $library missing; building it with lattice-factory (configs/paper.yaml)"
@@ -139,6 +150,17 @@ echo "run_bench: bench_context and startup_memory.sh"
 "$build/bench/runtime/bench_context" >"$raw/context.md"
 bash bench/runtime/startup_memory.sh "$build" "$library" 5 >"$raw/startup.md"
 
+# ---- 7. cluttered yards ----
+echo "run_bench: bench_yards (bench/yards/seeds.txt)"
+yards_args=(--library "$library" --paper-every "${G2T_YARDS_PAPER_EVERY:-10}"
+            --paper-max-exp "${G2T_YARDS_PAPER_EXP:-30000}" --check-every "${G2T_YARDS_CHECK_EVERY:-50}"
+            --check-max-exp "${G2T_YARDS_CHECK_EXP:-150000}" --our-limit-s "${G2T_YARDS_OUR_LIMIT:-30}")
+if [ -n "${G2T_YARDS_COUNT:-}" ]; then yards_args+=(--count "$G2T_YARDS_COUNT"); fi
+mkdir -p "$results"
+"$build/bench/yards/bench_yards" "${yards_args[@]}" --md "$results/yards.md" --csv "$results/yards.csv" \
+  --instances-csv "$results/yards_instances.csv" 2>"$raw/yards.log" >/dev/null ||
+  die "bench_yards failed or found a disagreement with the reference (see $results/yards.md; log: G2T_RAW_DIR)"
+
 # ---- one report ----
 settings=(G2T_BENCH_REPS G2T_OMPL_RUNS G2T_OMPL_TIME_LIMIT G2T_OMPL_PLANNERS G2T_SCENARIOS G2T_OUR_TIME_LIMIT
           G2T_OMPL_STEP_M G2T_OMPL_CONTROL_M G2T_OMPL_GOAL_BIAS G2T_OMPL_SEED)
@@ -165,5 +187,5 @@ check_status=0
   "$build/tests/support/g2t-check-plans" --library "$library" configs/scenarios/open_area.scenario.yaml \
     configs/scenarios/reverse_parking.scenario.yaml configs/scenarios/parking_lot.scenario.yaml || check_status=$?
 } >>"$results/benchmark.md"
-echo "run_bench: wrote $results/benchmark.md, $results/benchmark.csv and $results/refine.md, $results/refine.csv"
+echo "run_bench: wrote $results/benchmark.md, $results/benchmark.csv and $results/refine.{md,csv} and $results/yards.{md,csv}"
 [ "$check_status" = 0 ] || echo "run_bench: WARNING: a paper-scenario plan failed the independent check (see $results/benchmark.md)" >&2

@@ -2,6 +2,7 @@
 
 #include "g2t/runtime/collision_checker.hpp"
 #include "g2t/runtime/lookup_heuristic.hpp"
+#include "axle_clearance.hpp"
 #include "float_bounds.hpp"
 #include "parallel_for.hpp"
 #include "g2t/model/thread_count.hpp"
@@ -62,6 +63,7 @@ InformedBounds::InformedBounds(const schema::Library& lib, const Heuristic& base
   }
   const model::BodyRect& t = lib.vehicle.footprint.trailer;
   axle_inside_trailer_ = t.x_min <= 0.0 && t.x_max >= 0.0 && t.width > 0.0;
+  trailer_ = t;
   table_ = dynamic_cast<const LookupTableHeuristic*>(&base);
   exact_below_ = table_ ? table_->costCap() * (1.0 - 1e-6) : 0.0;
 }
@@ -87,13 +89,23 @@ std::size_t InformedBounds::memoryBytes() const {
 
 InformedHeuristic::InformedHeuristic(const schema::Library& lib, const Heuristic& base,
                                      const InformedHeuristicOptions& options)
-    : owned_(std::make_unique<InformedBounds>(lib, base, options)), bounds_(owned_.get()) {}
+    : owned_(std::make_unique<InformedBounds>(lib, base, options)), bounds_(owned_.get()) {
+  initClearance();
+}
 
 InformedHeuristic::InformedHeuristic(const PrimitiveSet& set, const Heuristic& base,
                                      const InformedHeuristicOptions& options)
-    : owned_(std::make_unique<InformedBounds>(set, base, options)), bounds_(owned_.get()) {}
+    : owned_(std::make_unique<InformedBounds>(set, base, options)), bounds_(owned_.get()) {
+  initClearance();
+}
 
-InformedHeuristic::InformedHeuristic(const InformedBounds& bounds) : bounds_(&bounds) {}
+InformedHeuristic::InformedHeuristic(const InformedBounds& bounds) : bounds_(&bounds) { initClearance(); }
+
+InformedHeuristic::~InformedHeuristic() = default;
+
+void InformedHeuristic::initClearance() {
+  if (bounds_->options().axle_clearance) clearance_ = std::make_unique<detail::AxleClearanceMap>(bounds_->trailer());
+}
 
 DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int threads) : k_(directions) {
   threads = model::resolveThreadCount(threads);
@@ -228,14 +240,21 @@ int InformedBounds::goalArrival(const CollisionChecker& checker, const LatticeSt
   return 3;
 }
 
-void InformedHeuristic::prepareMap(const OccupancyGrid& grid) {
+const OccupancyGrid& InformedHeuristic::fieldGrid(const OccupancyGrid& grid, const CollisionChecker* checker) {
+  if (clearance_ && checker && &checker->grid() == &grid) return clearance_->prepare(*checker);
+  return grid;
+}
+
+void InformedHeuristic::prepareMap(const OccupancyGrid& grid, const CollisionChecker* checker) {
   const InformedHeuristicOptions& o = bounds_->options();
-  if (o.obstacle_distance && bounds_->axleInsideTrailer()) field_.prepareMap(grid, bounds_->resolution(), o.obstacle_coarsening);
+  if (o.obstacle_distance && bounds_->axleInsideTrailer()) {
+    field_.prepareMap(fieldGrid(grid, checker), bounds_->resolution(), o.obstacle_coarsening);
+  }
 }
 
 bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& goal, const CollisionChecker* checker) {
   const InformedHeuristicOptions& o = bounds_->options();
-  const uint64_t hash = grid.contentHash();
+  uint64_t hash = grid.contentHash();
   if (!checker || !o.goal_arrival) {
     arrival_for_goal_ = false;
   } else if (!(arrival_for_goal_ && goal == arrival_goal_ && checker == arrival_checker_ && hash == arrival_grid_hash_)) {
@@ -249,8 +268,10 @@ bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& g
     field_for_goal_ = false;
     return false;
   }
+  const OccupancyGrid& fgrid = fieldGrid(grid, checker);
+  hash = fgrid.contentHash();
   if (field_for_goal_ && hash == field_grid_hash_ && goal.x == field_goal_.x && goal.y == field_goal_.y) return false;
-  field_for_goal_ = field_.compute(grid, bounds_->resolution(), bounds_->scale(), goal.x, goal.y, o.obstacle_coarsening);
+  field_for_goal_ = field_.compute(fgrid, bounds_->resolution(), bounds_->scale(), goal.x, goal.y, o.obstacle_coarsening);
   field_grid_hash_ = hash;
   field_goal_ = goal;
   return true;

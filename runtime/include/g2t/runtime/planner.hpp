@@ -59,6 +59,7 @@ struct PlanResult {
   double clearance_m = 0.0;
   double map_prepare_s = 0.0;          ///< time spent on a new map (checker grid, collision checker, field masks), s
   double heuristic_prepare_s = 0.0;    ///< time spent on the obstacle-distance field for a new (map, goal), s
+  double suboptimality_bound = 1.0;    ///< cost <= this x the lattice optimum (PlannerOptions::suboptimality_bound)
 };
 
 /// The per-library, immutable part of planning. Construction validates the library and builds the motion

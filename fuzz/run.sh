@@ -9,11 +9,12 @@ secs=${1:-45}
 shift || true
 dir=build-fuzz
 targets=(library pgm map_yaml scenario config)
+mkdir -p "$dir"
 if [ ! -f "$dir/CMakeCache.txt" ]; then
   CC=clang-14 CXX=clang++-14 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DG2T_FUZZ=ON \
-    -DG2T_BUILD_TESTS=OFF -DG2T_BUILD_BENCH=OFF > "$dir.configure.log"
+    -DG2T_BUILD_TESTS=OFF -DG2T_BUILD_BENCH=OFF > "$dir/configure.log"
 fi
-cmake --build "$dir" -j "$(nproc)" --target "${targets[@]/#/fuzz_}" > "$dir.build.log"
+cmake --build "$dir" -j "$(nproc)" --target "${targets[@]/#/fuzz_}" > "$dir/build.log"
 # The library seed: a small library from the normal build if there is one (the README's test command).
 seed_lib=""
 if [ -x build/factory/lattice-factory ]; then

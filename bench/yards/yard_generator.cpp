@@ -8,7 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "atomic_file.hpp"  // g2t::io::detail::writeFileAtomically (the project's one atomic writer)
+#include "g2t/common/files.hpp"  // g2t::common::writeFileAtomically (the project's one atomic writer)
 
 namespace g2t::yards {
 
@@ -410,11 +410,11 @@ std::string writeYard(const YardInstance& y, const std::string& dir) {
           static_cast<char>(g.occupied(ix, iy) ? 0 : 254);
     }
   }
-  io::detail::writeFileAtomically((fs::path(dir) / (y.name + ".pgm")).string(), pgm);
+  common::writeFileAtomically((fs::path(dir) / (y.name + ".pgm")).string(), pgm);
   std::ostringstream map;
   map << "image: " << y.name << ".pgm\nresolution: " << num(g.resolution()) << "\norigin: [" << num(g.originX())
       << ", " << num(g.originY()) << ", 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
-  io::detail::writeFileAtomically((fs::path(dir) / (y.name + ".yaml")).string(), map.str());
+  common::writeFileAtomically((fs::path(dir) / (y.name + ".yaml")).string(), map.str());
   auto pose = [](const ContinuousState& c) {
     return "{x: " + num(c.x3) + ", y: " + num(c.y3) + ", heading: " + num(c.theta3) + ", steering: " + num(c.alpha_e) + "}";
   };
@@ -424,7 +424,7 @@ std::string writeYard(const YardInstance& y, const std::string& dir) {
      << (y.unreachable_by_construction ? ", goal unreachable by construction" : "") << ").\nmap: " << y.name
      << ".yaml\nstart: " << pose(y.start) << "\ngoal: " << pose(y.goal) << "\n";
   const std::string path = (fs::path(dir) / (y.name + ".scenario.yaml")).string();
-  io::detail::writeFileAtomically(path, sc.str());
+  common::writeFileAtomically(path, sc.str());
   return path;
 }
 

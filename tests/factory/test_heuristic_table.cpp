@@ -258,9 +258,12 @@ g2t::runtime::OccupancyGrid randomMap(int width, int blocks, unsigned seed) {
 
 TEST(HeuristicTable, AStarWithTableFindsTheSameCostsAsWithout) {
   const auto& sh = shared();
-  g2t::runtime::PlannerOptions eu_opt;
+  // No wall-clock limit: the searches are bounded by expansions, so the outcome does not depend on load.
+  g2t::runtime::PlannerOptions lut_opt;
+  lut_opt.limits.max_time_s = 1e9;
+  g2t::runtime::PlannerOptions eu_opt = lut_opt;
   eu_opt.use_lookup_table = false;
-  g2t::runtime::Planner eu(sh.lib, eu_opt), lut(sh.lib);
+  g2t::runtime::Planner eu(sh.lib, eu_opt), lut(sh.lib, lut_opt);
   int found = 0;
   for (unsigned seed : {3u, 4u, 5u}) {
     const auto grid = randomMap(48, 6, seed);

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "g2t/factory/sweep.hpp"
+#include "temp_dir.hpp"
 
 using namespace g2t::factory;
 namespace fs = std::filesystem;
@@ -37,8 +38,8 @@ TEST(Sweep, LoadsTheCrossProductAndPoints) {
 }
 
 TEST(Sweep, ImpossiblePointIsReportedOthersFinishRerunBuildsNothing) {
-  const fs::path out = fs::temp_directory_path() / "g2t_test_sweep";
-  fs::remove_all(out);
+  const g2t::testing::TempDir tmp("g2t_test_sweep");
+  const fs::path out = tmp / "out";
   const auto first = runSweep(loadSweep(kSweep), out.string(), options());
   ASSERT_EQ(first.size(), 4u);
   EXPECT_EQ(first[0].status, "built");
@@ -125,10 +126,9 @@ std::string slurp(const fs::path& p) {
 }  // namespace
 
 TEST(SweepShards, ThreeShardsAtOnceInOneFolderMergeToTheUnshardedIndex) {
-  const fs::path whole = fs::temp_directory_path() / "g2t_test_sweep_whole";
-  const fs::path dir = fs::temp_directory_path() / "g2t_test_sweep_shards";
-  fs::remove_all(whole);
-  fs::remove_all(dir);
+  const g2t::testing::TempDir tmp("g2t_test_sweep_shards");
+  const fs::path whole = tmp / "whole";
+  const fs::path dir = tmp / "shards";
   const SweepSpec spec = loadSweep(kSweep);
   const auto ref = runSweep(spec, whole.string(), options());
   EXPECT_THROW(mergeSweepIndex(dir.string()), std::runtime_error);  // nothing yet
@@ -223,8 +223,8 @@ TEST(SweepShards, ThreeShardsAtOnceInOneFolderMergeToTheUnshardedIndex) {
 }
 
 TEST(Sweep, BadSweepFilesNameTheKey) {
-  const fs::path dir = fs::temp_directory_path() / "g2t_test_sweep_bad";
-  fs::create_directories(dir);
+  const g2t::testing::TempDir tmp("g2t_test_sweep_bad");
+  const fs::path dir = tmp.path();
   auto errorOf = [&](const std::string& text) {
     std::ofstream(dir / "s.yaml") << text;
     try {

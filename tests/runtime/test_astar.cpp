@@ -88,7 +88,7 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
   const OccupancyGrid grid = randomMap(width, width, res, blocks, seed);
   PlannerOptions base;
   base.checker_resolution_m = res;  // the collision check on the map's own cells (it is checker-aligned)
-  base.limits.max_time_s = 120.0;  // exhaustive searches for unreachable goals: no time limit under a loaded machine
+  base.limits.max_time_s = 1e9;  // no wall-clock limit: exhaustive searches for unreachable goals, bounded by expansions
   PlannerOptions eu_opt = base;
   eu_opt.use_lookup_table = false;
   Planner eu(sh.lib, eu_opt);

@@ -101,7 +101,7 @@ void compare(const OccupancyGrid& grid, unsigned seed, int starts, int goals, in
       }
       for (Planner* p : {&ours, &fine}) {
         const PlanResult res = p->plan(grid, start, goal);
-        const double h = p->heuristic().estimate(start, goal);
+        const double h = internal::Access::heuristic(*p).estimate(start, goal);
         if (it == dist.end()) {
           EXPECT_EQ(res.status, PlanStatus::kNoPath) << "seed " << seed;
           ++n.unreachable;

@@ -154,7 +154,8 @@ TEST_P(E2E, LatticePlanJsonIsDrivableAndMatchesTheApi) {
   const runtime::OccupancyGrid grid = rasterize(s);
   const std::string scenario = writeScenarioFiles(s, grid, dir.path());
   const std::string json = dir.path() + "/" + s.name + ".plan.json";
-  ASSERT_EQ(run(std::string("'") + G2T_LATTICE_PLAN_EXE + "' --max-time 1e9 --library '" + G2T_E2E_LIBRARY + "' '" + scenario +
+  // --no-refine: this test compares the program's lattice plan with the API's (tests/refine checks refined paths).
+  ASSERT_EQ(run(std::string("'") + G2T_LATTICE_PLAN_EXE + "' --no-refine --max-time 1e9 --library '" + G2T_E2E_LIBRARY + "' '" + scenario +
                 "' --json '" + json + "' > '" + dir.path() + "/out.txt'"),
             0)
       << slurp(dir.path() + "/out.txt");

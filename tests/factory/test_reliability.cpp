@@ -304,8 +304,14 @@ std::vector<double> primitiveNumbers(const std::string& path) {
 
 TEST(Faults, KilledBuildLeavesNothingAndTheRerunIsIdentical) {
   const std::vector<double> reference = primitiveNumbers(tinyLibrary());
+  // The kill moments are fractions of an unkilled build's duration on this machine, so they fall inside
+  // the run on a fast machine as on a loaded one.
+  const fs::path timing = scratch("kill_build_timing");
+  const Outcome full = run(kExe + " build " + kTiny + " -o " + (timing / "lib.h5").string() + " -j 2");
+  ASSERT_EQ(full.rc, 0) << full.out;
   int killed = 0;
-  for (double at : {0.05, 0.3, 0.8, 1.5}) {
+  for (double fraction : {0.05, 0.3, 0.6, 0.9}) {
+    const double at = fraction * full.seconds;
     const fs::path d = scratch("kill_build");
     const std::string out = (d / "lib.h5").string();
     const bool was_running = killAfter({kExe, "build", kTiny, "-o", out, "-j", "2"}, at);
@@ -327,7 +333,11 @@ TEST(Faults, KilledSweepResumesToTheSameLibraries) {
   const std::string sweep = std::string(G2T_SOURCE_DIR) + "/tests/data/tiny_sweep.yaml";
   const fs::path ref = scratch("kill_sweep_ref");
   ASSERT_EQ(run(kExe + " sweep " + sweep + " -o " + ref.string() + " -j 2").rc, 3);  // point 3 fails by design
-  for (double at : {0.2, 1.0, 2.0}) {
+  const auto t_ref = std::chrono::steady_clock::now();
+  ASSERT_EQ(run(kExe + " sweep " + sweep + " -o " + scratch("kill_sweep_timing").string() + " -j 2").rc, 3);
+  const double full_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_ref).count();
+  for (double fraction : {0.1, 0.5, 0.9}) {  // of an unkilled sweep's duration (see the build test)
+    const double at = fraction * full_s;
     const fs::path d = scratch("kill_sweep");
     killAfter({kExe, "sweep", sweep, "-o", d.string(), "-j", "2"}, at);
     for (const auto& n : names(d)) {  // only complete libraries (verified) or temporaries

@@ -32,6 +32,7 @@ printf 'image: map.pgm\nresolution: 0.1\norigin: [0.03, -0.04, 0.0]\nnegate: 0\n
 printf 'name: wall_gap\nmap: map.yaml\nstart: {x: 4.0, y: 10.0, heading: 0, steering: 0}\ngoal: {x: 22.0, y: 10.0, heading: 0, steering: 0}\n' \
   > "$work/wall_gap.scenario.yaml"
 reference="$("$lattice_plan" --no-refine --library "$work/lib.h5" "$work/wall_gap.scenario.yaml")" || fail "lattice-plan failed: $reference"
+reference="$(head -n 1 <<<"$reference")"  # the summary line (a refinement line follows it)
 got="$("$work/build/consumer_io" "$work/lib.h5" "$work/wall_gap.scenario.yaml")" || fail "consumer_io failed: $got"
 want="$(sed -E 's/.*status ([a-z_]+), cost ([0-9.]+),.* primitives ([0-9]+),.*/status \1 cost \2 primitives \3/' <<<"$reference")"
 [ "$got" = "$want" ] || fail "consumer_io printed '$got', lattice-plan '$want'"

@@ -72,11 +72,13 @@ struct Counts {
 void compare(const OccupancyGrid& grid, unsigned seed, int starts, int goals, int sx0, int sx1, int gx0, int gx1,
              Counts& n) {
   auto& sh = shared();
-  Planner ours(sh.lib);
-  PlannerOptions fine_opt;
+  PlannerOptions untimed;  // no wall-clock limit: the searches are bounded by expansions, not by load
+  untimed.limits.max_time_s = 1e9;
+  Planner ours(sh.lib, untimed);
+  PlannerOptions fine_opt = untimed;
   fine_opt.informed.obstacle_coarsening = 1;
   Planner fine(sh.lib, fine_opt);
-  PlannerOptions w_opt;  // bounded-suboptimal mode
+  PlannerOptions w_opt = untimed;  // bounded-suboptimal mode
   w_opt.suboptimality_bound = 1.5;
   Planner weighted(sh.lib, w_opt);
   const CollisionChecker& checker = internal::Access::checkerFor(ours, grid);  // valid while ours plans on grid
@@ -166,7 +168,9 @@ TEST(YardBounds, RoomBehindNarrowOpeningIsNoPathAtOnce) {
     m.fill(15.0, 0, 15.5, 14.0);      // wall between the open half and the room
     m.fill(15.0, 6.0, 15.5, 6.0 + gap, 0);  // its opening
     const OccupancyGrid grid = m.grid();
-    Planner ours(sh.lib);
+    PlannerOptions untimed;  // no wall-clock limit (see compare())
+    untimed.limits.max_time_s = 1e9;
+    Planner ours(sh.lib, untimed);
     const CollisionChecker& checker = internal::Access::checkerFor(ours, grid);  // valid while ours plans on grid
     std::mt19937 rng(13);
     const LatticeState start = freeState(rng, checker, 2, 26, 0, 28);
@@ -200,6 +204,7 @@ TEST(YardBounds, RoomBehindNarrowOpeningIsNoPathAtOnce) {
 TEST(YardBounds, SuboptimalityBoundIsChecked) {
   for (const double w : {0.99, 0.0, -1.0, std::nan(""), HUGE_VAL}) {
     PlannerOptions o;
+    o.limits.max_time_s = 1e9;
     o.suboptimality_bound = w;
     EXPECT_THROW(Planner(shared().lib, o), std::invalid_argument) << w;
   }

@@ -32,7 +32,8 @@ const std::string kTiny = std::string(G2T_SOURCE_DIR) + "/tests/data/tiny_factor
 const std::string kPaper = std::string(G2T_SOURCE_DIR) + "/configs/paper.yaml";
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / "g2t_test_reliability" / name;
+  // One folder per test process: ctest -j runs this binary's tests as parallel processes.
+  const fs::path d = fs::temp_directory_path() / ("g2t_test_reliability." + std::to_string(::getpid())) / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

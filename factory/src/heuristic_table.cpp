@@ -2,7 +2,6 @@
 #include "g2t/factory/heuristic_table.hpp"
 
 #include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
@@ -22,6 +21,7 @@
 #include "g2t/model/lattice.hpp"
 #include "g2t/model/thread_count.hpp"
 #include "symmetry_closure.hpp"
+#include "workspace_pool.hpp"
 
 namespace g2t::factory {
 namespace {
@@ -449,7 +449,7 @@ schema::HeuristicTable buildHeuristicTable(const Library& lib, double radius_m, 
       }
     }
   }
-  tbb::enumerable_thread_specific<Workspace> spaces;
+  WorkspacePool<Workspace> spaces;
   // The costliest entry of the slabs finished so far (their order varies with the threads; the results
   // do not, see fillSlabAdaptive).
   std::mutex seen_mutex;
@@ -459,7 +459,8 @@ schema::HeuristicTable buildHeuristicTable(const Library& lib, double radius_m, 
     tbb::parallel_for(0, 4, [&](int side) { sh.side_lb[side] = sideBound(by_start, sh.HA, sh.E, sh.sw, side); });
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, t.start_heading.size(), 1),
                       [&](const tbb::blocked_range<std::size_t>& r) {
-                        Workspace& ws = spaces.local();
+                        const auto lease = spaces.acquire();
+                        Workspace& ws = *lease;
                         for (std::size_t k = r.begin(); k != r.end(); ++k) {
                           double guess = first_guess;
                           bool informed = false;

@@ -2,7 +2,6 @@
 #include "g2t/factory/reduction.hpp"
 
 #include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
@@ -23,6 +22,7 @@
 #include "g2t/model/lattice.hpp"
 #include "g2t/model/thread_count.hpp"
 #include "symmetry_closure.hpp"
+#include "workspace_pool.hpp"
 
 namespace g2t::factory {
 namespace {
@@ -538,7 +538,7 @@ void greedyPass(const Library& lib, const Transitions& tr, Orbits& ob, double m,
   const std::vector<double> hypot_table = hypotTable();
   const BoundedSearch proto(lib, by_last, hypot_table, lb[0], lb[1], lb[2]);
   BoundedSearch search(proto);
-  tbb::enumerable_thread_specific<BoundedSearch> spec_search(proto);
+  WorkspacePool<BoundedSearch> spec_search(proto);
   std::vector<char> absent(ob.list.size(), 0);
   std::vector<int32_t> no_touch;
   auto boundOf = [&](int32_t t) { return m * costOf(t) * (1.0 + kBoundSlack); };
@@ -565,7 +565,8 @@ void greedyPass(const Library& lib, const Transitions& tr, Orbits& ob, double m,
       const std::size_t nb = std::min(kBatch, order.size() - b0);
       for (std::size_t j = 0; j < nb; ++j) batch_pos[order[b0 + j]] = static_cast<int32_t>(j);
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nb, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        BoundedSearch& bs = spec_search.local();
+        const auto lease = spec_search.acquire();
+        BoundedSearch& bs = *lease;
         for (std::size_t j = r.begin(); j != r.end(); ++j) {
           const int32_t oi = order[b0 + j], t = ob.list[oi].rep;
           const auto [sh, sa, eh, ea, dx, dy, dir] = tr.key[t];
@@ -623,7 +624,7 @@ void greedyPass(const Library& lib, const Transitions& tr, Orbits& ob, double m,
   arena.execute(pass);
 
   rep.expanded = search.expanded_;
-  for (const BoundedSearch& bs : spec_search) rep.expanded += bs.expanded_;
+  spec_search.forEach([&](const BoundedSearch& bs) { rep.expanded += bs.expanded_; });
 }
 
 // Step 4: the members' replacements are the representative's mapped by the member's symmetry; a

@@ -107,36 +107,68 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
   nocache_opt.limits.expansion_cache_mb = 0.0;
   Planner nocache(sh.lib_lut, nocache_opt);
   const CollisionChecker& checker = internal::Access::checkerFor(eu, grid);
+  const PrimitiveSet& set = internal::Access::primitives(eu);
+  // Two collision checks written apart from the runtime's rasteriser bracket its (conservative) one: the
+  // lax check (exact rectangles, interior overlap, 5 cm steps) accepts every motion the runtime accepts,
+  // the strict one (rectangles grown by the runtime's delta / 2 = 1/8 cell plus half its 2 cm step,
+  // touching cells count) rejects every motion the runtime rejects. So the lax Dijkstra's cost <= A*'s
+  // <= the strict Dijkstra's, a lax no-path is an independent no-path, and a strict path means A* finds one.
+  const synth::ReferenceFootprints lax(sh.lib, res, 0.0, 0.05, false);
+  const synth::ReferenceFootprints strict(sh.lib, res, 0.25 * res / 2 + 0.01 + 1e-6, 0.02, true);
+  auto refOk = [&](const synth::ReferenceFootprints& f) {
+    return [&set, &grid, &f](const LatticeState& s, uint32_t m) { return f.free(grid, s, set.motions()[m].primitive); };
+  };
   const int n = static_cast<int>(width * res / sh.lib.lattice.resolution_m);
   std::mt19937 rng(seed + 1);
-  int found = 0, switches = 0, unreachable = 0, connected = 0;
+  int found = 0, switches = 0, unreachable = 0, connected = 0, bracket_tight = 0, independent_no_path = 0;
   for (int si = 0; si < starts; ++si) {
     const LatticeState start = randomFreeState(rng, checker, n, n);
-    const auto dist = synth::dijkstraAll(
-        internal::Access::primitives(eu), start, [&](const LatticeState& s, uint32_t m) { return checker.motionFree(s, m); }, 100000);
+    const auto dist = synth::dijkstraAll(set, start, [&](const LatticeState& s, uint32_t m) { return checker.motionFree(s, m); }, 100000);
+    const auto dist_lax = synth::dijkstraAll(set, start, refOk(lax), 100000);
+    const auto dist_strict = synth::dijkstraAll(set, start, refOk(strict), 100000);
     for (int gi = 0; gi < goals; ++gi) {
       const LatticeState goal = randomFreeState(rng, checker, n, n);
-      const auto it = dist.find({goal.x, goal.y, goal.heading, goal.alpha});
+      const synth::Key key{goal.x, goal.y, goal.heading, goal.alpha};
+      const auto it = dist.find(key), it_lax = dist_lax.find(key), it_strict = dist_strict.find(key);
       connected += it != dist.end();
+      independent_no_path += it_lax == dist_lax.end();
+      bracket_tight += it_lax != dist_lax.end() && it_strict != dist_strict.end() &&
+                       std::abs(it_lax->second - it_strict->second) < 1e-9;
       for (Planner* p : {&eu, &lut, &eager, &nocache, &fine}) {
+        const char* name = p == &eu ? "Euclidean" : p == &lut ? "look-up table" : p == &eager ? "eager" : p == &nocache ? "uncached" : "fine field";
         const PlanResult r = p->plan(grid, start, goal);
+        if (it_lax == dist_lax.end()) {
+          EXPECT_EQ(r.status, PlanStatus::kNoPath) << name << ": no path even for the lax check";
+        }
+        if (it_strict != dist_strict.end()) {
+          ASSERT_EQ(r.status, PlanStatus::kFound) << name << ": a path exists for the strict check";
+          EXPECT_LE(r.cost, it_strict->second + 1e-6) << name;
+        }
         if (it == dist.end()) {
-          EXPECT_EQ(r.status, PlanStatus::kNoPath);
+          EXPECT_EQ(r.status, PlanStatus::kNoPath) << name;
           ++unreachable;
           continue;
         }
         ASSERT_EQ(r.status, PlanStatus::kFound) << toString(r.status);
-        EXPECT_NEAR(r.cost, it->second, 1e-6) << (p == &eu ? "Euclidean" : p == &lut ? "look-up table" : p == &eager ? "eager" : p == &nocache ? "uncached" : "fine field") << " A* not optimal";
+        EXPECT_NEAR(r.cost, it->second, 1e-6) << name << " A* not optimal";
+        ASSERT_NE(it_lax, dist_lax.end());
+        EXPECT_GE(r.cost, it_lax->second - 1e-6) << name << ": cheaper than the lax check allows";
         checkPlan(sh.lib, grid, r, start, goal);
         ++found;
         for (std::size_t i = 1; i < r.motions.size(); ++i) switches += r.motions[i].direction != r.motions[i - 1].direction;
       }
     }
   }
-  // Most pairs connected (found counts each of the 5 planners): the test is not vacuous.
+  // Most pairs connected (found counts each of the 5 planners): the test is not vacuous. Some brackets
+  // must be tight (lax = strict cost: A*'s cost pinned independently). Measured: 0.5 m map 10 of 14
+  // connected pairs tight, 8 of 10 no-paths independent; 0.25 m map 2 of 7 tight, 1 of 1 (finer cells
+  // than the rig's clearances widen the brackets).
   EXPECT_GT(2 * connected, starts * goals) << connected << " of " << starts * goals << " pairs connected";
+  EXPECT_GT(bracket_tight, 0) << "no connected pair has lax = strict cost";
   EXPECT_EQ(found, 5 * connected);
   EXPECT_GT(switches, 0);             // direction-switch costs were exercised
+  ::testing::Test::RecordProperty("bracket_tight", bracket_tight);
+  ::testing::Test::RecordProperty("independent_no_path", independent_no_path);
   ::testing::Test::RecordProperty("found", found);
   ::testing::Test::RecordProperty("unreachable", unreachable);
 }

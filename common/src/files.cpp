@@ -174,15 +174,15 @@ std::string readFileCapped(const std::string& path, std::size_t max_bytes, const
     throw FileError(what + " " + path + ": " + std::to_string(st.st_size) + " bytes, more than the limit of " +
                     std::to_string(max_bytes) + " bytes for this kind of file");
   }
-  std::string out;
-  out.resize(static_cast<std::size_t>(st.st_size));
+  // The stated size is read into place; anything beyond it (the file grew since fstat) arrives through a
+  // small buffer, so a small file costs no more than its own size (growing `out` by large steps would
+  // allocate and clear them for every read).
+  std::string out(static_cast<std::size_t>(st.st_size), '\0');
   std::size_t got = 0;
-  while (true) {
-    if (got == out.size()) {
-      if (out.size() >= max_bytes + 1) break;
-      out.resize(std::min(max_bytes + 1, out.size() + 65536));  // the file may have grown since fstat
-    }
-    const ssize_t n = ::read(fd, &out[got], out.size() - got);
+  char extra[4096];
+  while (got <= max_bytes) {
+    const bool in_place = got < out.size();
+    const ssize_t n = in_place ? ::read(fd, &out[got], out.size() - got) : ::read(fd, extra, sizeof extra);
     if (n < 0) {
       if (errno == EINTR) continue;
       const int err = errno;
@@ -190,6 +190,7 @@ std::string readFileCapped(const std::string& path, std::size_t max_bytes, const
       throw FileError(what + " " + path + ": reading failed: " + errnoText(err));
     }
     if (n == 0) break;
+    if (!in_place) out.append(extra, static_cast<std::size_t>(n));
     got += static_cast<std::size_t>(n);
   }
   ::close(fd);

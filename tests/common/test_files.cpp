@@ -109,5 +109,19 @@ TEST(CappedReader, RefusesDevicesFifosAndLargeFiles) {  // item 2
   EXPECT_EQ(readFileCapped((d / "big").string(), 2000, "config").size(), 2000u);
 }
 
+TEST(CappedReader, ReadsExactBytesAndFilesLargerThanTheirStatedSize) {
+  const fs::path d = scratch("reader_bytes");
+  std::string bytes(70000, '\0');
+  for (std::size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>((i * 131) % 251);
+  std::ofstream(d / "bin", std::ios::binary) << bytes;
+  EXPECT_EQ(readFileCapped((d / "bin").string(), bytes.size(), "image"), bytes);
+  std::ofstream(d / "empty").close();
+  EXPECT_EQ(readFileCapped((d / "empty").string(), 10, "config"), "");
+  // procfs files state a size of 0 and have content: read past the stated size, still capped.
+  const std::string status = readFileCapped("/proc/self/status", 1 << 20, "status");
+  EXPECT_NE(status.find("Name:"), std::string::npos);
+  EXPECT_THROW(readFileCapped("/proc/self/status", 16, "status"), FileError);
+}
+
 }  // namespace
 }  // namespace g2t::common

@@ -11,6 +11,7 @@ function(g2t_add_test name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} g2t_warnings GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     G2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}" G2T_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # temp_dir.hpp
   if(T_FIXTURES)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED "${T_FIXTURES}")
   else()

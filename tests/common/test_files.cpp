@@ -1,4 +1,5 @@
 // The one atomic writer and the capped reader (g2t/common/files.hpp): issue 13 items 2, 6 and 10.
+#include "temp_dir.hpp"
 #include "g2t/common/files.hpp"
 
 #include <gtest/gtest.h>
@@ -19,7 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path scratch(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("g2t_common_" + std::to_string(::getpid())) / name;
+  static const g2t::testing::TempDir root("g2t_common");
+  const fs::path d = root / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

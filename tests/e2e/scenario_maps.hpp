@@ -7,6 +7,7 @@
 
 #include "g2t/runtime/occupancy_grid.hpp"
 #include "plan_check.hpp"
+#include "temp_dir.hpp"
 
 namespace g2t::e2e {
 
@@ -38,18 +39,14 @@ std::string writeScenarioFiles(const TestScenario& s, const runtime::OccupancyGr
 /// The scenarios of the end-to-end test: each needs its obstacles (planning without them is cheaper).
 std::vector<TestScenario> e2eScenarios();
 
-/// A fresh directory under the system's temporary directory (mkdtemp), removed with its contents on
-/// destruction.
-class TempDir {
+/// A fresh directory, removed with its contents on destruction; path() as a string.
+class TempDir : public g2t::testing::TempDir {
  public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::string& path() const { return path_; }
+  TempDir() : g2t::testing::TempDir("g2t_e2e"), text_(g2t::testing::TempDir::path().string()) {}
+  const std::string& path() const { return text_; }
 
  private:
-  std::string path_;
+  std::string text_;
 };
 
 }  // namespace g2t::e2e

@@ -12,7 +12,6 @@ g2t_add_test(test_factory_reduction SOURCES test_reduction.cpp test_heuristic_ta
 g2t_add_test(test_factory_sweep SOURCES test_sweep.cpp LIBS g2t_factory nlohmann_json::nlohmann_json)
 target_compile_definitions(test_factory_sweep PRIVATE G2T_FACTORY_EXE="$<TARGET_FILE:lattice-factory>")
 add_dependencies(test_factory_sweep lattice-factory)
-target_include_directories(test_factory_sweep PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # temp_dir.hpp
 
 g2t_add_test(test_factory_reliability SOURCES test_reliability.cpp LIBS g2t_factory g2t_schema g2t_runtime ${HDF5_C_LIBRARIES})
 target_include_directories(test_factory_reliability PRIVATE ${HDF5_C_INCLUDE_DIRS})

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "temp_dir.hpp"
 #include "g2t/factory/build.hpp"
 #include "g2t/factory/ocp/ocp.hpp"
 #include "g2t/model/integrate.hpp"
@@ -37,20 +38,8 @@ std::string slurp(const std::string& path) {
 
 /// A directory unique to this process (mkdtemp), removed at exit: two runs at once do not collide.
 const std::filesystem::path& tempDir() {
-  struct Dir {
-    std::filesystem::path path;
-    Dir() {
-      std::string t = (std::filesystem::temp_directory_path() / "g2t_test_build_XXXXXX").string();
-      if (!mkdtemp(t.data())) throw std::runtime_error("mkdtemp failed: " + t);
-      path = t;
-    }
-    ~Dir() {
-      std::error_code ec;
-      std::filesystem::remove_all(path, ec);
-    }
-  };
-  static const Dir dir;
-  return dir.path;
+  static const g2t::testing::TempDir dir("g2t_test_build");
+  return dir.path();
 }
 
 std::string tempPath(const std::string& name) { return (tempDir() / name).string(); }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "temp_dir.hpp"
 #include "g2t/factory/config.hpp"
 
 using namespace g2t::factory;
@@ -133,8 +134,8 @@ TEST(Config, FileErrors) {
 }
 
 TEST(Config, VehicleFileTypoIsNamed) {
-  const auto dir = std::filesystem::temp_directory_path() / "g2t_test_config";
-  std::filesystem::create_directories(dir);
+  const g2t::testing::TempDir tmp("g2t_test_config");
+  const std::filesystem::path& dir = tmp.path();
   std::ofstream(dir / "v.yaml") << "name: x\ngeometry: {L1: 4.66, L2: 3.75, L3: 7.59, M1: 0.8}\nlimits: {omega_mx: 1.5}\n";
   try {
     loadVehicle((dir / "v.yaml").string());

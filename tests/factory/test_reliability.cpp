@@ -3,7 +3,9 @@
 // damaged one) and the sweep trusting a cached library only after it (item 7); kill -9 faults.
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <poll.h>
 #include <signal.h>
+#include <sys/inotify.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,6 +17,7 @@
 #include <thread>
 #include <type_traits>
 
+#include "temp_dir.hpp"
 #include "g2t/factory/config.hpp"
 #include "g2t/factory/library_check.hpp"
 #include "g2t/factory/sweep.hpp"
@@ -32,8 +35,9 @@ const std::string kTiny = std::string(G2T_SOURCE_DIR) + "/tests/data/tiny_factor
 const std::string kPaper = std::string(G2T_SOURCE_DIR) + "/configs/paper.yaml";
 
 fs::path scratch(const std::string& name) {
-  // One folder per test process: ctest -j runs this binary's tests as parallel processes.
-  const fs::path d = fs::temp_directory_path() / ("g2t_test_reliability." + std::to_string(::getpid())) / name;
+  // One folder per test process (ctest -j runs this binary's tests as parallel processes), removed at exit.
+  static const g2t::testing::TempDir root("g2t_test_reliability");
+  const fs::path d = root / name;
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -271,24 +275,60 @@ TEST(Reliability, SweepRebuildsACachedLibraryWithDamagedTrajectories) {  // item
   EXPECT_TRUE(checkLibraryFile((out / first[0].file).string()).ok());
 }
 
-/// Starts `args` (stdout/stderr to /dev/null), kills it with SIGKILL after `after_s`; true if it was
-/// still running (killed), false if it had finished by then.
-bool killAfter(const std::vector<std::string>& args, double after_s) {
+/// Starts `args` and kills it with SIGKILL at an event of the run, not at a time: the first line of its
+/// stderr containing `line_marker` (if not empty), or the nth file created in `watch_dir` whose name
+/// contains `file_marker` (if not empty), whichever comes first. True if SIGKILL ended it (it was still
+/// running), false if it exited by itself first. Fails the test after 300 s without either.
+bool killOnEvent(const std::vector<std::string>& args, const std::string& line_marker, const fs::path& watch_dir,
+                 const std::string& file_marker, int nth = 1) {
+  int err_pipe[2];
+  if (::pipe(err_pipe) != 0) throw std::runtime_error("pipe failed");
+  const int watch = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+  if (watch < 0 || (!file_marker.empty() && ::inotify_add_watch(watch, watch_dir.c_str(), IN_CREATE | IN_MOVED_TO) < 0)) {
+    throw std::runtime_error("inotify failed for " + watch_dir.string());
+  }
   const pid_t pid = ::fork();
   if (pid == 0) {
     std::freopen("/dev/null", "w", stdout);
-    std::freopen("/dev/null", "w", stderr);
+    ::dup2(err_pipe[1], 2);
+    ::close(err_pipe[0]);
     std::vector<char*> argv;
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::duration<double>(after_s));
-  const bool running = ::waitpid(pid, nullptr, WNOHANG) == 0;
-  if (running) ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
-  return running;
+  ::close(err_pipe[1]);
+  std::string text;
+  bool fire = false, open = true;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+  while (!fire && open && std::chrono::steady_clock::now() < give_up) {
+    pollfd fds[2] = {{err_pipe[0], POLLIN, 0}, {watch, POLLIN, 0}};
+    if (::poll(fds, 2, 1000) <= 0) continue;
+    if (fds[1].revents & POLLIN) {
+      alignas(inotify_event) char buf[4096];
+      const ssize_t n = ::read(watch, buf, sizeof buf);
+      for (ssize_t at = 0; at < n;) {
+        const auto* ev = reinterpret_cast<const inotify_event*>(buf + at);
+        if (ev->len > 0 && std::string(ev->name).find(file_marker) != std::string::npos) fire = --nth <= 0;
+        at += static_cast<ssize_t>(sizeof(inotify_event) + ev->len);
+      }
+    }
+    if (!fire && (fds[0].revents & (POLLIN | POLLHUP))) {
+      char buf[4096];
+      const ssize_t n = ::read(err_pipe[0], buf, sizeof buf);
+      if (n <= 0) open = false;
+      else text.append(buf, static_cast<std::size_t>(n));
+      fire = !line_marker.empty() && text.find(line_marker) != std::string::npos;
+    }
+  }
+  EXPECT_TRUE(fire || !open) << "no event within 300 s";
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ::close(err_pipe[0]);
+  ::close(watch);
+  return WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL;
 }
 
 /// Primitives as numbers (provenance times and hosts differ between runs by design).
@@ -305,42 +345,52 @@ std::vector<double> primitiveNumbers(const std::string& path) {
 
 TEST(Faults, KilledBuildLeavesNothingAndTheRerunIsIdentical) {
   const std::vector<double> reference = primitiveNumbers(tinyLibrary());
-  // The kill moments are fractions of an unkilled build's duration on this machine, so they fall inside
-  // the run on a fast machine as on a loaded one.
-  const fs::path timing = scratch("kill_build_timing");
-  const Outcome full = run(kExe + " build " + kTiny + " -o " + (timing / "lib.h5").string() + " -j 2");
-  ASSERT_EQ(full.rc, 0) << full.out;
+  // Killed at events of the run (no wall clock): while the workers solve (after the first OCP's progress
+  // line), and as the output's temporary is created (the write under way, or just renamed).
+  struct Moment {
+    const char* what;
+    std::string line, file;
+  };
   int killed = 0;
-  for (double fraction : {0.05, 0.3, 0.6, 0.9}) {
-    const double at = fraction * full.seconds;
+  for (const Moment& m : {Moment{"solving", "progress: 1/", ""}, Moment{"writing", "", "lib.h5.tmp."}}) {
     const fs::path d = scratch("kill_build");
     const std::string out = (d / "lib.h5").string();
-    const bool was_running = killAfter({kExe, "build", kTiny, "-o", out, "-j", "2"}, at);
+    const bool was_running = killOnEvent({kExe, "build", kTiny, "-o", out, "-j", "2"}, m.line, d, m.file);
     killed += was_running;
     if (was_running) {
-      // Nothing at the output path; at most a temporary of the dead writer.
-      EXPECT_FALSE(fs::exists(out)) << "killed after " << at << " s";
-      for (const auto& n : names(d)) EXPECT_NE(n.find("lib.h5.tmp."), std::string::npos) << n;
+      // At the output path: nothing, or (killed just after the rename) the complete library; else at
+      // most the dead writer's temporary.
+      if (fs::exists(out)) {
+        EXPECT_EQ(primitiveNumbers(out), reference) << m.what;
+      }
+      for (const auto& n : names(d)) {
+        if (n != "lib.h5") {
+          EXPECT_NE(n.find("lib.h5.tmp."), std::string::npos) << n << " (" << m.what << ")";
+        }
+      }
     }
     const Outcome r = run(kExe + " build " + kTiny + " -o " + out + " -j 2");
     ASSERT_EQ(r.rc, 0) << r.out;
-    EXPECT_EQ(names(d), std::vector<std::string>{"lib.h5"});  // the rerun cleaned up
-    EXPECT_EQ(primitiveNumbers(out), reference);
+    EXPECT_EQ(names(d), std::vector<std::string>{"lib.h5"}) << m.what;  // the rerun cleaned up
+    EXPECT_EQ(primitiveNumbers(out), reference) << m.what;
   }
-  EXPECT_GE(killed, 2);  // at least two moments fell inside the run
+  EXPECT_EQ(killed, 2);  // both events happen before the build ends
 }
 
 TEST(Faults, KilledSweepResumesToTheSameLibraries) {
   const std::string sweep = std::string(G2T_SOURCE_DIR) + "/tests/data/tiny_sweep.yaml";
   const fs::path ref = scratch("kill_sweep_ref");
   ASSERT_EQ(run(kExe + " sweep " + sweep + " -o " + ref.string() + " -j 2").rc, 3);  // point 3 fails by design
-  const auto t_ref = std::chrono::steady_clock::now();
-  ASSERT_EQ(run(kExe + " sweep " + sweep + " -o " + scratch("kill_sweep_timing").string() + " -j 2").rc, 3);
-  const double full_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_ref).count();
-  for (double fraction : {0.1, 0.5, 0.9}) {  // of an unkilled sweep's duration (see the build test)
-    const double at = fraction * full_s;
+  // Killed at events of the run (no wall clock): as the first library's temporary is created, as the
+  // second one's is (the first complete), and as the index is written (every library complete).
+  struct Moment {
+    const char* marker;
+    int nth;
+  };
+  int killed = 0;
+  for (const Moment& m : {Moment{".h5.tmp.", 1}, Moment{".h5.tmp.", 2}, Moment{"index.csv", 1}}) {
     const fs::path d = scratch("kill_sweep");
-    killAfter({kExe, "sweep", sweep, "-o", d.string(), "-j", "2"}, at);
+    killed += killOnEvent({kExe, "sweep", sweep, "-o", d.string(), "-j", "2"}, "", d, m.marker, m.nth);
     for (const auto& n : names(d)) {  // only complete libraries (verified) or temporaries
       if (n.find(".tmp.") != std::string::npos) continue;
       if (n.size() > 3 && n.substr(n.size() - 3) == ".h5") {
@@ -355,6 +405,7 @@ TEST(Faults, KilledSweepResumesToTheSameLibraries) {
       }
     }
   }
+  EXPECT_EQ(killed, 3);  // every event happens before the sweep ends
 }
 
 }  // namespace

@@ -14,22 +14,13 @@
 #include <string>
 
 #include "g2t/io/errors.hpp"
+#include "temp_dir.hpp"
 
 namespace g2t::io::test {
 
-class TempDir {
+class TempDir : public g2t::testing::TempDir {
  public:
-  TempDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "g2t_io_test_XXXXXX").string();
-    if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
+  TempDir() : g2t::testing::TempDir("g2t_io_test") {}
   /// Writes `contents` (bytes) to `name` inside the folder and returns the full path.
   std::string write(const std::string& name, const std::string& contents) const {
     const std::string p = file(name);
@@ -37,10 +28,7 @@ class TempDir {
     out << contents;
     return p;
   }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
+  std::string file(const std::string& name) const { return (path() / name).string(); }
 };
 
 inline std::string readFile(const std::string& path) {

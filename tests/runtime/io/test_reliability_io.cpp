@@ -135,9 +135,9 @@ TEST(Reliability, SymlinkToARegularFileStaysALink) {  // item 6
 
 TEST(Reliability, EmptyPathIsRefusedAndDashIsStdout) {  // items 6, 12
   expectOutputError([] { writePlanJson(samplePlan(), ""); }, {"empty"});
-  testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStdout();
   writePlanJson(samplePlan(), "-");
-  const std::string out = testing::internal::GetCapturedStdout();
+  const std::string out = ::testing::internal::GetCapturedStdout();
   EXPECT_NE(out.find("\"format\": \"g2t-plan\""), std::string::npos);
   EXPECT_FALSE(std::filesystem::exists("-"));
 }

@@ -14,6 +14,7 @@
 #include "g2t/runtime/library_loader.hpp"
 #include "g2t/runtime/planner.hpp"
 #include "plan_check.hpp"
+#include "plan_from_result.hpp"
 #include "scenario_maps.hpp"
 
 using namespace g2t;
@@ -29,23 +30,7 @@ const schema::Library& library() {
 }
 
 /// What the Planner returned, in the checker's terms (lattice endpoints from their indices).
-PlanUnderTest fromResult(const runtime::PlanResult& r) {
-  const schema::LatticeInfo& lat = library().lattice;
-  auto endpoint = [&](const runtime::LatticeState& s) {
-    return test_support::Endpoint{s.x * lat.resolution_m, s.y * lat.resolution_m, lat.heading_angles[s.heading],
-                                  lat.alpha_e[s.alpha]};
-  };
-  PlanUnderTest p;
-  p.start = endpoint(r.start.state);
-  p.goal = endpoint(r.goal.state);
-  p.cost = r.cost;
-  for (const auto& m : r.motions) {
-    p.primitives.push_back(m.primitive);
-    p.directions.push_back(static_cast<int>(m.direction));
-  }
-  for (const auto& s : r.path) p.path.push_back({s.x3, s.y3, s.theta3, s.beta3, s.beta2, s.alpha, s.direction, s.s_m});
-  return p;
-}
+PlanUnderTest fromResult(const runtime::PlanResult& r) { return test_support::planFromResult(library().lattice, r); }
 
 /// Planner options without a wall-clock limit (the result must not depend on the machine's load); the
 /// expansion limit stays.

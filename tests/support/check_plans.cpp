@@ -11,6 +11,7 @@
 #include "g2t/runtime/library_loader.hpp"
 #include "g2t/runtime/planner.hpp"
 #include "plan_check.hpp"
+#include "plan_from_result.hpp"
 
 using namespace g2t;
 
@@ -40,20 +41,7 @@ int main(int argc, char** argv) {
         all_ok = false;
         continue;
       }
-      const schema::LatticeInfo& lat = lib.lattice;
-      auto endpoint = [&](const runtime::LatticeState& s) {
-        return test_support::Endpoint{s.x * lat.resolution_m, s.y * lat.resolution_m, lat.heading_angles[s.heading],
-                                      lat.alpha_e[s.alpha]};
-      };
-      test_support::PlanUnderTest p;
-      p.start = endpoint(r.start.state);
-      p.goal = endpoint(r.goal.state);
-      p.cost = r.cost;
-      for (const auto& m : r.motions) {
-        p.primitives.push_back(m.primitive);
-        p.directions.push_back(static_cast<int>(m.direction));
-      }
-      for (const auto& s : r.path) p.path.push_back({s.x3, s.y3, s.theta3, s.beta3, s.beta2, s.alpha, s.direction, s.s_m});
+      const test_support::PlanUnderTest p = test_support::planFromResult(lib.lattice, r);
       const test_support::CheckGrid cg{grid.width(), grid.height(), grid.resolution(), grid.originX(), grid.originY(),
                                        grid.cells()};
       const test_support::PlanCheckReport rep = test_support::checkPlan(lib, cg, p);

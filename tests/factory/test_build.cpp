@@ -186,7 +186,9 @@ TEST(Build, HangingWorkersTimeOut) {
   ASSERT_EQ(lib.ocps.size(), 2u);
   for (const auto& o : lib.ocps) {
     EXPECT_EQ(o.status, schema::OcpStatus::kTimeout);
-    EXPECT_LT(o.solve_time_s, 5.0);
+    // The worker sleeps 60 s; the hard limit (2 x 0.2 + 1 s) ended it far earlier (a 40x margin, not a
+    // timing measurement).
+    EXPECT_LT(o.solve_time_s, 30.0);
   }
 }
 

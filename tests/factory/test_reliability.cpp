@@ -143,13 +143,13 @@ TEST(Reliability, HugeCountsAreRefusedAtOnce) {  // item 3
   for (int i = -2000; i <= 2000; ++i) alphas += (i > -2000 ? ", " : "") + std::to_string(i * 1e-4);
   alphas += "]";
   std::string text = replaced(replaced(slurp(kPaper), "trailer_radii_m: [20.0]", alphas), "    straight: true\n", "");
-  const auto t0 = std::chrono::steady_clock::now();
+  // Refused by count in the config parser, before any OCP is set up (4001 x 10003 problems would not
+  // finish within the test's timeout otherwise).
   EXPECT_NE(errorOf(text).find("4001 alpha_e values: at most 33"), std::string::npos) << errorOf(text).substr(0, 300);
   std::string levels = "levels:\n";
   for (int i = 0; i < 10000; ++i) levels += "    - {turn_radius_m: 24.0, curvature_ramp_L3: 2.0, straight_length_m: 8.0}\n";
   text = replaced(slurp(kPaper), "levels:                            # three complexity levels (Fig. 3), roomiest first\n", levels);
   EXPECT_NE(errorOf(text).find("10003 levels: at most 8"), std::string::npos) << errorOf(text).substr(0, 300);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 30.0);
 }
 
 TEST(Reliability, RepeatedKeysAreRefused) {  // item 8

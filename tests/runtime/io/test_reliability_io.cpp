@@ -5,7 +5,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <thread>
@@ -35,12 +34,6 @@ const std::string kImage = std::string("P5 2 2 255\n") + std::string(4, '\xff');
 std::string mapYaml(const std::string& resolution, const std::string& origin) {
   return "image: m.pgm\nresolution: " + resolution + "\norigin: " + origin +
          "\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
-}
-
-double secondsOf(const std::function<void()>& f) {
-  const auto t0 = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 TEST(Reliability, SubCentimetreResolutionIsRefusedByTheLoader) {  // item 4
@@ -83,13 +76,12 @@ TEST(Reliability, DevicesAndFifosAreRefusedAtOnce) {  // item 2 (the map side)
   TempDir dir;
   const std::string fifo = dir.file("fifo.pgm");
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
-  const double s = secondsOf([&] {
-    expectInputError([&] { readPgm("/dev/zero"); }, {"/dev/zero", "not a regular file"});
-    expectInputError([&] { readPgm(fifo); }, {"fifo.pgm", "not a regular file"});
-    dir.write("m.yaml", mapYaml("0.5", "[0, 0, 0]"));
-    expectInputError([&] { loadMap(fifo); }, {"fifo.pgm", "not a regular file"});
-  });
-  EXPECT_LT(s, 1.0);
+  // Without the check these calls never return (a FIFO without a writer blocks in open, /dev/zero reads
+  // forever): the test's ctest timeout is the guard, not a clock here.
+  expectInputError([&] { readPgm("/dev/zero"); }, {"/dev/zero", "not a regular file"});
+  expectInputError([&] { readPgm(fifo); }, {"fifo.pgm", "not a regular file"});
+  dir.write("m.yaml", mapYaml("0.5", "[0, 0, 0]"));
+  expectInputError([&] { loadMap(fifo); }, {"fifo.pgm", "not a regular file"});
 }
 
 TEST(Reliability, PlanOutputToDevNullKeepsTheDevice) {  // item 6

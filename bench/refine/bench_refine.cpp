@@ -3,7 +3,7 @@
 // message when absent). Variants (G2T_REFINE_VARIANTS per scenario, default 20, seed G2T_REFINE_SEED,
 // default 1): the start moved by +-0.5 m in x and y, +-0.2 rad in heading, its steering by +-0.1 rad and
 // beta3, beta2 by +-0.1 rad off the equilibrium of that steering; the goal unchanged.
-// Prints per scenario and overall: success rate, refinement time median / p95, iterations median,
+// Prints per scenario and overall: success rate, refinement wall and CPU time median / p95, iterations median,
 // cost change against the lattice plan (median), goal errors (max), and one line per failure.
 //   bench_refine [--csv FILE]
 #include <algorithm>
@@ -43,7 +43,7 @@ struct Row {
   std::string scenario;
   int variant = 0;
   std::string status, reason;
-  double time_ms = 0, plan_ms = 0, lattice_cost = 0, refined_cost = 0, goal_m = 0, goal_rad = 0;
+  double time_ms = 0, cpu_ms = 0, plan_ms = 0, lattice_cost = 0, refined_cost = 0, goal_m = 0, goal_rad = 0;
   int iterations = 0;
 };
 }  // namespace
@@ -93,7 +93,8 @@ int main(int argc, char** argv) {
       refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, grid, s, goal);
       for (int rep = 1; rep < repeats && p.status == "found"; ++rep) {  // median of repeated refinements
         const refine::RefineResult again = refiner.refine(grid, s, goal, p.lattice.motions, p.lattice.cost);
-        if (again.time_ms < p.refinement.time_ms) p.refinement.time_ms = again.time_ms;
+        p.refinement.time_ms = std::min(p.refinement.time_ms, again.time_ms);
+        p.refinement.cpu_ms = std::min(p.refinement.cpu_ms, again.cpu_ms);
       }
       Row r;
       r.scenario = name;
@@ -102,6 +103,7 @@ int main(int argc, char** argv) {
       r.status = p.status == "found" ? refine::toString(p.refinement.status) : p.status;
       r.reason = p.status == "found" ? p.refinement.reason : p.reason;
       r.time_ms = p.refinement.time_ms;
+      r.cpu_ms = p.refinement.cpu_ms;
       r.iterations = p.refinement.iterations;
       r.lattice_cost = p.refinement.lattice_cost;
       r.refined_cost = p.refinement.refined_cost;
@@ -112,7 +114,7 @@ int main(int argc, char** argv) {
     }
   }
   auto summary = [&](const std::string& which) {
-    std::vector<double> t, it, dc, total;
+    std::vector<double> t, cpu, it, dc, total;
     int n = 0, ok = 0;
     double gm = 0, ga = 0;
     for (const Row& r : rows) {
@@ -121,24 +123,26 @@ int main(int argc, char** argv) {
       if (r.status != "refined") continue;
       ++ok;
       t.push_back(r.time_ms);
+      cpu.push_back(r.cpu_ms);
       total.push_back(r.plan_ms);
       it.push_back(r.iterations);
       dc.push_back(100.0 * (r.refined_cost - r.lattice_cost) / r.lattice_cost);
       gm = std::max(gm, r.goal_m);
       ga = std::max(ga, r.goal_rad);
     }
-    std::printf("%-16s refined %3d/%-3d  refine ms median %6.1f p95 %6.1f  plan+refine ms median %6.1f  iterations median %4.0f"
+    std::printf("%-16s refined %3d/%-3d  refine wall ms median %6.1f p95 %6.1f  cpu ms median %6.1f p95 %6.1f  plan+refine ms median %6.1f  iterations median %4.0f"
                 "  cost change median %+6.1f %%  goal error max %.1e m %.1e rad\n",
-                which.empty() ? "all" : which.c_str(), ok, n, quantile(t, 0.5), quantile(t, 0.95), quantile(total, 0.5),
+                which.empty() ? "all" : which.c_str(), ok, n, quantile(t, 0.5), quantile(t, 0.95), quantile(cpu, 0.5),
+                quantile(cpu, 0.95), quantile(total, 0.5),
                 quantile(it, 0.5), quantile(dc, 0.5), gm, ga);
   };
   for (const char* name : {"open_area", "reverse_parking", "parking_lot"}) summary(name);
   summary("");
   if (!csv.empty()) {
     std::ofstream f(csv);
-    f << "scenario,variant,status,time_ms,plan_refine_ms,iterations,lattice_cost,refined_cost,goal_error_m,goal_error_rad,reason\n";
+    f << "scenario,variant,status,time_ms,cpu_ms,plan_refine_ms,iterations,lattice_cost,refined_cost,goal_error_m,goal_error_rad,reason\n";
     for (const Row& r : rows)
-      f << r.scenario << ',' << r.variant << ',' << r.status << ',' << r.time_ms << ',' << r.plan_ms << ',' << r.iterations << ','
+      f << r.scenario << ',' << r.variant << ',' << r.status << ',' << r.time_ms << ',' << r.cpu_ms << ',' << r.plan_ms << ',' << r.iterations << ','
         << r.lattice_cost << ',' << r.refined_cost << ',' << r.goal_m << ',' << r.goal_rad << ",\"" << r.reason << "\"\n";
   }
   return 0;

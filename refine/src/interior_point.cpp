@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <ctime>
 
 namespace g2t::refine::detail {
 
@@ -20,6 +21,11 @@ const char* toString(IpmStatus s) {
 }
 
 namespace {
+double cpuNow() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
 using Eigen::VectorXd;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -153,6 +159,7 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
   VectorXd g(s.n), c(s.m), c_trial(s.m);
   std::vector<double> jac(s.jac_row.size()), hess(s.hess_row.size());
   int rescues = 0, acceptable_run = 0;
+  bool dw_needed = false;
   double dw_last = 0.0, theta_max = 0.0, theta_min = 0.0;
   std::vector<std::pair<double, double>> filter;  // (theta, phi) pairs, reset when mu changes
   auto jacT = [&](const VectorXd& v) {
@@ -160,9 +167,13 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     for (std::size_t k = 0; k < jac.size(); ++k) r[s.jac_col[k]] += jac[k] * v[s.jac_row[k]];
     return r;
   };
+  double t_eval = 0, t_hess = 0, t_fact = 0, t_solve = 0, t_ls = 0;
+  int n_fact = 0;
   for (int it = 0;; ++it) {
+    double t0 = cpuNow();
     res.objective = problem.objective(x, &g);
     problem.constraints(x, c, &jac);
+    t_eval += cpuNow() - t0;
     if (!std::isfinite(res.objective) || !c.allFinite() || !g.allFinite()) {
       res.status = IpmStatus::kNotFinite;
       break;
@@ -204,18 +215,24 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       mu = std::max(mu_min, std::min(0.2 * mu, std::pow(mu, 1.5)));
       filter.clear();
     }
+    t0 = cpuNow();
     problem.hessian(x, y, hess);
+    t_hess += cpuNow() - t0;
+    t0 = cpuNow();
     VectorXd sigma(s.n);
     for (int i = 0; i < s.n; ++i) {
       sigma[i] = (std::isfinite(s.xl[i]) ? zl[i] / sl.sl[i] : 0.0) + (std::isfinite(s.xu[i]) ? zu[i] / sl.su[i] : 0.0);
     }
     // Inertia correction: the KKT matrix must have exactly m negative eigenvalues.
-    double dw = 0.0;
+    // After an iteration that needed a regularisation, start at a third of it rather than at 0 (one
+    // factorisation less per iteration while the Hessian stays indefinite; Ipopt tries 0 first).
+    double dw = dw_needed ? std::max(1e-20, dw_last / 3.0) : 0.0;
     const double dc = 1e-9;
     bool factored = false;
     for (int attempt = 0; attempt < 40; ++attempt) {
       assemble(s, hess, jac, sigma, dw, dc);
       int neg = -1;
+      ++n_fact;
       if (kkt_.factor(values_, &neg) && neg == s.m) {
         factored = true;
         break;
@@ -232,6 +249,9 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       break;
     }
     if (dw > 0.0) dw_last = dw;
+    dw_needed = dw > 0.0;
+    t_fact += cpuNow() - t0;
+    t0 = cpuNow();
     VectorXd rhs(s.n + s.m), sol;
     VectorXd bgrad = g;  // gradient of the barrier objective
     for (int i = 0; i < s.n; ++i) {
@@ -241,6 +261,8 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     rhs.head(s.n) = -(bgrad + jacT(y));
     rhs.tail(s.m) = -c;
     solveRefined(rhs, sol);
+    t_solve += cpuNow() - t0;
+    t0 = cpuNow();
     const VectorXd dx = sol.head(s.n), dy = sol.tail(s.m);
     VectorXd dzl = VectorXd::Zero(s.n), dzu = VectorXd::Zero(s.n);
     for (int i = 0; i < s.n; ++i) {
@@ -331,6 +353,7 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       filter.clear();
       x_trial = x + alpha * dx;
     }
+    t_ls += cpuNow() - t0;
     if (o.trace)
       std::fprintf(stderr, "it %3d f %.6f pr %.2e du %.2e mu %.1e dw %.1e a %.2e amax %.2e az %.2e\n", it, res.objective,
                    res.primal_inf, res.dual_inf / sd, mu, dw, alpha, alpha_max, alpha_z);
@@ -344,6 +367,9 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       if (std::isfinite(s.xu[i])) zu[i] = std::clamp(zu[i], mu / (1e10 * sl.su[i]), 1e10 * mu / sl.su[i]);
     }
   }
+  if (o.trace)
+    std::fprintf(stderr, "ipm cpu ms: eval %.1f hessian %.1f factor %.1f (%d) solve %.1f line search %.1f\n", t_eval, t_hess,
+                 t_fact, n_fact, t_solve, t_ls);
   res.x = x;
   res.y = y;
   return res;

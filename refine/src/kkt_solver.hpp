@@ -1,8 +1,9 @@
 #pragma once
 /// @file kkt_solver.hpp
 /// Sparse symmetric (quasi-definite) KKT factorisation with CHOLMOD's simplicial LDL^T: the pattern is
-/// analysed once (AMD ordering), every iteration refactorises the values and reports the inertia (the
-/// number of negative pivots of D, which by Sylvester's law equals the number of negative eigenvalues).
+/// analysed once (AMD ordering) and permuted once into that order, so that every factorisation only
+/// scatters the values and refactorises (no per-call transposes); it reports the inertia (the number of
+/// negative pivots of D, which by Sylvester's law equals the number of negative eigenvalues).
 /// One instance owns one cholmod_common: no global state, one solver per thread.
 
 #include <Eigen/Core>
@@ -33,8 +34,11 @@ class KktSolver {
   cholmod_common_struct* common_ = nullptr;
   cholmod_factor_struct* factor_ = nullptr;
   int n_ = 0;
-  std::vector<int> col_ptr_, row_idx_;
+  std::vector<int> perm_;              ///< fill-reducing order: row k of the permuted matrix is row perm_[k]
+  std::vector<int> col_ptr_, row_idx_;  ///< permuted pattern (upper triangle)
+  std::vector<int> target_;            ///< where each given entry lands in the permuted pattern
   std::vector<double> values_;
+  Eigen::VectorXd b_;
 };
 
 }  // namespace g2t::refine::detail

@@ -147,6 +147,38 @@ std::vector<StateArray> warmStates(const std::vector<detail::LatticeSegment>& se
   return w;
 }
 
+/// Replaces the warm start's steering chain (alpha, omega at every point, u per interval) by the
+/// consistent chain closest to it (fitSteeringChain): the lattice steering resampled on the collocation
+/// grid satisfies its collocation defects only approximately (up to ~1 rad/m in omega where a grid
+/// interval straddles the primitives' control switches), which costs the interior point many iterations.
+void setConsistentSteering(const std::vector<detail::LatticeSegment>& segs, const Grid& g, const detail::Transcription& tr,
+                           const StateArray& s0, const StateArray& g0, double u_max, VectorXd& x0) {
+  using detail::Transcription;
+  std::vector<double> h(g.N), a_ref(g.N + 1), w_ref(g.N + 1), u_ref(g.N);
+  std::vector<int> zero;
+  for (int k = 0; k < g.N; ++k) {
+    h[k] = x0[tr.hOffset(tr.segmentOf(k))];
+    u_ref[k] = std::clamp(segs[g.seg_of_point[2 * k + 1]].controlAt(g.tau[2 * k + 1]), -u_max, u_max);
+    if (k > 0 && tr.segmentOf(k) != tr.segmentOf(k - 1)) zero.push_back(k);
+  }
+  for (int k = 0; k <= g.N; ++k) {
+    a_ref[k] = x0[Transcription::pointOffset(2 * k) + 5];
+    w_ref[k] = x0[Transcription::pointOffset(2 * k) + 6];
+  }
+  const detail::SteeringChain c = detail::fitSteeringChain(h, a_ref, w_ref, u_ref, s0[5], s0[6], g0[5], zero, 0.01);
+  for (int k = 0; k <= g.N; ++k) {
+    x0[Transcription::pointOffset(2 * k) + 5] = c.alpha[k];
+    x0[Transcription::pointOffset(2 * k) + 6] = c.omega[k];
+  }
+  for (int k = 0; k < g.N; ++k) {
+    // Midpoints from the separated Hermite-Simpson equations, which the chain satisfies exactly.
+    const int m = Transcription::pointOffset(2 * k + 1);
+    x0[m + 5] = 0.5 * (c.alpha[k] + c.alpha[k + 1]) + h[k] / 8.0 * (c.omega[k] - c.omega[k + 1]);
+    x0[m + 6] = 0.5 * (c.omega[k] + c.omega[k + 1]);
+    x0[Transcription::uOffset(k)] = c.u[k];
+  }
+}
+
 /// Corridor rows of one point from its warm-start body rectangles.
 void addCorridorRows(const model::VehicleParams& v, const runtime::OccupancyGrid& grid, const RefineOptions& o, int point,
                      const StateArray& w, double extra_margin, bool all_rows, std::vector<detail::CornerRow>& rows) {
@@ -265,6 +297,7 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
                              const runtime::GoalPose& goal, const std::vector<runtime::PlannedMotion>& motions,
                              double lattice_cost) {
   const auto t_begin = std::chrono::steady_clock::now();
+  const double cpu_begin = cpuMs();
   RefineResult res;
   res.status = RefineStatus::kFailed;
   res.start = start;
@@ -273,6 +306,7 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
   const model::VehicleParams& veh = lib.vehicle;
   auto finish = [&]() {
     res.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_begin).count();
+    res.cpu_ms = cpuMs() - cpu_begin;
     return res;
   };
   try {
@@ -366,11 +400,8 @@ bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<
       } else {
         for (int p = 0; p <= 2 * g.N; ++p)
           for (int i = 0; i < 7; ++i) x0[detail::Transcription::pointOffset(p) + i] = warm[p][i];
-        for (int k = 0; k < g.N; ++k) {
-          const int p = 2 * k + 1;
-          x0[detail::Transcription::uOffset(k)] = std::clamp(segs[g.seg_of_point[p]].controlAt(g.tau[p]), -veh.limits.u_max, veh.limits.u_max);
-        }
         for (std::size_t j = 0; j < g.segments.size(); ++j) x0[tr.hOffset(static_cast<int>(j))] = segs[j].duration() / g.segments[j].intervals;
+        setConsistentSteering(segs, g, tr, s0, g0, veh.limits.u_max, x0);
       }
       tr.fillSlacks(x0);
       if (round == 0) res.lattice_objective = tr.objective(x0, nullptr);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include "g2t/common/files.hpp"
 #include "g2t/io/map_loader.hpp"
@@ -125,13 +126,14 @@ int main(int argc, char** argv) {
     std::string start_problem;
     const g2t::runtime::VehicleState start = startState(sc.start, lib.vehicle, &start_problem);
     const g2t::runtime::GoalPose goal{sc.goal.x, sc.goal.y, sc.goal.heading, sc.goal.steering};
-    g2t::refine::Refiner refiner(lib);
+    std::unique_ptr<g2t::refine::Refiner> refiner;  // not constructed for --no-refine
+    if (!no_refine) refiner = std::make_unique<g2t::refine::Refiner>(lib);
     g2t::refine::RefinedPlan p;
     if (!start_problem.empty()) {
       p.status = "invalid_start";
       p.reason = start_problem;
     } else {
-      p = g2t::refine::planAndRefine(planner, no_refine ? nullptr : &refiner, grid, start, goal);
+      p = g2t::refine::planAndRefine(planner, refiner.get(), grid, start, goal);
     }
     const double plan_ms = msSince(t_plan);
     const g2t::runtime::PlanResult& r = p.lattice;

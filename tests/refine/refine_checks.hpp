@@ -1,11 +1,16 @@
 #pragma once
 // Independent checks of a refined plan, written from the paper's equations and the map semantics, not
 // from the refine component's code: an RK4 re-simulation of eq. (1) + the steering chain driven by the
-// plan's own steering profile, and a footprint test that samples every body rectangle densely.
+// plan's own steering profile, and a footprint test that samples every body rectangle densely; and
+// expectValidRefinedPlan, the one set of checks every refined plan in the tests must pass.
 #include <array>
 #include <cmath>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
+
+#include "g2t/model/equilibrium.hpp"
 
 #include "g2t/model/vehicle.hpp"
 #include "g2t/refine/refiner.hpp"
@@ -94,6 +99,55 @@ inline bool bodiesFree(const model::VehicleParams& v, const runtime::OccupancyGr
         if (hit(bx, by)) return false;
   }
   return true;
+}
+
+/// Every independent check of a refined plan (gtest assertions): status refined; its own steering profile
+/// re-simulated by RK4 (0.01 m) from `start` ends within 1e-3 m / 1e-3 rad of the goal (with the goal's
+/// equilibrium beta3, beta2, alpha_e, omega = 0); |u| <= u_max and every bound along the path; every body
+/// free (bodiesFree, every 0.04 m); omega = 0 at every change of direction; the returned path starts at
+/// the vehicle state, ends at the goal, samples <= 0.1 m apart; its cost within 1.5x the lattice plan's.
+inline void expectValidRefinedPlan(const schema::Library& lib, const runtime::OccupancyGrid& grid, const RefinedPlan& p,
+                                   const runtime::VehicleState& start, const runtime::GoalPose& goal) {
+  ASSERT_EQ(p.status, "found") << p.reason;
+  ASSERT_EQ(p.refinement.status, RefineStatus::kRefined) << p.refinement.reason;
+  const Trace t = resimulate(lib.vehicle.geometry, start, p.refinement.controls, 0.01);
+  const model::Equilibrium e = model::equilibrium(lib.vehicle.geometry, goal.alpha_e);
+  EXPECT_LT(std::hypot(t.end[0] - goal.x3, t.end[1] - goal.y3), 1e-3);
+  EXPECT_LT(std::abs(std::remainder(t.end[2] - goal.theta3, 2 * M_PI)), 1e-3);
+  EXPECT_LT(std::abs(t.end[3] - e.beta3e), 1e-3);
+  EXPECT_LT(std::abs(t.end[4] - e.beta2e), 1e-3);
+  EXPECT_LT(std::abs(t.end[5] - goal.alpha_e), 1e-3);
+  EXPECT_LT(std::abs(t.end[6]), 1e-3);
+  const model::Limits& L = lib.vehicle.limits;
+  EXPECT_LE(t.max_abs_u, L.u_max);
+  bool bounds = true, free = true;
+  for (std::size_t i = 0; i < t.states.size(); ++i) {
+    const X& x = t.states[i];
+    bounds = bounds && std::abs(x[3]) <= L.beta3_max && std::abs(x[4]) <= L.beta2_max &&
+             std::abs(x[5]) <= std::max(L.alphaBound(), std::abs(start.alpha)) + 1e-9 && std::abs(x[6]) <= L.omega_max + 1e-9;
+    if (i % 4 == 0 || i + 1 == t.states.size()) free = free && bodiesFree(lib.vehicle, grid, x);
+  }
+  EXPECT_TRUE(bounds);
+  EXPECT_TRUE(free);
+  // Omega is zero at every change of direction (re-simulated up to the switch).
+  std::vector<ControlPiece> before;
+  for (std::size_t k = 0; k + 1 < p.refinement.controls.size(); ++k) {
+    before.push_back(p.refinement.controls[k]);
+    if (p.refinement.controls[k].direction != p.refinement.controls[k + 1].direction) {
+      const X w = resimulate(lib.vehicle.geometry, start, before, 0.01).end;
+      EXPECT_LT(std::abs(w[6]), 1e-6) << "omega at a switch";
+    }
+  }
+  // The returned path is the re-simulated one: it starts at the vehicle state and ends at the goal.
+  ASSERT_FALSE(p.path().empty());
+  EXPECT_NEAR(p.path().front().x3, start.x3, 1e-12);
+  EXPECT_NEAR(p.path().front().y3, start.y3, 1e-12);
+  EXPECT_NEAR(p.path().back().x3, goal.x3, 1e-3);
+  EXPECT_NEAR(p.path().back().y3, goal.y3, 1e-3);
+  for (std::size_t i = 1; i < p.path().size(); ++i) {
+    EXPECT_LE(std::hypot(p.path()[i].x3 - p.path()[i - 1].x3, p.path()[i].y3 - p.path()[i - 1].y3), 0.1 + 1e-9);
+  }
+  EXPECT_LT(p.refinement.refined_cost, p.lattice.cost * 1.5);
 }
 
 }  // namespace g2t::refine::testing

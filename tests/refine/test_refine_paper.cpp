@@ -55,43 +55,6 @@ runtime::VehicleState startOf(const schema::Library& lib, const io::ScenarioStat
 }
 runtime::GoalPose goalOf(const io::ScenarioState& s) { return {s.x, s.y, s.heading, s.steering}; }
 
-/// The independent checks of a refined plan.
-void expectValid(const schema::Library& lib, const runtime::OccupancyGrid& grid, const refine::RefinedPlan& p,
-                 const runtime::VehicleState& start, const runtime::GoalPose& goal) {
-  ASSERT_EQ(p.status, "found");
-  ASSERT_EQ(p.refinement.status, refine::RefineStatus::kRefined) << p.refinement.reason;
-  const refine::testing::Trace t = refine::testing::resimulate(lib.vehicle.geometry, start, p.refinement.controls, 0.01);
-  const model::Equilibrium e = model::equilibrium(lib.vehicle.geometry, goal.alpha_e);
-  EXPECT_LT(std::hypot(t.end[0] - goal.x3, t.end[1] - goal.y3), 1e-3);
-  EXPECT_LT(std::abs(std::remainder(t.end[2] - goal.theta3, 2 * M_PI)), 1e-3);
-  EXPECT_LT(std::abs(t.end[3] - e.beta3e), 1e-3);
-  EXPECT_LT(std::abs(t.end[4] - e.beta2e), 1e-3);
-  EXPECT_LT(std::abs(t.end[5] - goal.alpha_e), 1e-3);
-  EXPECT_LT(std::abs(t.end[6]), 1e-3);
-  const model::Limits& L = lib.vehicle.limits;
-  EXPECT_LE(t.max_abs_u, L.u_max);
-  bool bounds = true, free = true;
-  for (std::size_t i = 0; i < t.states.size(); ++i) {
-    const X& x = t.states[i];
-    bounds = bounds && std::abs(x[3]) <= L.beta3_max && std::abs(x[4]) <= L.beta2_max &&
-             std::abs(x[5]) <= std::max(L.alphaBound(), std::abs(start.alpha)) + 1e-9 && std::abs(x[6]) <= L.omega_max + 1e-9;
-    if (i % 4 == 0 || i + 1 == t.states.size()) free = free && refine::testing::bodiesFree(lib.vehicle, grid, x);
-  }
-  EXPECT_TRUE(bounds);
-  EXPECT_TRUE(free);
-  // Omega is zero at every change of direction (re-simulated at the switch).
-  runtime::VehicleState at = start;
-  std::vector<refine::ControlPiece> before;
-  for (std::size_t k = 0; k + 1 < p.refinement.controls.size(); ++k) {
-    before.push_back(p.refinement.controls[k]);
-    if (p.refinement.controls[k].direction != p.refinement.controls[k + 1].direction) {
-      const X w = refine::testing::resimulate(lib.vehicle.geometry, at, before, 0.01).end;
-      EXPECT_LT(std::abs(w[6]), 1e-6) << "omega at a switch";
-    }
-  }
-  EXPECT_LT(p.refinement.refined_cost, p.lattice.cost * 1.5);
-}
-
 TEST(RefinePaper, OffLatticeStartsReachTheExactGoal) {
   REQUIRE_PAPER();
   runtime::Planner planner(P->lib);
@@ -108,7 +71,7 @@ TEST(RefinePaper, OffLatticeStartsReachTheExactGoal) {
       const runtime::GoalPose g = goalOf(P->sc[i].goal);
       SCOPED_TRACE(P->sc[i].name);
       const refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, P->grid[i], s, g);
-      expectValid(P->lib, P->grid[i], p, s, g);
+      refine::testing::expectValidRefinedPlan(P->lib, P->grid[i], p, s, g);
       EXPECT_LT(p.refinement.start_error_m, 1e-6);
     }
   }
@@ -123,7 +86,7 @@ TEST(RefinePaper, OffGridGoal) {
     runtime::GoalPose g = goalOf(P->sc[i].goal);
     g.x3 += 0.21, g.y3 -= 0.17, g.theta3 += 0.07;
     SCOPED_TRACE(P->sc[i].name);
-    expectValid(P->lib, P->grid[i], refine::planAndRefine(planner, &refiner, P->grid[i], s, g), s, g);
+    refine::testing::expectValidRefinedPlan(P->lib, P->grid[i], refine::planAndRefine(planner, &refiner, P->grid[i], s, g), s, g);
   }
 }
 
@@ -136,7 +99,7 @@ TEST(RefinePaper, OnTheLatticeTheObjectiveDoesNotIncrease) {
     const runtime::GoalPose g = goalOf(P->sc[i].goal);
     const refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, P->grid[i], s, g);
     SCOPED_TRACE(P->sc[i].name);
-    expectValid(P->lib, P->grid[i], p, s, g);
+    refine::testing::expectValidRefinedPlan(P->lib, P->grid[i], p, s, g);
     EXPECT_LE(p.refinement.refined_objective, p.refinement.lattice_objective);
     EXPECT_LE(p.refinement.refined_cost, p.lattice.cost + 1e-6);
   }

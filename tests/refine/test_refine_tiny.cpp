@@ -47,38 +47,6 @@ runtime::VehicleState offStart(const schema::Library& lib) {
 }
 const runtime::GoalPose kGoal{58.13, 64.22, M_PI / 2 + 0.04, 0.0};
 
-void expectValid(const schema::Library& lib, const runtime::OccupancyGrid& grid, const refine::RefinedPlan& p,
-                 const runtime::VehicleState& start, const runtime::GoalPose& goal) {
-  ASSERT_EQ(p.status, "found") << p.reason;
-  ASSERT_EQ(p.refinement.status, refine::RefineStatus::kRefined) << p.refinement.reason;
-  const refine::testing::Trace t = refine::testing::resimulate(lib.vehicle.geometry, start, p.refinement.controls, 0.01);
-  const model::Equilibrium e = model::equilibrium(lib.vehicle.geometry, goal.alpha_e);
-  EXPECT_LT(std::hypot(t.end[0] - goal.x3, t.end[1] - goal.y3), 1e-3);
-  EXPECT_LT(std::abs(std::remainder(t.end[2] - goal.theta3, 2 * M_PI)), 1e-3);
-  EXPECT_LT(std::abs(t.end[3] - e.beta3e), 1e-3);
-  EXPECT_LT(std::abs(t.end[4] - e.beta2e), 1e-3);
-  EXPECT_LT(std::abs(t.end[5] - goal.alpha_e), 1e-3);
-  EXPECT_LT(std::abs(t.end[6]), 1e-3);
-  const model::Limits& L = lib.vehicle.limits;
-  EXPECT_LE(t.max_abs_u, L.u_max);
-  bool bounds = true, free = true;
-  for (std::size_t i = 0; i < t.states.size(); ++i) {
-    const X& x = t.states[i];
-    bounds = bounds && std::abs(x[3]) <= L.beta3_max && std::abs(x[4]) <= L.beta2_max &&
-             std::abs(x[5]) <= std::max(L.alphaBound(), std::abs(start.alpha)) + 1e-9 && std::abs(x[6]) <= L.omega_max + 1e-9;
-    if (i % 4 == 0 || i + 1 == t.states.size()) free = free && refine::testing::bodiesFree(lib.vehicle, grid, x);
-  }
-  EXPECT_TRUE(bounds);
-  EXPECT_TRUE(free);
-  // The returned path is the re-simulated one: it starts at the vehicle state and ends at the goal.
-  ASSERT_FALSE(p.path().empty());
-  EXPECT_NEAR(p.path().front().x3, start.x3, 1e-12);
-  EXPECT_NEAR(p.path().back().x3, goal.x3, 1e-3);
-  for (std::size_t i = 1; i < p.path().size(); ++i) {
-    EXPECT_LE(std::hypot(p.path()[i].x3 - p.path()[i - 1].x3, p.path()[i].y3 - p.path()[i - 1].y3), 0.1 + 1e-9);
-  }
-}
-
 TEST(RefineTiny, OffLatticeStartToOffGridGoal) {
   const schema::Library& lib = tiny();
   const runtime::OccupancyGrid grid = yard();
@@ -86,7 +54,7 @@ TEST(RefineTiny, OffLatticeStartToOffGridGoal) {
   refine::Refiner refiner(lib);
   const runtime::VehicleState s = offStart(lib);
   const refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, grid, s, kGoal);
-  expectValid(lib, grid, p, s, kGoal);
+  refine::testing::expectValidRefinedPlan(lib, grid, p, s, kGoal);
   EXPECT_GT(p.lattice.start.offsets.position_m + std::abs(p.lattice.start.offsets.heading_rad), 0.1);  // really off-lattice
 }
 
@@ -98,7 +66,7 @@ TEST(RefineTiny, OnTheLatticeTheObjectiveDoesNotIncrease) {
   const runtime::VehicleState s = runtime::equilibriumState(lib.vehicle.geometry, 20.0, 20.0, 0.0, 0.0);
   const runtime::GoalPose g{58.0, 64.0, M_PI / 2, 0.0};
   const refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, grid, s, g);
-  expectValid(lib, grid, p, s, g);
+  refine::testing::expectValidRefinedPlan(lib, grid, p, s, g);
   EXPECT_LE(p.refinement.refined_objective, p.refinement.lattice_objective);
   EXPECT_LE(p.refinement.refined_cost, p.lattice.cost + 1e-6);
 }

@@ -84,6 +84,7 @@ struct RefineResult {
   std::string reason;            ///< why it failed (empty when refined)
   int iterations = 0;            ///< interior-point iterations, all solves
   double time_ms = 0.0;          ///< wall time of refine()
+  double cpu_ms = 0.0;           ///< CPU time of refine() on the calling thread
   double lattice_cost = 0.0;     ///< planner cost of the lattice path (incl. switch costs), m
   double refined_cost = 0.0;     ///< planner cost of the refined path (re-simulated), m
   double lattice_objective = 0.0;  ///< OCP objective of the lattice path (warm start)

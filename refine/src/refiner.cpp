@@ -289,6 +289,7 @@ Refiner::Refiner(const schema::Library& lib, const RefineOptions& o)
   }
   if (!(o.w_omega >= 0.0 && o.w_u > 0.0)) throw std::invalid_argument("refine: w_omega must be >= 0 and w_u > 0");
   if (!(o.corridor_margin_m >= 0.0 && o.box_max_growth_m >= 0.0)) throw std::invalid_argument("refine: negative corridor margin or growth");
+  if (o.lattice_candidates < 0) throw std::invalid_argument("refine: lattice_candidates = " + std::to_string(o.lattice_candidates) + " must be >= 0");
 }
 
 Refiner::~Refiner() = default;
@@ -492,10 +493,31 @@ bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<
   }
 }
 
+namespace {
+/// Lattice states near a pose, in the order they are tried: `nearest` (what the planner snaps to), then
+/// the positions one and two lattice steps ahead of and behind the pose along its heading (same heading
+/// and steering index as `nearest`), duplicates and `nearest` itself left out, at most `count` of them.
+std::vector<runtime::LatticeState> candidatesNear(const schema::Library& lib, const runtime::LatticeState& nearest,
+                                                 double x3, double y3, double theta3, int count) {
+  std::vector<runtime::LatticeState> out;
+  const double r = lib.lattice.resolution_m;
+  for (double d : {1.0, -1.0, 2.0, -2.0}) {
+    if (static_cast<int>(out.size()) >= count) break;
+    runtime::LatticeState c = nearest;
+    c.x = static_cast<int32_t>(std::lround((x3 + d * r * std::cos(theta3)) / r));
+    c.y = static_cast<int32_t>(std::lround((y3 + d * r * std::sin(theta3)) / r));
+    if (c == nearest || std::find(out.begin(), out.end(), c) != out.end()) continue;
+    out.push_back(c);
+  }
+  return out;
+}
+}  // namespace
+
 RefinedPlan planAndRefine(runtime::Planner& planner, Refiner* refiner, const runtime::OccupancyGrid& grid,
                           const runtime::VehicleState& start, const runtime::GoalPose& goal) {
   RefinedPlan out;
-  const model::VehicleParams& veh = planner.context().library().vehicle;
+  const schema::Library& lib = planner.context().library();
+  const model::VehicleParams& veh = lib.vehicle;
   if (std::string p = runtime::startStateProblem(start, veh); !p.empty()) {
     out.status = "invalid_start";
     out.reason = p;
@@ -517,6 +539,33 @@ RefinedPlan planAndRefine(runtime::Planner& planner, Refiner* refiner, const run
     return out;
   }
   out.refinement = refiner->refine(grid, start, goal, out.lattice.motions, out.lattice.cost);
+  if (out.refinement.status == RefineStatus::kRefined) return out;
+  // The connection from the exact start (goal) to the nearest lattice state did not converge: try lattice
+  // states a little ahead of and behind the vehicle (the goal) instead - first other starts with the
+  // nearest goal, then other goals with the nearest start. The first refined one is returned; if none
+  // refines, the nearest-state lattice plan and its failed refinement are kept.
+  const int n = refiner->options().lattice_candidates;
+  const runtime::LatticeState s_near = out.lattice.motions.front().from, g_near = out.lattice.motions.back().to;
+  std::vector<std::pair<runtime::LatticeState, runtime::LatticeState>> tries;
+  for (const auto& c : candidatesNear(lib, s_near, start.x3, start.y3, start.theta3, n)) tries.emplace_back(c, g_near);
+  for (const auto& c : candidatesNear(lib, g_near, goal.x3, goal.y3, goal.theta3, n / 2)) tries.emplace_back(s_near, c);
+  int iterations = out.refinement.iterations;
+  double time_ms = out.refinement.time_ms, cpu_ms = out.refinement.cpu_ms;
+  for (const auto& [s, g] : tries) {
+    runtime::PlanResult lp = planner.plan(grid, s, g);
+    if (lp.status != runtime::PlanStatus::kFound || lp.motions.empty()) continue;
+    RefineResult rr = refiner->refine(grid, start, goal, lp.motions, lp.cost);
+    iterations += rr.iterations;
+    time_ms += rr.time_ms;
+    cpu_ms += rr.cpu_ms;
+    if (rr.status != RefineStatus::kRefined) continue;
+    out.lattice = std::move(lp);
+    out.refinement = std::move(rr);
+    break;
+  }
+  out.refinement.iterations = iterations;  // every refinement tried counts
+  out.refinement.time_ms = time_ms;
+  out.refinement.cpu_ms = cpu_ms;
   return out;
 }
 

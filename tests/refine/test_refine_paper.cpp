@@ -62,8 +62,11 @@ TEST(RefinePaper, OffLatticeStartsReachTheExactGoal) {
   struct Offset {
     double dx, dy, dth, db3, db2, dalpha;
   };
-  // Off-grid, between headings, joints up to 0.15 rad off their equilibrium, steering off.
-  const Offset offsets[] = {{0.23, -0.31, -0.19, 0.15, -0.15, 0.05}, {-0.4, 0.12, -0.1, -0.12, 0.1, -0.08}};
+  // Off-grid, between headings, joints up to 0.15 rad off their equilibrium, steering off. The third
+  // start did not converge from the nearest lattice state on open_area (refine/README.md: lattice
+  // candidates ahead of and behind the vehicle).
+  const Offset offsets[] = {{0.23, -0.31, -0.19, 0.15, -0.15, 0.05}, {-0.4, 0.12, -0.1, -0.12, 0.1, -0.08},
+                            {0.23, -0.31, 0.19, 0.15, -0.15, 0.05}};
   for (int i = 0; i < 3; ++i) {
     for (const Offset& o : offsets) {
       runtime::VehicleState s = startOf(P->lib, P->sc[i].start);
@@ -154,3 +157,27 @@ TEST(RefinePaper, TwoThreadsGiveTheSingleThreadResults) {
 }
 
 }  // namespace
+
+// The start noted in refine/README.md: from the nearest lattice state the interior point stalls (iteration
+// limit, violation ~5e-5); planAndRefine then tries lattice states ahead of / behind the vehicle, and the
+// refined plan starts from one of them.
+TEST(RefinePaper, LatticeCandidatesRescueANonConvergingStart) {
+  REQUIRE_PAPER();
+  runtime::Planner planner(P->lib);
+  refine::RefineOptions no_candidates;
+  no_candidates.lattice_candidates = 0;
+  refine::Refiner nearest_only(P->lib, no_candidates), refiner(P->lib);
+  runtime::VehicleState s = startOf(P->lib, P->sc[0].start);
+  s.x3 += 0.23, s.y3 -= 0.31, s.theta3 += 0.19, s.beta3 += 0.15, s.beta2 -= 0.15, s.alpha += 0.05;
+  const runtime::GoalPose g = goalOf(P->sc[0].goal);
+  const refine::RefinedPlan a = refine::planAndRefine(planner, &nearest_only, P->grid[0], s, g);
+  const refine::RefinedPlan b = refine::planAndRefine(planner, &refiner, P->grid[0], s, g);
+  refine::testing::expectValidRefinedPlan(P->lib, P->grid[0], b, s, g);
+  ASSERT_FALSE(a.lattice.motions.empty());
+  if (a.refinement.status != refine::RefineStatus::kRefined) {
+    EXPECT_NE(a.lattice.motions.front().from, b.lattice.motions.front().from) << "refined from another lattice start";
+    EXPECT_GT(b.refinement.iterations, a.refinement.iterations) << "the failed attempt counts";
+  } else {
+    EXPECT_EQ(a.lattice.motions.front().from, b.lattice.motions.front().from) << "no candidate needed";
+  }
+}

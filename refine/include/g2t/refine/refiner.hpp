@@ -65,6 +65,11 @@ struct RefineOptions {
   double goal_tolerance_m = 1e-3;
   double goal_tolerance_rad = 1e-3;
   int max_iterations = 150;
+  /// planAndRefine: when the refinement from the nearest lattice states fails, up to this many other
+  /// start lattice states (1 and 2 lattice steps ahead of / behind the vehicle along its heading) and half
+  /// as many goal states are searched and refined in turn. More: a higher success rate; each candidate
+  /// tried costs one lattice search and one refinement, and only when the first one failed.
+  int lattice_candidates = 4;
   /// Development: the solver's iterations, the CPU time of each step and the residuals on stderr.
   bool trace = false;
 };
@@ -125,7 +130,7 @@ class Refiner {
 
 /// A lattice plan and its refinement.
 struct RefinedPlan {
-  runtime::PlanResult lattice;  ///< the lattice search (between the lattice states nearest start and goal)
+  runtime::PlanResult lattice;  ///< the lattice plan refined (or the one between the nearest lattice states)
   RefineResult refinement;      ///< status kOff when the search failed or the states were invalid
   std::string status;           ///< "found", "invalid_start", "invalid_goal", or the search's status
   std::string reason;           ///< for invalid states: which value and which bound
@@ -136,7 +141,10 @@ struct RefinedPlan {
 };
 
 /// Validates start and goal (runtime::startStateProblem / goalPoseProblem), searches the lattice between
-/// the lattice states nearest to them, and refines when `refiner` is not null.
+/// the lattice states nearest to them, and refines when `refiner` is not null. If that refinement fails,
+/// lattice states ahead of and behind the start (then the goal) are tried (RefineOptions::
+/// lattice_candidates); `lattice` is then the plan that was refined. iterations, time_ms and cpu_ms of the
+/// refinement count every refinement tried.
 RefinedPlan planAndRefine(runtime::Planner& planner, Refiner* refiner, const runtime::OccupancyGrid& grid,
                           const runtime::VehicleState& start, const runtime::GoalPose& goal);
 

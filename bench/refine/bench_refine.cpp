@@ -65,6 +65,8 @@ int main(int argc, char** argv) {
   runtime::Planner planner(lib);
   refine::RefineOptions ro;
   ro.step_m = envNumber("G2T_REFINE_STEP", ro.step_m);
+  ro.max_iterations = static_cast<int>(envNumber("G2T_REFINE_MAX_ITERATIONS", ro.max_iterations));
+  ro.lattice_candidates = static_cast<int>(envNumber("G2T_REFINE_CANDIDATES", ro.lattice_candidates));
   ro.trace = envNumber("G2T_REFINE_TRACE", 0) != 0;
   refine::Refiner refiner(lib, ro);
   std::vector<Row> rows;

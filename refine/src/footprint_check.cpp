@@ -48,7 +48,19 @@ Quad shrink(const Quad& q, double eps) {
 }
 }  // namespace
 
-bool quadFree(const Quad& quad, const runtime::OccupancyGrid& grid) {
+OccupancyRows::OccupancyRows(const runtime::OccupancyGrid& grid) : grid_(&grid), w_(grid.width()), h_(grid.height()) {
+  prefix_.resize(static_cast<std::size_t>(h_) * (w_ + 1));
+  const std::vector<uint8_t>& cells = grid.cells();
+  for (int iy = 0; iy < h_; ++iy) {
+    uint32_t* r = prefix_.data() + static_cast<std::size_t>(iy) * (w_ + 1);
+    const uint8_t* c = cells.data() + static_cast<std::size_t>(iy) * w_;
+    r[0] = 0;
+    for (int ix = 0; ix < w_; ++ix) r[ix + 1] = r[ix] + (c[ix] != 0 ? 1u : 0u);
+  }
+}
+
+bool quadFree(const Quad& quad, const OccupancyRows& rows) {
+  const runtime::OccupancyGrid& grid = rows.grid();
   const Quad q = shrink(quad, kEps);
   double ymin = INFINITY, ymax = -INFINITY;
   for (const auto& p : q) ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
@@ -58,15 +70,12 @@ bool quadFree(const Quad& quad, const runtime::OccupancyGrid& grid) {
     const double y0 = std::max(ymin, oy + iy * r), y1 = std::min(ymax, oy + (iy + 1) * r);
     double xmin, xmax;
     if (!bandExtent(q, y0, y1, &xmin, &xmax)) continue;
-    const int ix0 = grid.cellX(xmin), ix1 = grid.cellX(xmax);
-    for (int ix = ix0; ix <= ix1; ++ix) {
-      if (grid.occupied(ix, iy)) return false;
-    }
+    if (rows.anyOccupied(iy, grid.cellX(xmin), grid.cellX(xmax))) return false;
   }
   return true;
 }
 
-bool poseFree(const model::VehicleParams& v, const model::Pose<double>& p, const runtime::OccupancyGrid& grid) {
+bool poseFree(const model::VehicleParams& v, const model::Pose<double>& p, const OccupancyRows& grid) {
   const model::FootprintPolygons f = model::footprintPolygons(v, p);
   return quadFree(f.trailer, grid) && quadFree(f.dolly, grid) && quadFree(f.truck, grid);
 }
@@ -80,7 +89,7 @@ Quad boxQuad(const SafeBox& b, double a0, double a1, double b0, double b1) {
 }  // namespace
 
 bool growSafeBox(const model::BodyRect& r, const model::Point<double>& origin, double heading,
-                 const runtime::OccupancyGrid& grid, double step, double max_growth, SafeBox* box) {
+                 const OccupancyRows& grid, double step, double max_growth, SafeBox* box) {
   SafeBox b{origin.x, origin.y, heading, r.x_min, r.x_max, -0.5 * r.width, 0.5 * r.width};
   *box = b;
   if (!quadFree(boxQuad(b, b.a_lo, b.a_hi, b.b_lo, b.b_hi), grid)) return false;
@@ -88,6 +97,16 @@ bool growSafeBox(const model::BodyRect& r, const model::Point<double>& origin, d
   double grown[4] = {0.0, 0.0, 0.0, 0.0};
   for (bool any = true; any;) {
     any = false;
+    // Every open side at its full growth at once: one test (one lookup per grid row), which usually
+    // ends the growing away from obstacles; the box is the one the side-by-side growing reaches there.
+    {
+      double g[4];
+      for (int side = 0; side < 4; ++side) g[side] = open[side] ? std::floor((max_growth - grown[side]) / step + 1e-9) * step : 0.0;
+      if (quadFree(boxQuad(b, b.a_lo - g[0], b.a_hi + g[1], b.b_lo - g[2], b.b_hi + g[3]), grid)) {
+        b.a_lo -= g[0], b.a_hi += g[1], b.b_lo -= g[2], b.b_hi += g[3];
+        break;
+      }
+    }
     for (int side = 0; side < 4; ++side) {
       if (!open[side]) continue;
       if (grown[side] + step > max_growth + 1e-12) {

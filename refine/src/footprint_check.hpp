@@ -4,8 +4,12 @@
 /// footprints): a polygon collides when it overlaps any occupied cell or leaves the grid (A*'s map
 /// semantics: unknown and outside count as occupied). Cells are closed squares; overlaps thinner than
 /// 1e-9 m are ignored. Also the safe boxes of the corridor constraints. Pure functions, thread-safe.
+/// The tests run on OccupancyRows, the grid with per-row prefix counts of its occupied cells, so that a
+/// polygon costs one lookup per grid row it covers rather than one per cell.
 
 #include <array>
+#include <cstdint>
+#include <vector>
 
 #include "g2t/model/body_poses.hpp"
 #include "g2t/runtime/occupancy_grid.hpp"
@@ -14,11 +18,30 @@ namespace g2t::refine::detail {
 
 using Quad = std::array<model::Point<double>, 4>;
 
+/// The grid with, per row, the number of occupied cells left of every column (4 bytes per cell, built in
+/// one pass). Keeps a reference to the grid, which must outlive it.
+class OccupancyRows {
+ public:
+  explicit OccupancyRows(const runtime::OccupancyGrid& grid);
+  const runtime::OccupancyGrid& grid() const { return *grid_; }
+  /// True when a cell ix0..ix1 of row iy is occupied or outside the grid (ix0 <= ix1).
+  bool anyOccupied(int iy, int ix0, int ix1) const {
+    if (iy < 0 || iy >= h_ || ix0 < 0 || ix1 >= w_) return true;
+    const uint32_t* r = prefix_.data() + static_cast<std::size_t>(iy) * (w_ + 1);
+    return r[ix1 + 1] != r[ix0];
+  }
+
+ private:
+  const runtime::OccupancyGrid* grid_;
+  int w_ = 0, h_ = 0;
+  std::vector<uint32_t> prefix_;
+};
+
 /// True when the convex quadrilateral overlaps no occupied or outside cell.
-bool quadFree(const Quad& q, const runtime::OccupancyGrid& grid);
+bool quadFree(const Quad& q, const OccupancyRows& grid);
 
 /// True when all three body rectangles of pose p = (x3, y3, theta3, beta3, beta2) are free.
-bool poseFree(const model::VehicleParams& v, const model::Pose<double>& p, const runtime::OccupancyGrid& grid);
+bool poseFree(const model::VehicleParams& v, const model::Pose<double>& p, const OccupancyRows& grid);
 
 /// An oriented box: frame origin (ox, oy), heading psi; extent [a_lo, a_hi] along psi, [b_lo, b_hi] across.
 struct SafeBox {
@@ -30,6 +53,6 @@ struct SafeBox {
 /// (at most `max_growth` m per side) while it stays free. Returns false when the rectangle itself is
 /// not free (then `box` is the rectangle).
 bool growSafeBox(const model::BodyRect& r, const model::Point<double>& origin, double heading,
-                 const runtime::OccupancyGrid& grid, double step, double max_growth, SafeBox* box);
+                 const OccupancyRows& grid, double step, double max_growth, SafeBox* box);
 
 }  // namespace g2t::refine::detail

@@ -38,6 +38,7 @@ double cpuMs() {
 
 struct Refiner::Workspace {
   detail::InteriorPoint ipm;
+  std::unique_ptr<detail::OccupancyRows> rows;  ///< the map of the current refine() call
 };
 
 namespace {
@@ -180,7 +181,7 @@ void setConsistentSteering(const std::vector<detail::LatticeSegment>& segs, cons
 }
 
 /// Corridor rows of one point from its warm-start body rectangles.
-void addCorridorRows(const model::VehicleParams& v, const runtime::OccupancyGrid& grid, const RefineOptions& o, int point,
+void addCorridorRows(const model::VehicleParams& v, const detail::OccupancyRows& grid, const RefineOptions& o, int point,
                      const StateArray& w, double extra_margin, bool all_rows, std::vector<detail::CornerRow>& rows) {
   const model::BodyPoses<double> b = model::bodyPoses<double>(v.geometry, w[0], w[1], w[2], w[3], w[4]);
   const model::BodyRect* rect[3] = {&v.footprint.trailer, &v.footprint.dolly, &v.footprint.truck};
@@ -226,7 +227,7 @@ struct Simulation {
 
 Simulation simulate(const schema::Library& lib, const std::vector<ControlPiece>& controls, const StateArray& start,
                     const RefineOptions& o, const std::function<double(double)>& alpha_bound,
-                    const runtime::OccupancyGrid& grid) {
+                    const detail::OccupancyRows& grid) {
   Simulation sim;
   const model::VehicleParams& veh = lib.vehicle;
   model::State<double> x;
@@ -324,10 +325,11 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
       goalErrors(a, s0, &res.start_error_m, &res.start_error_rad);
       goalErrors(b, g0, &res.goal_error_m, &res.goal_error_rad);
     }
-    if (!detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(s0.data()), grid)) {
+    ws_->rows = std::make_unique<detail::OccupancyRows>(grid);
+    if (!detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(s0.data()), *ws_->rows)) {
       return res.reason = "the start's footprint is in collision or outside the map", finish();
     }
-    if (!detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(g0.data()), grid)) {
+    if (!detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(g0.data()), *ws_->rows)) {
       return res.reason = "the goal's footprint is in collision or outside the map", finish();
     }
     RefineResult first;
@@ -337,7 +339,7 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
         first = res;
         res.iterations = first.iterations;
       }
-      if (solveOnGrid(grid, segs, s0, g0, attempt == 0 ? options_.step_m : 0.7 * options_.step_m, res)) return finish();
+      if (solveOnGrid(segs, s0, g0, attempt == 0 ? options_.step_m : 0.7 * options_.step_m, res)) return finish();
       if (attempt == 0 && res.reason.find("collides") != std::string::npos) break;
     }
     return finish();
@@ -348,10 +350,11 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
   }
 }
 
-bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<detail::LatticeSegment>& segs,
+bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
                           const std::array<double, 7>& s0, const std::array<double, 7>& g0, double step, RefineResult& res) {
   const schema::Library& lib = *lib_;
   const model::VehicleParams& veh = lib.vehicle;
+  const detail::OccupancyRows& rows = *ws_->rows;
   auto finish = [&]() { return res.status == RefineStatus::kRefined; };
   {
     const Grid g = makeGrid(segs, step, lib.cost.backward_factor);
@@ -384,14 +387,14 @@ bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<
       for (int p = 1; p < 2 * g.N; ++p) {
         // Boxes grow from the warm start's bodies; where those are not free (the start or goal offset
         // blended in), from the lattice path's (free by the search).
-        auto free = [&](const StateArray& q) { return detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(q.data()), grid); };
+        auto free = [&](const StateArray& q) { return detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(q.data()), rows); };
         StateArray ref = warm[p];
         if (!free(ref)) {
           if (g.t_from_start[p] < 3.0 && free(s0)) ref = s0;
           else if (g.t_to_goal[p] < 3.0 && free(g0)) ref = g0;
           else ref = lattice[p];
         }
-        addCorridorRows(veh, grid, options_, p, ref, extra[p], extra[p] > 0.0, d.corners);
+        addCorridorRows(veh, rows, options_, p, ref, extra[p], extra[p] > 0.0, d.corners);
       }
       detail::Transcription tr(d);
       const double c_ipm = cpuMs();
@@ -449,7 +452,7 @@ bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<
         for (int k = 0; k < g.N; ++k) controls[k].u = pieces[k].u;
       }
       const double c_sim = cpuMs();
-      const Simulation sim = simulate(lib, controls, s0, options_, alpha_bound_at_time, grid);
+      const Simulation sim = simulate(lib, controls, s0, options_, alpha_bound_at_time, rows);
       if (options_.trace)
         std::fprintf(stderr, "cpu ms: boxes+setup %.1f ipm %.1f shooting %.1f simulate %.1f\n", c_ipm - c_boxes, c_post - c_ipm,
                      c_sim - c_post, cpuMs() - c_sim);

@@ -121,7 +121,8 @@ class Refiner {
  private:
   struct Workspace;
   /// One solve (with corridor tightenings) on a collocation grid of `step` m; true when refined.
-  bool solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<detail::LatticeSegment>& segs,
+  /// The map is the workspace's (set by refine()).
+  bool solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
                    const std::array<double, 7>& s0, const std::array<double, 7>& g0, double step, RefineResult& res);
   const schema::Library* lib_;
   RefineOptions options_;

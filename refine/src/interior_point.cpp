@@ -354,6 +354,14 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       x_trial = x + alpha * dx;
     }
     t_ls += cpuNow() - t0;
+    if (o.trace && alpha_max < 0.5) {
+      int worst = -1;
+      double a = 1.0;
+      for (int i = 0; i < 2 * s.n; ++i)
+        if (towards[i] > 0.0 && tau * bound_dist[i] / towards[i] < a) a = tau * bound_dist[i] / towards[i], worst = i;
+      std::fprintf(stderr, "  step limited by %s bound of variable %d (dist %.2e, step %.2e)\n", worst < s.n ? "lower" : "upper",
+                   worst % s.n, bound_dist[worst], towards[worst]);
+    }
     if (o.trace)
       std::fprintf(stderr, "it %3d f %.6f pr %.2e du %.2e mu %.1e dw %.1e a %.2e amax %.2e az %.2e\n", it, res.objective,
                    res.primal_inf, res.dual_inf / sd, mu, dw, alpha, alpha_max, alpha_z);

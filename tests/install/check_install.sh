@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Installs the build tree into a temporary prefix, builds tests/install/consumer against it with
-# find_package(g2t COMPONENTS io), checks that the runtime-only consumer links no factory or io dependency
-# (Ipopt, TBB, yaml-cpp), that only the public headers are installed, and runs both consumers on the tests'
-# synthetic library: a scenario with an offset 0.1 m ROS map (written here) must give the status, cost
+# find_package(g2t COMPONENTS io refine), checks that the runtime-only consumer links no factory, io or
+# refine dependency (Ipopt, TBB, yaml-cpp, CHOLMOD), that only the public headers are installed, and runs
+# the consumers on the tests' synthetic library: a scenario with an offset 0.1 m ROS map (written here) must give the status, cost
 # and primitive count that the build tree's lattice-plan prints for it, and two threads sharing one
-# context must both find the same plan.
+# context must both find the same plan; the refine consumer, from an off-lattice start to an off-grid
+# goal, must print the refinement status and costs of lattice-plan's refinement line.
 #   check_install.sh BUILD_DIR SOURCE_DIR WRITE_LIBRARY LATTICE_PLAN
 set -euo pipefail
 build_dir="$1"; src_dir="$2"; write_library="$3"; lattice_plan="$4"
@@ -14,7 +15,7 @@ fail() { echo "check_install: $*" >&2; exit 1; }
 cmake --install "$build_dir" --prefix "$work/prefix" > /dev/null
 cmake -S "$src_dir/tests/install/consumer" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" > /dev/null
 cmake --build "$work/build" > /dev/null
-if ldd "$work/build/consumer" | grep -Ei 'ipopt|tbb|yaml|mumps'; then fail "the runtime pulled in a factory or io dependency"; fi
+if ldd "$work/build/consumer" | grep -Ei 'ipopt|tbb|yaml|mumps|cholmod'; then fail "the runtime pulled in a factory, io or refine dependency"; fi
 grep -Eiq 'ipopt|tbb|yaml' "$work/prefix/lib/cmake/g2t/g2tTargets.cmake" && fail "exported runtime targets mention factory or io dependencies"
 # The installed runtime headers are the public API only.
 installed="$(cd "$work/prefix/include/g2t/runtime" && ls | sort | xargs)"
@@ -41,4 +42,15 @@ case "$got" in "status found "*) ;; *) fail "no plan found: $got" ;; esac
 threads="$("$work/build/consumer" "$work/lib.h5" 4 10 22 10)" || fail "consumer failed: $threads"
 [ "$(wc -l <<<"$threads")" = 2 ] && [ "$(sort -u <<<"$threads" | wc -l)" = 1 ] || fail "threads differ: $threads"
 case "$threads" in "status found cost "*) ;; *) fail "consumer found no plan: $threads" ;; esac
-echo "consumers built against the installed package: $got; two threads: $(head -1 <<<"$threads")"
+
+# The refine component: an off-lattice start and an off-grid goal, refined as lattice-plan refines them.
+printf 'name: wall_gap_off\nmap: map.yaml\nstart: {x: 4.13, y: 9.88, heading: 0.05, steering: 0}\ngoal: {x: 22.07, y: 10.06, heading: -0.03, steering: 0}\n' \
+  > "$work/wall_gap_off.scenario.yaml"
+refined_ref="$("$lattice_plan" --library "$work/lib.h5" "$work/wall_gap_off.scenario.yaml")" || fail "lattice-plan failed: $refined_ref"
+refined_ref="$(grep -m1 '^  refinement' <<<"$refined_ref")" || fail "lattice-plan printed no refinement line"
+refined="$("$work/build/consumer_refine" "$work/lib.h5" "$work/wall_gap_off.scenario.yaml")" || fail "consumer_refine failed: $refined"
+want_refined="$(sed -E 's/^  refinement ([a-z]+):.* cost ([0-9.]+) -> ([0-9.]+),.*/refinement \1 cost \2 -> \3/' <<<"$refined_ref")"
+got_refined="$(sed -E 's/^status found (refinement [a-z]+ cost [0-9.]+ -> [0-9.]+) .*/\1/' <<<"$refined")"
+[ "$got_refined" = "$want_refined" ] || fail "consumer_refine printed '$refined', lattice-plan '$refined_ref'"
+case "$got_refined" in "refinement refined "*) ;; *) fail "the refine consumer did not refine: $refined" ;; esac
+echo "consumers built against the installed package: $got; two threads: $(head -1 <<<"$threads"); refine: $got_refined"

@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
   runtime::Planner planner(lib);
   refine::RefineOptions ro;
   ro.step_m = envNumber("G2T_REFINE_STEP", ro.step_m);
+  ro.trust_region_m = envNumber("G2T_REFINE_TRUST", ro.trust_region_m);
   ro.max_iterations = static_cast<int>(envNumber("G2T_REFINE_MAX_ITERATIONS", ro.max_iterations));
   ro.lattice_candidates = static_cast<int>(envNumber("G2T_REFINE_CANDIDATES", ro.lattice_candidates));
   ro.trace = envNumber("G2T_REFINE_TRACE", 0) != 0;
@@ -72,12 +73,16 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   const std::string dir = std::string(G2T_SOURCE_DIR) + "/configs/scenarios/";
   const char* only = std::getenv("G2T_REFINE_SCENARIO");
+  const int only_variant = static_cast<int>(envNumber("G2T_REFINE_VARIANT", -1));  // one variant only (diagnosis)
+  int scenario_index = -1;
   for (const char* name : {"open_area", "reverse_parking", "parking_lot"}) {
+    ++scenario_index;
     if (only && *only && std::string(only) != name) continue;
     const io::Scenario sc = io::loadScenario(dir + name + ".scenario.yaml");
     const runtime::OccupancyGrid grid = io::loadMap(sc.map_path);
     planner.prepareMap(grid);
-    std::mt19937 rng(seed * 7919u + static_cast<unsigned>(rows.size()));
+    // The same variants whichever scenarios run: the seed depends on the scenario's index only.
+    std::mt19937 rng(seed * 7919u + static_cast<unsigned>(scenario_index * (variants + 1)));
     std::uniform_real_distribution<double> U(-1.0, 1.0);
     const runtime::GoalPose goal{sc.goal.x, sc.goal.y, sc.goal.heading, sc.goal.steering};
     for (int v = 0; v <= variants; ++v) {
@@ -91,6 +96,7 @@ int main(int argc, char** argv) {
         s.beta3 = e.beta3e + 0.1 * U(rng);
         s.beta2 = e.beta2e + 0.1 * U(rng);
       }
+      if (only_variant >= 0 && v != only_variant) continue;
       const auto t0 = std::chrono::steady_clock::now();
       refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, grid, s, goal);
       for (int rep = 1; rep < repeats && p.status == "found"; ++rep) {  // median of repeated refinements

@@ -334,12 +334,16 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
     }
     RefineResult first;
     for (int attempt = 0; attempt < 2; ++attempt) {
-      // A second discretisation (0.7 x the step) when the first does not converge or misses the goal.
+      // A second attempt when the first does not converge or misses the goal: a finer discretisation (0.7 x
+      // the step) and twice the trust region.
       if (attempt == 1) {
         first = res;
         res.iterations = first.iterations;
       }
-      if (solveOnGrid(segs, s0, g0, attempt == 0 ? options_.step_m : 0.7 * options_.step_m, res)) return finish();
+      if (solveOnGrid(segs, s0, g0, attempt == 0 ? options_.step_m : 0.7 * options_.step_m,
+                      attempt == 0 ? options_.trust_region_m : 2.0 * options_.trust_region_m, res)) {
+        return finish();
+      }
       if (attempt == 0 && res.reason.find("collides") != std::string::npos) break;
     }
     return finish();
@@ -351,7 +355,8 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
 }
 
 bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
-                          const std::array<double, 7>& s0, const std::array<double, 7>& g0, double step, RefineResult& res) {
+                          const std::array<double, 7>& s0, const std::array<double, 7>& g0, double step, double trust_m,
+                          RefineResult& res) {
   const schema::Library& lib = *lib_;
   const model::VehicleParams& veh = lib.vehicle;
   const detail::OccupancyRows& rows = *ws_->rows;
@@ -377,7 +382,7 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
     d.beta3_bound = veh.limits.beta3_max - options_.joint_backoff_rad;
     d.beta2_bound = veh.limits.beta2_max - options_.joint_backoff_rad;
     for (int p = 0; p <= 2 * g.N; ++p) d.alpha_bound.push_back(alpha_bound_at_point(p) - options_.steering_backoff_rad);
-    d.trust_m = options_.trust_region_m;
+    d.trust_m = trust_m;
     for (int p = 0; p <= 2 * g.N; ++p) d.xy_ref.insert(d.xy_ref.end(), {warm[p][0], warm[p][1]});
     std::vector<double> extra(2 * g.N + 1, 0.0);
     VectorXd x_prev;  // solution of the previous (looser) solve

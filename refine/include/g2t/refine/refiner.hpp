@@ -48,7 +48,8 @@ struct RefineOptions {
   double corridor_margin_m = 0.05;
   /// The trailer axle stays within +-trust_region_m (x and y) of the warm start at every point: keeps
   /// the refinement local (few iterations, the lattice plan's homotopy). Larger: more cost saved where
-  /// the lattice path is far from optimal, more iterations.
+  /// the lattice path is far from optimal, more iterations. The second attempt (after a solve that did
+  /// not converge) doubles it: a start far off the lattice path may need the room to rejoin it.
   double trust_region_m = 2.0;
   /// A corridor row is added only where its corner starts within this distance of its box side (all
   /// rows near a failed footprint check). Smaller: a smaller KKT system, more re-solves.
@@ -122,8 +123,8 @@ class Refiner {
   struct Workspace;
   /// One solve (with corridor tightenings) on a collocation grid of `step` m; true when refined.
   /// The map is the workspace's (set by refine()).
-  bool solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
-                   const std::array<double, 7>& s0, const std::array<double, 7>& g0, double step, RefineResult& res);
+  bool solveOnGrid(const std::vector<detail::LatticeSegment>& segs, const std::array<double, 7>& s0,
+                   const std::array<double, 7>& g0, double step, double trust_m, RefineResult& res);
   const schema::Library* lib_;
   RefineOptions options_;
   std::unique_ptr<Workspace> ws_;

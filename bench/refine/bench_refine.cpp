@@ -3,7 +3,7 @@
 // message when absent). Variants (G2T_REFINE_VARIANTS per scenario, default 20, seed G2T_REFINE_SEED,
 // default 1): the start moved by +-0.5 m in x and y, +-0.2 rad in heading, its steering by +-0.1 rad and
 // beta3, beta2 by +-0.1 rad off the equilibrium of that steering; the goal unchanged.
-// Prints per scenario and overall: success rate, refinement time median / p95, iterations median,
+// Prints per scenario and overall: success rate, refinement wall and CPU time median / p95, iterations median,
 // cost change against the lattice plan (median), goal errors (max), and one line per failure.
 //   bench_refine [--csv FILE]
 #include <algorithm>
@@ -43,7 +43,7 @@ struct Row {
   std::string scenario;
   int variant = 0;
   std::string status, reason;
-  double time_ms = 0, plan_ms = 0, lattice_cost = 0, refined_cost = 0, goal_m = 0, goal_rad = 0;
+  double time_ms = 0, cpu_ms = 0, plan_ms = 0, lattice_cost = 0, refined_cost = 0, goal_m = 0, goal_rad = 0;
   int iterations = 0;
 };
 }  // namespace
@@ -65,17 +65,24 @@ int main(int argc, char** argv) {
   runtime::Planner planner(lib);
   refine::RefineOptions ro;
   ro.step_m = envNumber("G2T_REFINE_STEP", ro.step_m);
+  ro.trust_region_m = envNumber("G2T_REFINE_TRUST", ro.trust_region_m);
+  ro.max_iterations = static_cast<int>(envNumber("G2T_REFINE_MAX_ITERATIONS", ro.max_iterations));
+  ro.lattice_candidates = static_cast<int>(envNumber("G2T_REFINE_CANDIDATES", ro.lattice_candidates));
   ro.trace = envNumber("G2T_REFINE_TRACE", 0) != 0;
   refine::Refiner refiner(lib, ro);
   std::vector<Row> rows;
   const std::string dir = std::string(G2T_SOURCE_DIR) + "/configs/scenarios/";
   const char* only = std::getenv("G2T_REFINE_SCENARIO");
+  const int only_variant = static_cast<int>(envNumber("G2T_REFINE_VARIANT", -1));  // one variant only (diagnosis)
+  int scenario_index = -1;
   for (const char* name : {"open_area", "reverse_parking", "parking_lot"}) {
+    ++scenario_index;
     if (only && *only && std::string(only) != name) continue;
     const io::Scenario sc = io::loadScenario(dir + name + ".scenario.yaml");
     const runtime::OccupancyGrid grid = io::loadMap(sc.map_path);
     planner.prepareMap(grid);
-    std::mt19937 rng(seed * 7919u + static_cast<unsigned>(rows.size()));
+    // The same variants whichever scenarios run: the seed depends on the scenario's index only.
+    std::mt19937 rng(seed * 7919u + static_cast<unsigned>(scenario_index * (variants + 1)));
     std::uniform_real_distribution<double> U(-1.0, 1.0);
     const runtime::GoalPose goal{sc.goal.x, sc.goal.y, sc.goal.heading, sc.goal.steering};
     for (int v = 0; v <= variants; ++v) {
@@ -89,11 +96,13 @@ int main(int argc, char** argv) {
         s.beta3 = e.beta3e + 0.1 * U(rng);
         s.beta2 = e.beta2e + 0.1 * U(rng);
       }
+      if (only_variant >= 0 && v != only_variant) continue;
       const auto t0 = std::chrono::steady_clock::now();
       refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, grid, s, goal);
       for (int rep = 1; rep < repeats && p.status == "found"; ++rep) {  // median of repeated refinements
         const refine::RefineResult again = refiner.refine(grid, s, goal, p.lattice.motions, p.lattice.cost);
-        if (again.time_ms < p.refinement.time_ms) p.refinement.time_ms = again.time_ms;
+        p.refinement.time_ms = std::min(p.refinement.time_ms, again.time_ms);
+        p.refinement.cpu_ms = std::min(p.refinement.cpu_ms, again.cpu_ms);
       }
       Row r;
       r.scenario = name;
@@ -102,6 +111,7 @@ int main(int argc, char** argv) {
       r.status = p.status == "found" ? refine::toString(p.refinement.status) : p.status;
       r.reason = p.status == "found" ? p.refinement.reason : p.reason;
       r.time_ms = p.refinement.time_ms;
+      r.cpu_ms = p.refinement.cpu_ms;
       r.iterations = p.refinement.iterations;
       r.lattice_cost = p.refinement.lattice_cost;
       r.refined_cost = p.refinement.refined_cost;
@@ -112,7 +122,7 @@ int main(int argc, char** argv) {
     }
   }
   auto summary = [&](const std::string& which) {
-    std::vector<double> t, it, dc, total;
+    std::vector<double> t, cpu, it, dc, total;
     int n = 0, ok = 0;
     double gm = 0, ga = 0;
     for (const Row& r : rows) {
@@ -121,24 +131,26 @@ int main(int argc, char** argv) {
       if (r.status != "refined") continue;
       ++ok;
       t.push_back(r.time_ms);
+      cpu.push_back(r.cpu_ms);
       total.push_back(r.plan_ms);
       it.push_back(r.iterations);
       dc.push_back(100.0 * (r.refined_cost - r.lattice_cost) / r.lattice_cost);
       gm = std::max(gm, r.goal_m);
       ga = std::max(ga, r.goal_rad);
     }
-    std::printf("%-16s refined %3d/%-3d  refine ms median %6.1f p95 %6.1f  plan+refine ms median %6.1f  iterations median %4.0f"
+    std::printf("%-16s refined %3d/%-3d  refine wall ms median %6.1f p95 %6.1f  cpu ms median %6.1f p95 %6.1f  plan+refine ms median %6.1f  iterations median %4.0f"
                 "  cost change median %+6.1f %%  goal error max %.1e m %.1e rad\n",
-                which.empty() ? "all" : which.c_str(), ok, n, quantile(t, 0.5), quantile(t, 0.95), quantile(total, 0.5),
+                which.empty() ? "all" : which.c_str(), ok, n, quantile(t, 0.5), quantile(t, 0.95), quantile(cpu, 0.5),
+                quantile(cpu, 0.95), quantile(total, 0.5),
                 quantile(it, 0.5), quantile(dc, 0.5), gm, ga);
   };
   for (const char* name : {"open_area", "reverse_parking", "parking_lot"}) summary(name);
   summary("");
   if (!csv.empty()) {
     std::ofstream f(csv);
-    f << "scenario,variant,status,time_ms,plan_refine_ms,iterations,lattice_cost,refined_cost,goal_error_m,goal_error_rad,reason\n";
+    f << "scenario,variant,status,time_ms,cpu_ms,plan_refine_ms,iterations,lattice_cost,refined_cost,goal_error_m,goal_error_rad,reason\n";
     for (const Row& r : rows)
-      f << r.scenario << ',' << r.variant << ',' << r.status << ',' << r.time_ms << ',' << r.plan_ms << ',' << r.iterations << ','
+      f << r.scenario << ',' << r.variant << ',' << r.status << ',' << r.time_ms << ',' << r.cpu_ms << ',' << r.plan_ms << ',' << r.iterations << ','
         << r.lattice_cost << ',' << r.refined_cost << ',' << r.goal_m << ',' << r.goal_rad << ",\"" << r.reason << "\"\n";
   }
   return 0;

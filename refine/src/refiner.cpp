@@ -38,6 +38,7 @@ double cpuMs() {
 
 struct Refiner::Workspace {
   detail::InteriorPoint ipm;
+  std::unique_ptr<detail::OccupancyRows> rows;  ///< the map of the current refine() call
 };
 
 namespace {
@@ -147,8 +148,40 @@ std::vector<StateArray> warmStates(const std::vector<detail::LatticeSegment>& se
   return w;
 }
 
+/// Replaces the warm start's steering chain (alpha, omega at every point, u per interval) by the
+/// consistent chain closest to it (fitSteeringChain): the lattice steering resampled on the collocation
+/// grid satisfies its collocation defects only approximately (up to ~1 rad/m in omega where a grid
+/// interval straddles the primitives' control switches), which costs the interior point many iterations.
+void setConsistentSteering(const std::vector<detail::LatticeSegment>& segs, const Grid& g, const detail::Transcription& tr,
+                           const StateArray& s0, const StateArray& g0, double u_max, VectorXd& x0) {
+  using detail::Transcription;
+  std::vector<double> h(g.N), a_ref(g.N + 1), w_ref(g.N + 1), u_ref(g.N);
+  std::vector<int> zero;
+  for (int k = 0; k < g.N; ++k) {
+    h[k] = x0[tr.hOffset(tr.segmentOf(k))];
+    u_ref[k] = std::clamp(segs[g.seg_of_point[2 * k + 1]].controlAt(g.tau[2 * k + 1]), -u_max, u_max);
+    if (k > 0 && tr.segmentOf(k) != tr.segmentOf(k - 1)) zero.push_back(k);
+  }
+  for (int k = 0; k <= g.N; ++k) {
+    a_ref[k] = x0[Transcription::pointOffset(2 * k) + 5];
+    w_ref[k] = x0[Transcription::pointOffset(2 * k) + 6];
+  }
+  const detail::SteeringChain c = detail::fitSteeringChain(h, a_ref, w_ref, u_ref, s0[5], s0[6], g0[5], zero, 0.01);
+  for (int k = 0; k <= g.N; ++k) {
+    x0[Transcription::pointOffset(2 * k) + 5] = c.alpha[k];
+    x0[Transcription::pointOffset(2 * k) + 6] = c.omega[k];
+  }
+  for (int k = 0; k < g.N; ++k) {
+    // Midpoints from the separated Hermite-Simpson equations, which the chain satisfies exactly.
+    const int m = Transcription::pointOffset(2 * k + 1);
+    x0[m + 5] = 0.5 * (c.alpha[k] + c.alpha[k + 1]) + h[k] / 8.0 * (c.omega[k] - c.omega[k + 1]);
+    x0[m + 6] = 0.5 * (c.omega[k] + c.omega[k + 1]);
+    x0[Transcription::uOffset(k)] = c.u[k];
+  }
+}
+
 /// Corridor rows of one point from its warm-start body rectangles.
-void addCorridorRows(const model::VehicleParams& v, const runtime::OccupancyGrid& grid, const RefineOptions& o, int point,
+void addCorridorRows(const model::VehicleParams& v, const detail::OccupancyRows& grid, const RefineOptions& o, int point,
                      const StateArray& w, double extra_margin, bool all_rows, std::vector<detail::CornerRow>& rows) {
   const model::BodyPoses<double> b = model::bodyPoses<double>(v.geometry, w[0], w[1], w[2], w[3], w[4]);
   const model::BodyRect* rect[3] = {&v.footprint.trailer, &v.footprint.dolly, &v.footprint.truck};
@@ -194,7 +227,7 @@ struct Simulation {
 
 Simulation simulate(const schema::Library& lib, const std::vector<ControlPiece>& controls, const StateArray& start,
                     const RefineOptions& o, const std::function<double(double)>& alpha_bound,
-                    const runtime::OccupancyGrid& grid) {
+                    const detail::OccupancyRows& grid) {
   Simulation sim;
   const model::VehicleParams& veh = lib.vehicle;
   model::State<double> x;
@@ -257,6 +290,7 @@ Refiner::Refiner(const schema::Library& lib, const RefineOptions& o)
   }
   if (!(o.w_omega >= 0.0 && o.w_u > 0.0)) throw std::invalid_argument("refine: w_omega must be >= 0 and w_u > 0");
   if (!(o.corridor_margin_m >= 0.0 && o.box_max_growth_m >= 0.0)) throw std::invalid_argument("refine: negative corridor margin or growth");
+  if (o.lattice_candidates < 0) throw std::invalid_argument("refine: lattice_candidates = " + std::to_string(o.lattice_candidates) + " must be >= 0");
 }
 
 Refiner::~Refiner() = default;
@@ -265,6 +299,7 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
                              const runtime::GoalPose& goal, const std::vector<runtime::PlannedMotion>& motions,
                              double lattice_cost) {
   const auto t_begin = std::chrono::steady_clock::now();
+  const double cpu_begin = cpuMs();
   RefineResult res;
   res.status = RefineStatus::kFailed;
   res.start = start;
@@ -273,6 +308,7 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
   const model::VehicleParams& veh = lib.vehicle;
   auto finish = [&]() {
     res.time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_begin).count();
+    res.cpu_ms = cpuMs() - cpu_begin;
     return res;
   };
   try {
@@ -289,20 +325,25 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
       goalErrors(a, s0, &res.start_error_m, &res.start_error_rad);
       goalErrors(b, g0, &res.goal_error_m, &res.goal_error_rad);
     }
-    if (!detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(s0.data()), grid)) {
+    ws_->rows = std::make_unique<detail::OccupancyRows>(grid);
+    if (!detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(s0.data()), *ws_->rows)) {
       return res.reason = "the start's footprint is in collision or outside the map", finish();
     }
-    if (!detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(g0.data()), grid)) {
+    if (!detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(g0.data()), *ws_->rows)) {
       return res.reason = "the goal's footprint is in collision or outside the map", finish();
     }
     RefineResult first;
     for (int attempt = 0; attempt < 2; ++attempt) {
-      // A second discretisation (0.7 x the step) when the first does not converge or misses the goal.
+      // A second attempt when the first does not converge or misses the goal: a finer discretisation (0.7 x
+      // the step) and twice the trust region.
       if (attempt == 1) {
         first = res;
         res.iterations = first.iterations;
       }
-      if (solveOnGrid(grid, segs, s0, g0, attempt == 0 ? options_.step_m : 0.7 * options_.step_m, res)) return finish();
+      if (solveOnGrid(segs, s0, g0, attempt == 0 ? options_.step_m : 0.7 * options_.step_m,
+                      attempt == 0 ? options_.trust_region_m : 2.0 * options_.trust_region_m, res)) {
+        return finish();
+      }
       if (attempt == 0 && res.reason.find("collides") != std::string::npos) break;
     }
     return finish();
@@ -313,10 +354,12 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
   }
 }
 
-bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<detail::LatticeSegment>& segs,
-                          const std::array<double, 7>& s0, const std::array<double, 7>& g0, double step, RefineResult& res) {
+bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
+                          const std::array<double, 7>& s0, const std::array<double, 7>& g0, double step, double trust_m,
+                          RefineResult& res) {
   const schema::Library& lib = *lib_;
   const model::VehicleParams& veh = lib.vehicle;
+  const detail::OccupancyRows& rows = *ws_->rows;
   auto finish = [&]() { return res.status == RefineStatus::kRefined; };
   {
     const Grid g = makeGrid(segs, step, lib.cost.backward_factor);
@@ -339,7 +382,7 @@ bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<
     d.beta3_bound = veh.limits.beta3_max - options_.joint_backoff_rad;
     d.beta2_bound = veh.limits.beta2_max - options_.joint_backoff_rad;
     for (int p = 0; p <= 2 * g.N; ++p) d.alpha_bound.push_back(alpha_bound_at_point(p) - options_.steering_backoff_rad);
-    d.trust_m = options_.trust_region_m;
+    d.trust_m = trust_m;
     for (int p = 0; p <= 2 * g.N; ++p) d.xy_ref.insert(d.xy_ref.end(), {warm[p][0], warm[p][1]});
     std::vector<double> extra(2 * g.N + 1, 0.0);
     VectorXd x_prev;  // solution of the previous (looser) solve
@@ -349,14 +392,14 @@ bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<
       for (int p = 1; p < 2 * g.N; ++p) {
         // Boxes grow from the warm start's bodies; where those are not free (the start or goal offset
         // blended in), from the lattice path's (free by the search).
-        auto free = [&](const StateArray& q) { return detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(q.data()), grid); };
+        auto free = [&](const StateArray& q) { return detail::poseFree(veh, Eigen::Map<const model::Pose<double>>(q.data()), rows); };
         StateArray ref = warm[p];
         if (!free(ref)) {
           if (g.t_from_start[p] < 3.0 && free(s0)) ref = s0;
           else if (g.t_to_goal[p] < 3.0 && free(g0)) ref = g0;
           else ref = lattice[p];
         }
-        addCorridorRows(veh, grid, options_, p, ref, extra[p], extra[p] > 0.0, d.corners);
+        addCorridorRows(veh, rows, options_, p, ref, extra[p], extra[p] > 0.0, d.corners);
       }
       detail::Transcription tr(d);
       const double c_ipm = cpuMs();
@@ -366,11 +409,8 @@ bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<
       } else {
         for (int p = 0; p <= 2 * g.N; ++p)
           for (int i = 0; i < 7; ++i) x0[detail::Transcription::pointOffset(p) + i] = warm[p][i];
-        for (int k = 0; k < g.N; ++k) {
-          const int p = 2 * k + 1;
-          x0[detail::Transcription::uOffset(k)] = std::clamp(segs[g.seg_of_point[p]].controlAt(g.tau[p]), -veh.limits.u_max, veh.limits.u_max);
-        }
         for (std::size_t j = 0; j < g.segments.size(); ++j) x0[tr.hOffset(static_cast<int>(j))] = segs[j].duration() / g.segments[j].intervals;
+        setConsistentSteering(segs, g, tr, s0, g0, veh.limits.u_max, x0);
       }
       tr.fillSlacks(x0);
       if (round == 0) res.lattice_objective = tr.objective(x0, nullptr);
@@ -417,7 +457,7 @@ bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<
         for (int k = 0; k < g.N; ++k) controls[k].u = pieces[k].u;
       }
       const double c_sim = cpuMs();
-      const Simulation sim = simulate(lib, controls, s0, options_, alpha_bound_at_time, grid);
+      const Simulation sim = simulate(lib, controls, s0, options_, alpha_bound_at_time, rows);
       if (options_.trace)
         std::fprintf(stderr, "cpu ms: boxes+setup %.1f ipm %.1f shooting %.1f simulate %.1f\n", c_ipm - c_boxes, c_post - c_ipm,
                      c_sim - c_post, cpuMs() - c_sim);
@@ -461,10 +501,31 @@ bool Refiner::solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<
   }
 }
 
+namespace {
+/// Lattice states near a pose, in the order they are tried: `nearest` (what the planner snaps to), then
+/// the positions one and two lattice steps ahead of and behind the pose along its heading (same heading
+/// and steering index as `nearest`), duplicates and `nearest` itself left out, at most `count` of them.
+std::vector<runtime::LatticeState> candidatesNear(const schema::Library& lib, const runtime::LatticeState& nearest,
+                                                 double x3, double y3, double theta3, int count) {
+  std::vector<runtime::LatticeState> out;
+  const double r = lib.lattice.resolution_m;
+  for (double d : {1.0, -1.0, 2.0, -2.0}) {
+    if (static_cast<int>(out.size()) >= count) break;
+    runtime::LatticeState c = nearest;
+    c.x = static_cast<int32_t>(std::lround((x3 + d * r * std::cos(theta3)) / r));
+    c.y = static_cast<int32_t>(std::lround((y3 + d * r * std::sin(theta3)) / r));
+    if (c == nearest || std::find(out.begin(), out.end(), c) != out.end()) continue;
+    out.push_back(c);
+  }
+  return out;
+}
+}  // namespace
+
 RefinedPlan planAndRefine(runtime::Planner& planner, Refiner* refiner, const runtime::OccupancyGrid& grid,
                           const runtime::VehicleState& start, const runtime::GoalPose& goal) {
   RefinedPlan out;
-  const model::VehicleParams& veh = planner.context().library().vehicle;
+  const schema::Library& lib = planner.context().library();
+  const model::VehicleParams& veh = lib.vehicle;
   if (std::string p = runtime::startStateProblem(start, veh); !p.empty()) {
     out.status = "invalid_start";
     out.reason = p;
@@ -486,6 +547,33 @@ RefinedPlan planAndRefine(runtime::Planner& planner, Refiner* refiner, const run
     return out;
   }
   out.refinement = refiner->refine(grid, start, goal, out.lattice.motions, out.lattice.cost);
+  if (out.refinement.status == RefineStatus::kRefined) return out;
+  // The connection from the exact start (goal) to the nearest lattice state did not converge: try lattice
+  // states a little ahead of and behind the vehicle (the goal) instead - first other starts with the
+  // nearest goal, then other goals with the nearest start. The first refined one is returned; if none
+  // refines, the nearest-state lattice plan and its failed refinement are kept.
+  const int n = refiner->options().lattice_candidates;
+  const runtime::LatticeState s_near = out.lattice.motions.front().from, g_near = out.lattice.motions.back().to;
+  std::vector<std::pair<runtime::LatticeState, runtime::LatticeState>> tries;
+  for (const auto& c : candidatesNear(lib, s_near, start.x3, start.y3, start.theta3, n)) tries.emplace_back(c, g_near);
+  for (const auto& c : candidatesNear(lib, g_near, goal.x3, goal.y3, goal.theta3, n / 2)) tries.emplace_back(s_near, c);
+  int iterations = out.refinement.iterations;
+  double time_ms = out.refinement.time_ms, cpu_ms = out.refinement.cpu_ms;
+  for (const auto& [s, g] : tries) {
+    runtime::PlanResult lp = planner.plan(grid, s, g);
+    if (lp.status != runtime::PlanStatus::kFound || lp.motions.empty()) continue;
+    RefineResult rr = refiner->refine(grid, start, goal, lp.motions, lp.cost);
+    iterations += rr.iterations;
+    time_ms += rr.time_ms;
+    cpu_ms += rr.cpu_ms;
+    if (rr.status != RefineStatus::kRefined) continue;
+    out.lattice = std::move(lp);
+    out.refinement = std::move(rr);
+    break;
+  }
+  out.refinement.iterations = iterations;  // every refinement tried counts
+  out.refinement.time_ms = time_ms;
+  out.refinement.cpu_ms = cpu_ms;
   return out;
 }
 

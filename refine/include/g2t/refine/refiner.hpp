@@ -48,7 +48,8 @@ struct RefineOptions {
   double corridor_margin_m = 0.05;
   /// The trailer axle stays within +-trust_region_m (x and y) of the warm start at every point: keeps
   /// the refinement local (few iterations, the lattice plan's homotopy). Larger: more cost saved where
-  /// the lattice path is far from optimal, more iterations.
+  /// the lattice path is far from optimal, more iterations. The second attempt (after a solve that did
+  /// not converge) doubles it: a start far off the lattice path may need the room to rejoin it.
   double trust_region_m = 2.0;
   /// A corridor row is added only where its corner starts within this distance of its box side (all
   /// rows near a failed footprint check). Smaller: a smaller KKT system, more re-solves.
@@ -65,6 +66,11 @@ struct RefineOptions {
   double goal_tolerance_m = 1e-3;
   double goal_tolerance_rad = 1e-3;
   int max_iterations = 150;
+  /// planAndRefine: when the refinement from the nearest lattice states fails, up to this many other
+  /// start lattice states (1 and 2 lattice steps ahead of / behind the vehicle along its heading) and half
+  /// as many goal states are searched and refined in turn. More: a higher success rate; each candidate
+  /// tried costs one lattice search and one refinement, and only when the first one failed.
+  int lattice_candidates = 4;
   /// Development: the solver's iterations, the CPU time of each step and the residuals on stderr.
   bool trace = false;
 };
@@ -84,6 +90,7 @@ struct RefineResult {
   std::string reason;            ///< why it failed (empty when refined)
   int iterations = 0;            ///< interior-point iterations, all solves
   double time_ms = 0.0;          ///< wall time of refine()
+  double cpu_ms = 0.0;           ///< CPU time of refine() on the calling thread
   double lattice_cost = 0.0;     ///< planner cost of the lattice path (incl. switch costs), m
   double refined_cost = 0.0;     ///< planner cost of the refined path (re-simulated), m
   double lattice_objective = 0.0;  ///< OCP objective of the lattice path (warm start)
@@ -115,8 +122,9 @@ class Refiner {
  private:
   struct Workspace;
   /// One solve (with corridor tightenings) on a collocation grid of `step` m; true when refined.
-  bool solveOnGrid(const runtime::OccupancyGrid& grid, const std::vector<detail::LatticeSegment>& segs,
-                   const std::array<double, 7>& s0, const std::array<double, 7>& g0, double step, RefineResult& res);
+  /// The map is the workspace's (set by refine()).
+  bool solveOnGrid(const std::vector<detail::LatticeSegment>& segs, const std::array<double, 7>& s0,
+                   const std::array<double, 7>& g0, double step, double trust_m, RefineResult& res);
   const schema::Library* lib_;
   RefineOptions options_;
   std::unique_ptr<Workspace> ws_;
@@ -124,7 +132,7 @@ class Refiner {
 
 /// A lattice plan and its refinement.
 struct RefinedPlan {
-  runtime::PlanResult lattice;  ///< the lattice search (between the lattice states nearest start and goal)
+  runtime::PlanResult lattice;  ///< the lattice plan refined (or the one between the nearest lattice states)
   RefineResult refinement;      ///< status kOff when the search failed or the states were invalid
   std::string status;           ///< "found", "invalid_start", "invalid_goal", or the search's status
   std::string reason;           ///< for invalid states: which value and which bound
@@ -135,7 +143,10 @@ struct RefinedPlan {
 };
 
 /// Validates start and goal (runtime::startStateProblem / goalPoseProblem), searches the lattice between
-/// the lattice states nearest to them, and refines when `refiner` is not null.
+/// the lattice states nearest to them, and refines when `refiner` is not null. If that refinement fails,
+/// lattice states ahead of and behind the start (then the goal) are tried (RefineOptions::
+/// lattice_candidates); `lattice` is then the plan that was refined. iterations, time_ms and cpu_ms of the
+/// refinement count every refinement tried.
 RefinedPlan planAndRefine(runtime::Planner& planner, Refiner* refiner, const runtime::OccupancyGrid& grid,
                           const runtime::VehicleState& start, const runtime::GoalPose& goal);
 

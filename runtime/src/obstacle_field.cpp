@@ -182,7 +182,7 @@ bool ObstacleDistanceField::compute(const OccupancyGrid& grid, double lattice_re
   const std::size_t V = static_cast<std::size_t>(nx_) * ny_;
   dist_.assign(V, kInf);
   {
-    // Seeds: the corners joined to the goal inside a passable cell (see the file comment), at minus
+    // Seeds: the corners joined to the goal inside a passable cell (runtime/README.md, "The obstacle-distance field"), at minus
     // their distance to it, in octile steps (the conversion below divides by kOctileRatio).
     const int32_t i = floorDiv(gx), j = floorDiv(gy);
     const int fx = gx - i * c_, fy = gy - j * c_;

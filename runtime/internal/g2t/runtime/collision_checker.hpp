@@ -1,28 +1,12 @@
 #pragma once
 /// @file collision_checker.hpp
 /// Answers "is the whole rig free standing at lattice state s?" and "is motion m from s free?" against
-/// one OccupancyGrid, using a SweptFootprints table (see swept_footprint.hpp for the conservative
-/// sampling bound). Cells outside the grid count as occupied, so leaving the map is a collision.
-///
-/// On construction (once per map: O(cells) plus O(blocks)) the exact squared Euclidean distance
-/// transform of the map is computed (clearance2 of a cell: squared distance, cells^2, from its centre
-/// to the nearest occupied or off-map cell centre) and each block's centre is turned into a linear
-/// offset cy * width + cx for this grid; the table's runs are used as they are, not copied. Memory:
-/// 4 bytes per map cell and per block (paper library and parking-lot map: 2.1 MB).
-///
-/// An edge check whose bounding box lies inside the grid walks the footprint's blocks
-/// (swept_footprint.hpp): a block whose centre cell has clearance2 > r2 holds no occupied cell (all its
-/// cells are within sqrt(r2) of the centre, every occupied cell farther), so it is skipped with one
-/// look-up; otherwise its runs, clipped to the block's columns, are scanned 8 cells per load (row
-/// offset dy * width computed per run, no bounds tests). Near the border it scans every run with bounds
-/// tests instead. Either way the answer is exactly "some footprint cell is occupied" (a non-zero cell,
-/// or one off the grid), as a plain scan of the cells would give. The grid and the table must outlive
-/// the checker. Thread-safe for concurrent queries (const, no caches).
-///
-/// Measured (bench_runtime, 2-core shared machine): one motionFree on the paper maps with the paper
-/// library, mean over random free start states, median of 5 repetitions: 120-160 ns (open area,
-/// reverse parking), 170-180 ns (parking lot) (BM_PaperMotionFree); the synthetic test rig in open
-/// space: 14-20 ns (BM_MotionCollisionCheck). Construction for a paper map: 2-15 ms.
+/// one OccupancyGrid, using a SweptFootprints table. Cells outside the grid count as occupied, so
+/// leaving the map is a collision. Built once per map (O(cells) + O(blocks): the exact squared distance
+/// transform and the blocks' centre offsets; 4 bytes per map cell and per block). A query's answer is
+/// exactly "some footprint cell is occupied or off the grid"; the block skipping that makes it fast is
+/// explained in runtime/README.md. The grid and the table must outlive the checker. Thread-safe for
+/// concurrent queries (const, no caches).
 
 #include <cstdint>
 #include <vector>

@@ -1,57 +1,13 @@
 #pragma once
 /// @file informed_heuristic.hpp
-/// Cheap admissible bounds that add information the free-space look-up table lacks, combined with it
-/// by max() (a max of lower bounds is a lower bound). Units: metres of weighted trailer path, the unit
-/// of primitive costs. The bounds below use scale = min(1, backward_factor): a primitive costs at
-/// least scale x its trailer path length, and switch costs are >= 0.
-///
-/// 1. Heading bound (HeadingRateBound). kappa_max = max over the primitives of |total trailer heading
-///    change| / length_m (rad/m; the total change is the sum of the wrapped sample-to-sample changes).
-///    Along any lattice path the heading changes sum to theta_goal - theta_from + 2 pi k, so
-///    sum_i |dtheta_i| >= |wrap(theta_goal - theta_from)|, while |dtheta_i| <= kappa_max length_i.
-///    Hence cost >= scale |wrap(dtheta)| / kappa_max. Helps wherever the table is blind (outside its
-///    window): turning the trailer around costs at least pi / kappa_max.
-///
-/// 2. Obstacle distance (ObstacleDistanceField, obstacle_field.hpp): scale x the geodesic distance of
-///    the trailer axle through the free part of the map, on the lattice grid. Computed once per (map,
-///    goal) by prepare(); the planner caches it.
-///
-/// 3. Directional potential bound (DirectionalBound), combining distance and heading. For any fixed unit
-///    vector u, give every motion (heading-alpha a -> b, displacement d, cost c, direction) the reduced
-///    weight w_u = c - scale (d . u) >= 0 (c >= scale length >= scale |d|). Along a lattice path from p
-///    to q the costs add up to  sum c = sum w_u + scale (q - p) . u  (switch costs go into w_u as they
-///    are). sum w_u is at least the cheapest w_u-path in the small graph of (heading, alpha, last
-///    direction) nodes from the start's (heading, alpha) (no last direction) to the goal's, D_u[s][g].
-///    Hence  cost >= scale (q - p) . u + D_u[s][g]  for every u; the estimate is the max over K fixed
-///    directions. It captures "the trailer faces away from the goal, so it must turn around AND cover the
-///    distance": e.g. start facing away from a goal 146 m off gives ~146 m + the cost of a U-turn that
-///    makes no progress, where the max of the separate bounds gives only 146 m. The nodes of that graph
-///    carry the last direction, so D_u is kept per direction of the motion that reached `from`
-///    (estimateAfter): a state reached forward whose cheapest way on is backward is charged the switch
-///    (reverse parking: 2348 -> 746 expansions). D_u is computed once per library (K x starts x 2 small
-///    Dijkstras; ~10 ms).
-///
-/// 4. Goal arrival. Every plan ends with a collision-free motion into the goal state. prepare() checks,
-///    on the map, every motion of the library that ends in the goal's (heading, alpha) from its
-///    predecessor position; if no forward one is free, the last motion of any plan is backward (and vice
-///    versa), and the directional bound is taken over paths ending that way: D_u[s][g][backward], which
-///    charges the direction switch and the backward factor a goal in a dead-end slot forces. If none is
-///    free, no plan exists: +infinity for every state but the goal.
-///
-/// 5. Lateral bound (LateralBound, lateral_bound.hpp): item 3 for the four axis directions, exact in the
-///    displacement across u as well, so that an aligned trailer beside its goal pays for the lane change.
-///    Outside the table's window it removes the long cost plateaus of aisles (parking lot: 6883 -> 122
-///    expansions, with items 3 and 4).
-///
-/// 6. Axle clearance (runtime/src/axle_clearance.hpp; issue 15). Item 2 and its connected components are
-///    computed on the map eroded by the largest disk about the trailer axle inside the trailer (1.3 m
-///    for the paper rig): the axle never comes nearer to an obstacle, so a gap narrower than the trailer
-///    blocks the field, and a goal behind it gets +infinity everywhere - no_path without a search.
-///
-/// State, for sharing (issue 12): per library and immutable after construction - the heading table, D_u,
-/// the lateral bound, the axle's clearance radius; per map (prepareMap) - the eroded map, the field's
-/// masks and components; per goal (prepare) - the field and the arrival restriction. estimate() is const
-/// and reads all three; prepare()/prepareMap() must not run concurrently with it.
+/// The planner's heuristic: max(look-up table or Euclidean base, heading bound, directional bound,
+/// lateral bound, goal-arrival restriction, obstacle-distance field on the axle-clearance map), every
+/// term an admissible lower bound on the remaining cost (m of weighted trailer path, the unit of
+/// primitive costs); the arguments are in runtime/README.md ("Why the heuristic is admissible", items
+/// 1-6 referenced below). State: per library and immutable after construction (InformedBounds: heading
+/// table, D_u, lateral bound, the axle's clearance radius) - shareable between threads; per map
+/// (prepareMap: eroded map, field masks and components) and per goal (prepare: field, arrival) in
+/// InformedHeuristic - one per thread; prepare()/prepareMap() must not run concurrently with estimate().
 
 #include <cstdint>
 #include <memory>
@@ -78,7 +34,7 @@ class AxleClearanceMap;  // runtime/src/axle_clearance.hpp
 /// primitive turns; +infinity if a primitive turns with zero length (the bound is then useless).
 double maxHeadingRate(const schema::Library& lib);
 
-/// The directional potential bound (file comment, item 3).
+/// The directional potential bound (runtime/README.md, item 3).
 class DirectionalBound {
  public:
   /// Over the motions of `set`. `directions`: K >= 1 equally spaced unit vectors u_k (angle 2 pi k / K).
@@ -171,7 +127,7 @@ class InformedHeuristic final : public Heuristic {
 
   /// (Re)computes the obstacle field for `goal` on `grid` unless it is already the cached one (same grid
   /// contents, geometry and goal position), and - with `checker` (for `grid`) - the goal's arrival
-  /// restriction (item 4 of the file comment). Returns true if the field was recomputed.
+  /// restriction (runtime/README.md, item 4). Returns true if the field was recomputed.
   bool prepare(const OccupancyGrid& grid, const LatticeState& goal, const CollisionChecker* checker = nullptr);
 
   /// The per-map part of prepare() (the obstacle field's masks and components) for `grid`, cached while

@@ -1,29 +1,10 @@
 #pragma once
 /// @file lateral_bound.hpp
-/// LateralBound: the directional potential bound (informed_heuristic.hpp, item 3) for the four axis
-/// directions u, made exact in the displacement *across* u as well. Units: metres of weighted trailer
-/// path (the unit of primitive costs); displacements in lattice cells.
-///
-/// For u = +x, v = +y and scale = min(1, backward_factor), give every motion the reduced weight
-/// w = cost - scale r dx >= 0 (r the lattice resolution). Along any lattice path from s to g the costs
-/// add up to  sum cost = scale r (g - s).u + sum w (+ switch costs), and the path's cross displacements
-/// dy add up to (g - s).v. So the path is also a path in the graph of nodes (heading-alpha class, last
-/// direction, cross offset p), from (class(s), last(s), 0) to (class(g), *, (g - s).v), and
-///   cost >= scale r (g - s).u + D[class(s)][last(s)][class(g)][(g - s).v],
-/// D the cheapest w-path in that graph. This is what the plain directional bound lacks: a trailer that
-/// is aligned with u but sits beside its goal must turn away and back (a lane change), and the bound
-/// charges the cheapest such manoeuvre for exactly that offset - the cost plateaus of long aisles.
-///
-/// The cross offset is kept in [-P, P]; the node P stands for every offset >= P (and -P for <= -P): a
-/// motion into offsets beyond P lands on P, and a motion out of P may land anywhere from P + dy to P
-/// (where a path beyond P could come back to). Every lattice path still maps onto a graph path of no
-/// more cost, so D stays a lower bound; offsets beyond P are looked up at P.
-///
-/// The four directions are one table when the primitive set is closed under rotations by 90 degrees
-/// with equal costs (every library with a look-up table is; then a query is rotated onto u = +x),
-/// otherwise one table per direction. Construction: 2 x classes Dijkstras per table over
-/// classes x 2 x (2P + 1) nodes, half of them when the set is also closed under the reflection y -> -y
-/// (the other half are mirror images).
+/// LateralBound: the directional potential bound for the four axis directions u, exact in the lattice
+/// displacement across u as well (cross offsets clamped to [-P, P], which keeps it a lower bound), so
+/// that an aligned trailer beside its goal pays for the lane change. Units: m of weighted trailer path;
+/// displacements in lattice cells. Argument: runtime/README.md ("Why the heuristic is admissible",
+/// item 5). Immutable after construction; const queries are thread-safe.
 
 #include <array>
 #include <cstdint>

@@ -1,43 +1,11 @@
 #pragma once
 /// @file obstacle_field.hpp
 /// ObstacleDistanceField: an admissible lower bound, per lattice point, on the cost (m, the unit of
-/// primitive costs) of reaching one goal through the free part of an occupancy grid - the Nav2 "obstacle
-/// heuristic" made exact.
-///
-/// Why it is a lower bound. The trailer rear axle lies inside the trailer rectangle, so along any
-/// collision-free plan it only passes free map cells: its path is a curve in U = union of the free
-/// closed map cells, and a plan costs at least scale x that curve's length (scale = min(1,
-/// backward_factor); switch costs are >= 0). The field works on the *lattice* grid: vertices are the
-/// lattice points, coarse cells the r x r squares between them, and a coarse cell is passable when some
-/// map cell overlapping it is free; the union U' of passable coarse cells contains U, so shortest
-/// curves in U' are no longer than in U. A shortest curve in U' between two vertices is a polyline with
-/// corners at vertices, each segment inside U'; an 8-connected Dijkstra over the vertices (axis step 1,
-/// diagonal sqrt 2; an axis edge allowed when one of its two coarse cells is passable, a diagonal when
-/// the cell it crosses is) follows every such segment (a, b) with a digital line of length
-/// octile(a, b) <= sqrt(4 - 2 sqrt 2) |ab| = 1.0824 |ab|. Start and goal are lattice points, so no
-/// snapping terms arise.
-///
-/// Coarsening c >= 1 (a trade-off of time against tightness): vertices at every c-th lattice point, coarse
-/// cells of c r. The argument above then holds between vertices; a lattice point q in between is joined
-/// to the corners v of the coarse cell (or edge) containing it by straight segments inside a passable
-/// cell (q is the axle of a collision-free state, so its cell is passable), hence
-/// cost(q) >= max over those v of (field(v) - scale |q v|); the goal is joined the same way (its corners
-/// are seeded with -|v goal|). The loss is at most c r / sqrt 2 at each end; the work per goal drops by
-/// c^2. What coarse cells lose in connectivity (walls thinner than c r no longer separate regions) the
-/// field keeps with connected components of the lattice-resolution graph, labelled once per map: a point
-/// in another component than the goal is +infinity, as at c = 1.
-///
-/// Unreachable points get +infinity (a proof that no plan exists from there). Thin obstacles - a wall
-/// narrower than a lattice cell with free map cells on both sides inside one coarse cell - do not
-/// block the coarse grid; the bound is then weaker there, never wrong.
-///
-/// Tried and dropped: seeding the field with the look-up table's values where a plan first enters the
-/// table's window ("you still have to get into the goal from there"). With primitives longer than the
-/// window's radius (the paper's reach 34.5 m, the window 30 m) the goal itself is such an entry state,
-/// so the seeded field never exceeds this one.
-///
-/// Cost: O(V) per goal for V lattice points on the map (chamfer sweeps, Dijkstra if a maze needs more
-/// than a few); the passability masks depend on the map only and are reused while it is unchanged.
+/// primitive costs) of reaching one goal through the free part of an occupancy grid (scale x the
+/// octile geodesic distance of the trailer axle over passable lattice cells, optionally coarsened);
+/// +infinity where no free path exists. Proof, coarsening trade-off and what was tried:
+/// runtime/README.md ("The obstacle-distance field"). O(V) per goal for V lattice points; the per-map
+/// masks are cached while the map is unchanged. Not thread-safe (one per planner).
 
 #include <algorithm>
 #include <cstdint>
@@ -54,7 +22,7 @@ class ObstacleDistanceField {
   /// `lattice_resolution_m` (its origin is the world origin) on `grid`. scale = min(1, backward_factor)
   /// in (0, 1]. Returns false (field empty: lowerBound gives 0) if the goal is off the grid. Throws
   /// std::invalid_argument for a non-positive resolution or a scale outside (0, 1].
-  /// `coarsening` c in [1, 64] (see the file comment; std::invalid_argument otherwise).
+  /// `coarsening` c in [1, 64] (runtime/README.md; std::invalid_argument otherwise).
   bool compute(const OccupancyGrid& grid, double lattice_resolution_m, double scale, int32_t goal_x, int32_t goal_y,
                int coarsening = 1);
 

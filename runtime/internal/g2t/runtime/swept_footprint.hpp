@@ -2,62 +2,17 @@
 /// @file swept_footprint.hpp
 /// Precomputed swept footprints: for every motion of a PrimitiveSet, the map cells that the whole
 /// articulated rig (trailer, dolly and truck rectangles, model::footprintPolygons) covers while driving
-/// it; and for every (heading, alpha) the cells of the rig standing still. Primitives are position
-/// invariant, so one table serves every start position.
+/// it along its interpolated samples, and for every (heading, alpha) the cells of the rig standing still.
+/// Conservative: every point of the swept region lies in a marked cell (rectangles grown by delta / 2 and
+/// options.margin_m, closed-cell rasterisation); the sampling bound, the storage (row runs cut into B x B
+/// blocks) and the symmetric reuse are argued in runtime/README.md. Primitives are position invariant,
+/// so one table serves every start position.
 ///
-/// Frame and units. Offsets are integer map cells (dx, dy) from the map cell of the motion's start
-/// lattice point (the cell containing it; SweptFootprints::cellX/cellY), x and y along the world axes.
-///
-/// Storage. Each footprint is stored once, as row runs: FootprintRun {dy, dx_begin, dx_end} is the
-/// cells dx_begin <= dx < dx_end of row dy; a footprint's runs are disjoint, non-adjacent within a
-/// row, and sorted by (dy, dx_begin). Swept footprints are compact regions (about one run per row): the
-/// paper library's 19.6 M cells are 0.75 M runs of 6 bytes. On top of the runs, a footprint is cut into
-/// blocks of B x B cells, B = block_cells (tile (floor(dx / B), floor(dy / B))): a FootprintBlock names
-/// the tile's first column and the runs of its rows that meet it (clipped to the tile's columns on
-/// use), its centre offset and the largest squared distance r2 from the centre to its cells, so that a
-/// checker can prove a whole block free with one clearance look-up (collision_checker.hpp). Every cell
-/// of a footprint lies in exactly one of its blocks.
-///
-/// Built once per map resolution and origin phase. Requirements (std::invalid_argument otherwise):
-/// lattice resolution / map resolution must be a positive integer k (e.g. 0.5 m lattice on a 0.25 m map:
-/// k = 2), because then every lattice point sits at the same place inside its map cell. The lattice
-/// origin is the world origin; the map origin may be anywhere (its offset inside a cell is the "phase").
-///
-/// Sampling bound (why no occupied cell can slip between samples). The checked motion is the primitive's
-/// stored samples joined by linear interpolation of (x3, y3, theta3, beta3, beta2) - the same path the
-/// planner outputs. Between two samples every body point travels at most
-///   D = |dp3| + rho3 |dtheta3|                                   (trailer),
-///       |dp3| + L3 |dtheta3| + rho2 |dtheta2|                    (dolly),
-///       |dp3| + L3 |dtheta3| + L2 |dtheta2| + M1 |dtheta1| + rho1 |dtheta1|   (truck),
-/// where rho is the largest distance from a body's origin to a corner of its rectangle and
-/// theta2 = theta3 + beta3, theta1 = theta2 + beta2 (a point at distance rho from a rotating origin
-/// moves at most rho x angle). Each sample interval is split into ceil(D / delta) equal steps, so no
-/// point moves more than delta between steps; every point of the swept region is thus within delta / 2
-/// of the same body point at a step, and the union of the rectangles grown by delta / 2 on every side,
-/// each rasterised conservatively (every cell the closed rectangle touches), contains the whole swept
-/// region. The result is exact-conservative: it can only over-approximate, by at most delta / 2 plus
-/// the cell quantisation.
-///
-/// The real motion. The rig really moves along eq. (1) driven by the primitive's steering profile, not
-/// along the interpolated samples; the two differ by far less than the delta / 2 growth. Tested
-/// (tests/e2e/test_footprint_bound.cpp, a factory library, 0.25 m cells, defaults): for the 504 motions of
-/// four start headings, the real motion re-simulated independently (RK4, 2 mm steps) with its exact
-/// rectangles grown by 1 cm lies in the marked cells, and a map with any one cell under the real rig
-/// occupied makes motionFree false. Grown by 2 cm, 4 of the 504 motions leave the marked cells.
-///
-/// Symmetric reuse (SweptFootprintOptions::reuse_symmetries). When the lattice point sits on a cell
-/// corner (origin phase 0 in x and y, e.g. a map origin at a multiple of the map resolution, as in the
-/// paper maps), the grid's symmetries (model::gridSymmetries(): rotations by 90 degrees and reflections)
-/// about the lattice point map the map's cells onto cells: cell (i, j) = [i, i + 1] x [j, j + 1] goes to
-/// the cell covering its image square. A motion whose stored samples are, within 1e-9 m and 1e-9 rad per
-/// component, the image under such a symmetry of an earlier motion's samples (factory::forwardPrimitive
-/// makes them so) then gets that motion's cells mapped instead of being rasterised: the rig's
-/// rectangles are symmetric about their long axes, and the interpolated path, its step subdivision and
-/// the closed-cell touching test all commute with the symmetry. Every such motion is checked sample by
-/// sample at build time; any other motion is rasterised. To stay conservative despite the 1e-9
-/// tolerance, the motions' rectangles are then grown by a further margin bounding how far the tolerance
-/// can move a body point (a few 1e-8 m for a full-size rig; it changed no cell of the paper library).
-/// The paper library: 648 of 5160 motions rasterised, 4512 mapped.
+/// Frame and units: offsets are integer map cells (dx, dy) from the map cell of the motion's start
+/// lattice point (SweptFootprints::cellX/cellY), x and y along the world axes. Requirements
+/// (std::invalid_argument otherwise): lattice resolution / map resolution is a positive integer k; the
+/// lattice origin is the world origin, the map origin anywhere (its offset inside a cell is the "phase").
+/// Immutable after construction; shareable between threads.
 
 #include <cstdint>
 #include <vector>

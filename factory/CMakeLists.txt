@@ -34,6 +34,7 @@ target_include_directories(g2t_factory PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_compile_definitions(g2t_factory PRIVATE G2T_GIT_DESCRIBE="${G2T_GIT_DESCRIBE}")
 target_link_libraries(g2t_factory
   PUBLIC g2t_model g2t_schema g2t_ocp
+  PRIVATE g2t_runtime
   PRIVATE g2t_common yaml-cpp nlohmann_json::nlohmann_json TBB::tbb OpenSSL::Crypto PkgConfig::IPOPT ${HDF5_C_LIBRARIES} g2t_warnings)
 target_include_directories(g2t_factory PRIVATE ${HDF5_C_INCLUDE_DIRS})
 

@@ -21,6 +21,7 @@
 #include "g2t/factory/targets.hpp"
 #include "g2t/factory/verify.hpp"
 #include "g2t/factory/worker_pool.hpp"
+#include "g2t/runtime/stored_tables.hpp"
 
 namespace g2t::factory {
 namespace {
@@ -216,6 +217,14 @@ schema::Library buildLibrary(const FactoryConfig& config, const BuildOptions& op
     r.heuristic_bytes = heuristicTableBytes(*lib.heuristic);
   }
   r.heuristic_s = std::chrono::duration<double>(Clock::now() - t_h).count();
+  // What the runtime would otherwise build at start-up (schema/README.md, /footprints).
+  const auto t_fp = Clock::now();
+  if (!lib.primitives.empty()) {
+    runtime::ContextOptions ctx;
+    ctx.footprint.threads = options.workers;
+    lib.footprints = runtime::storedFootprintTable(lib, ctx);
+  }
+  r.footprints_s = std::chrono::duration<double>(Clock::now() - t_fp).count();
   r.ocps = n;
   for (const Solved& s : solved) {
     r.solve_times_s.push_back(s.record.solve_time_s);

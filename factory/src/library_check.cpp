@@ -3,6 +3,8 @@
 // model::integrate, model::stateRate): its own eq. (1), RK4 and control interpolation.
 #include "g2t/factory/library_check.hpp"
 
+#include "g2t/runtime/stored_tables.hpp"
+
 #include <oneapi/tbb/parallel_for.h>
 #include <yaml-cpp/yaml.h>
 
@@ -340,6 +342,42 @@ void checkHeuristic(const schema::Library& lib, LibraryCheckReport& rep, Recorde
   }
 }
 
+/// The stored swept-footprint table (/footprints) against the runtime's own build of it: same key (the
+/// inputs it was built from are this library's) and every value equal.
+void checkFootprints(const schema::Library& lib, LibraryCheckReport& rep, Recorder& rec) {
+  if (!lib.footprints) return;
+  const schema::FootprintTable& s = *lib.footprints;
+  runtime::ContextOptions ctx;
+  ctx.checker_resolution_m = s.map_resolution_m;
+  schema::FootprintTable t;
+  try {
+    t = runtime::storedFootprintTable(lib, ctx);
+  } catch (const std::exception& e) {
+    rec.fail("footprints", std::string("cannot rebuild the table: ") + e.what());
+    return;
+  }
+  rep.footprints_checked = t.footprints();
+  auto same = [](const auto& a, const auto& b, auto eq) { return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), eq); };
+  const bool runs = same(s.runs, t.runs, [](const schema::FootprintRun& a, const schema::FootprintRun& b) {
+    return a.dy == b.dy && a.dx_begin == b.dx_begin && a.dx_end == b.dx_end;
+  });
+  const bool blocks = same(s.blocks, t.blocks, [](const schema::FootprintBlock& a, const schema::FootprintBlock& b) {
+    return a.cx == b.cx && a.cy == b.cy && a.r2 == b.r2 && a.run_begin == b.run_begin && a.run_count == b.run_count &&
+           a.dx_begin == b.dx_begin;
+  });
+  const bool boxes = same(s.box, t.box, [](const schema::CellBox& a, const schema::CellBox& b) {
+    return a.min_dx == b.min_dx && a.max_dx == b.max_dx && a.min_dy == b.min_dy && a.max_dy == b.max_dy;
+  });
+  const std::pair<const char*, bool> parts[] = {
+      {"version", s.version == t.version}, {"key (inputs the table was built from)", s.key == t.key},
+      {"block_cells", s.block_cells == t.block_cells}, {"total_cells", s.total_cells == t.total_cells},
+      {"reused_motions", s.reused_motions == t.reused_motions}, {"runs", runs}, {"blocks", blocks},
+      {"run_offset", s.run_offset == t.run_offset}, {"block_offset", s.block_offset == t.block_offset}, {"box", boxes}};
+  for (const auto& [what, ok] : parts) {
+    if (!ok) rec.fail("footprints", std::string("/footprints: ") + what + " differs from the runtime's rebuild of the table");
+  }
+}
+
 void checkReduction(const schema::Library& lib, LibraryCheckReport& rep, Recorder& rec) {
   const double sw = lib.cost.direction_switch_cost;
   for (std::size_t i = 0; i < lib.primitives.size(); ++i) {
@@ -415,6 +453,7 @@ LibraryCheckReport checkLibrary(const schema::Library& lib, const LibraryCheckOp
   }
   checkSymmetry(lib, rec);
   checkHeuristic(lib, rep, rec);
+  checkFootprints(lib, rep, rec);
   checkReduction(lib, rep, rec);
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;
@@ -449,6 +488,7 @@ std::string toText(const LibraryCheckReport& r) {
   os << "  worst bound margin: " << (r.worst_bound.empty() ? "-" : r.worst_bound) << " " << r.worst_bound_excess << "\n";
   os << "  worst length mismatch (relative): " << r.worst_length_rel << "\n";
   os << "  heuristic entries checked against known paths: " << r.heuristic_entries_checked << "\n";
+  os << "  stored footprints checked against the runtime's rebuild: " << r.footprints_checked << "\n";
   os << "  reduction chains checked: " << r.reduced_checked << ", worst cost ratio " << r.worst_reduction_ratio << " (m = "
      << r.reduction_m << ")\n";
   if (!r.ok()) {

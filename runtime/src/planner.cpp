@@ -19,6 +19,7 @@
 #include "g2t/runtime/vehicle_state.hpp"
 #include "g2t/runtime/primitive_set.hpp"
 #include "g2t/runtime/swept_footprint.hpp"
+#include "g2t/runtime/stored_tables.hpp"
 #include "weighted_heuristic.hpp"
 
 namespace g2t::runtime {
@@ -112,7 +113,8 @@ PlanningContext::PlanningContext(const schema::Library& lib, const ContextOption
   base_heuristic_ = makeHeuristic(lib, options.use_lookup_table);
   bounds_ = std::make_unique<InformedBounds>(*set_, *base_heuristic_, options.informed);
   // The table for the checker grid: resolution c, a cell corner on the lattice (and world) origin.
-  footprints_ = std::make_unique<SweptFootprints>(*set_, checker_resolution_m_, 0.0, 0.0, options.footprint);
+  // The library's stored table when it is the one these options give, else built now.
+  footprints_ = footprintTableFor(*set_, checker_resolution_m_, options.footprint);
 }
 
 PlanningContext::PlanningContext(std::shared_ptr<const schema::Library> lib, const ContextOptions& options)
@@ -121,6 +123,14 @@ PlanningContext::PlanningContext(std::shared_ptr<const schema::Library> lib, con
 }
 
 PlanningContext::~PlanningContext() = default;
+
+bool PlanningContext::footprintsStored() const { return footprints_->stored(); }
+
+schema::FootprintTable storedFootprintTable(const schema::Library& lib, const ContextOptions& options) {
+  const double c = resolveCheckerResolution(lib, options.checker_resolution_m);
+  const PrimitiveSet set(lib, options.validation);
+  return SweptFootprints(set, c, 0.0, 0.0, options.footprint).toStored(footprintTableKey(set, c, options.footprint));
+}
 
 std::size_t PlanningContext::memoryBytes() const {
   return set_->motions().capacity() * sizeof(Motion) + bounds_->memoryBytes() + footprints_->memoryBytes();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -88,7 +89,11 @@ void SweptFootprints::build(const SweptFootprintOptions& options) {
   for (model::BodyRect* r : {&vehicle.footprint.trailer, &vehicle.footprint.dolly, &vehicle.footprint.truck}) {
     *r = {r->x_min - options.margin_m, r->x_max + options.margin_m, r->width + 2 * options.margin_m};
   }
-  block_cells_ = options.block_cells;
+  own_.version = kFootprintTableVersion;
+  own_.map_resolution_m = map_resolution_;
+  own_.block_cells = options.block_cells;
+  const int block_cells = options.block_cells;
+  motions_ = motions.size();
   const int threads = std::min(model::resolveThreadCount(options.threads), 64);
 
   // Which motions are mapped from a symmetric one (only with the lattice point on a cell corner).
@@ -96,10 +101,10 @@ void SweptFootprints::build(const SweptFootprintOptions& options) {
   if (options.reuse_symmetries && phase_x_ == 0.0 && phase_y_ == 0.0) {
     source = detail::findSymmetricSources(*set_, kSymmetryTolerance);
   }
-  reused_motions_ = static_cast<std::size_t>(
+  own_.reused_motions = static_cast<uint64_t>(
       std::count_if(source.begin(), source.end(), [](const detail::MotionSource& s) { return s.motion >= 0; }));
   double margin = 0.0;
-  if (reused_motions_ > 0) {
+  if (own_.reused_motions > 0) {
     const detail::FootprintRasterizer probe(vehicle, map_resolution_, phase_x_, phase_y_,
                                             options.max_point_step_cells, 0.0);
     margin = detail::symmetryMargin(vehicle.geometry, probe.cornerRadii(), kSymmetryTolerance);
@@ -129,7 +134,7 @@ void SweptFootprints::build(const SweptFootprintOptions& options) {
     };
   });
   detail::parallelFor(motions.size(), threads, [&] {
-    return [&](std::size_t m) { detail::buildBlocks(shapes[m], block_cells_); };
+    return [&](std::size_t m) { detail::buildBlocks(shapes[m], block_cells); };
   });
 
   // Standing rigs: few, rasterised here.
@@ -144,7 +149,7 @@ void SweptFootprints::build(const SweptFootprintOptions& options) {
         q << 0.0, 0.0, lib.lattice.heading_angles[hd], lib.lattice.beta3e[a], lib.lattice.beta2e[a];
         detail::FootprintShape& s = states[static_cast<std::size_t>(set_->startIndex(hd, a))];
         raster.standing(q, rows, s.runs);
-        detail::buildBlocks(s, block_cells_);
+        detail::buildBlocks(s, block_cells);
       }
     }
   }
@@ -160,34 +165,35 @@ void SweptFootprints::build(const SweptFootprintOptions& options) {
     throw std::invalid_argument("swept footprint: " + std::to_string(run_total) + " runs / " +
                                 std::to_string(block_total) + " blocks exceed the table's 32-bit indices");
   }
-  runs_.reserve(run_total);
-  blocks_.reserve(block_total);
-  total_cells_ = 0;
-  auto append = [&](detail::FootprintShape& s, std::vector<uint32_t>& run_index, std::vector<uint32_t>& block_index,
-                    std::vector<CellBox>& boxes, std::size_t i) {
-    const uint32_t base = static_cast<uint32_t>(runs_.size());
-    run_index[i] = base;
-    block_index[i] = static_cast<uint32_t>(blocks_.size());
-    for (FootprintBlock b : s.blocks) {
-      b.run_begin += base;
-      blocks_.push_back(b);
+  std::vector<FootprintRun>& runs = own_.runs;
+  std::vector<FootprintBlock>& blocks = own_.blocks;
+  runs.reserve(run_total);
+  blocks.reserve(block_total);
+  const std::size_t footprints = shapes.size() + states.size();
+  own_.run_offset.assign(footprints + 1, 0);
+  own_.block_offset.assign(footprints + 1, 0);
+  own_.box.resize(footprints);
+  own_.total_cells = 0;
+  std::size_t f = 0;
+  for (auto* list : {&shapes, &states}) {
+    for (detail::FootprintShape& s : *list) {
+      const uint32_t base = static_cast<uint32_t>(runs.size());
+      own_.run_offset[f] = base;
+      own_.block_offset[f] = static_cast<uint32_t>(blocks.size());
+      for (FootprintBlock b : s.blocks) {
+        b.run_begin += base;
+        blocks.push_back(b);
+      }
+      runs.insert(runs.end(), s.runs.begin(), s.runs.end());
+      own_.box[f] = s.box;
+      own_.total_cells += s.cells;
+      ++f;
+      own_.run_offset[f] = static_cast<uint32_t>(runs.size());
+      own_.block_offset[f] = static_cast<uint32_t>(blocks.size());
+      std::vector<FootprintRun>().swap(s.runs);  // free as we go
+      std::vector<FootprintBlock>().swap(s.blocks);
     }
-    runs_.insert(runs_.end(), s.runs.begin(), s.runs.end());
-    boxes[i] = s.box;
-    total_cells_ += s.cells;
-    run_index[i + 1] = static_cast<uint32_t>(runs_.size());
-    block_index[i + 1] = static_cast<uint32_t>(blocks_.size());
-    std::vector<FootprintRun>().swap(s.runs);  // free as we go
-    std::vector<FootprintBlock>().swap(s.blocks);
-  };
-  motion_runs_.assign(motions.size() + 1, 0);
-  motion_blocks_.assign(motions.size() + 1, 0);
-  motion_box_.resize(motions.size());
-  for (std::size_t m = 0; m < motions.size(); ++m) append(shapes[m], motion_runs_, motion_blocks_, motion_box_, m);
-  state_runs_.assign(static_cast<std::size_t>(starts) + 1, 0);
-  state_blocks_.assign(static_cast<std::size_t>(starts) + 1, 0);
-  state_box_.resize(static_cast<std::size_t>(starts));
-  for (std::size_t s = 0; s < states.size(); ++s) append(states[s], state_runs_, state_blocks_, state_box_, s);
+  }
 }
 
 bool SweptFootprints::compatibleWith(const OccupancyGrid& grid) const {
@@ -203,25 +209,123 @@ int32_t SweptFootprints::cellY(int32_t lattice_y, const OccupancyGrid& grid) con
   return lattice_y * k_ + static_cast<int32_t>(std::llround(-grid.originY() / map_resolution_ - phase_y_));
 }
 
+std::size_t SweptFootprints::stateIndex(int heading, int alpha) const {
+  if (heading < 0 || heading >= set_->headingCount() || alpha < 0 || alpha >= set_->alphaCount()) {
+    throw std::out_of_range("swept footprint: (heading " + std::to_string(heading) + ", alpha " +
+                            std::to_string(alpha) + ") outside the lattice");
+  }
+  return motions_ + static_cast<std::size_t>(set_->startIndex(heading, alpha));
+}
 const FootprintRun* SweptFootprints::stateRunsBegin(int heading, int alpha) const {
-  return runs_.data() + state_runs_.at(static_cast<std::size_t>(set_->startIndex(heading, alpha)));
+  return t_->runs.data() + t_->run_offset[stateIndex(heading, alpha)];
 }
 const FootprintRun* SweptFootprints::stateRunsEnd(int heading, int alpha) const {
-  return runs_.data() + state_runs_.at(static_cast<std::size_t>(set_->startIndex(heading, alpha)) + 1);
+  return t_->runs.data() + t_->run_offset[stateIndex(heading, alpha) + 1];
 }
 const FootprintBlock* SweptFootprints::stateBlocksBegin(int heading, int alpha) const {
-  return blocks_.data() + state_blocks_.at(static_cast<std::size_t>(set_->startIndex(heading, alpha)));
+  return t_->blocks.data() + t_->block_offset[stateIndex(heading, alpha)];
 }
 const FootprintBlock* SweptFootprints::stateBlocksEnd(int heading, int alpha) const {
-  return blocks_.data() + state_blocks_.at(static_cast<std::size_t>(set_->startIndex(heading, alpha)) + 1);
+  return t_->blocks.data() + t_->block_offset[stateIndex(heading, alpha) + 1];
 }
-const CellBox& SweptFootprints::stateBox(int heading, int alpha) const {
-  return state_box_.at(static_cast<std::size_t>(set_->startIndex(heading, alpha)));
-}
+const CellBox& SweptFootprints::stateBox(int heading, int alpha) const { return t_->box[stateIndex(heading, alpha)]; }
 
 std::size_t SweptFootprints::memoryBytes() const {
-  return bytes(runs_) + bytes(blocks_) + bytes(motion_runs_) + bytes(state_runs_) + bytes(motion_blocks_) +
-         bytes(state_blocks_) + bytes(motion_box_) + bytes(state_box_);
+  return bytes(own_.runs) + bytes(own_.blocks) + bytes(own_.run_offset) + bytes(own_.block_offset) + bytes(own_.box);
+}
+
+SweptFootprints::SweptFootprints(const PrimitiveSet& set, const schema::FootprintTable& stored)
+    : set_(&set), map_resolution_(stored.map_resolution_m), motions_(set.motions().size()), t_(&stored) {
+  const double ratio = set.lattice().resolution_m / stored.map_resolution_m;
+  const double k = std::round(ratio);
+  const std::size_t footprints = motions_ + static_cast<std::size_t>(set.headingCount()) * set.alphaCount();
+  if (stored.version != kFootprintTableVersion || !(k >= 1.0 && std::abs(ratio - k) <= 1e-6 * ratio) ||
+      stored.footprints() != footprints || stored.run_offset.size() != footprints + 1 ||
+      stored.block_offset.size() != footprints + 1) {
+    throw std::invalid_argument("swept footprint: the stored table (version " + std::to_string(stored.version) +
+                                ", " + std::to_string(stored.footprints()) + " footprints at " +
+                                std::to_string(stored.map_resolution_m) + " m) does not fit this primitive set (" +
+                                std::to_string(footprints) + " footprints, version " +
+                                std::to_string(kFootprintTableVersion) + ")");
+  }
+  k_ = static_cast<int>(k);
+}
+
+schema::FootprintTable SweptFootprints::toStored(uint64_t key) const {
+  schema::FootprintTable t = *t_;
+  t.key = key;
+  return t;
+}
+
+namespace {
+
+/// FNV-style 64-bit mixing of integers and the bit patterns of doubles (the key of a stored table).
+struct KeyHash {
+  uint64_t h = 0x6a09e667f3bcc909ull;
+  void add(uint64_t v) {
+    h ^= v;
+    h *= 0x100000001b3ull;
+    h ^= h >> 31;
+  }
+  void add(double d) {
+    uint64_t v = 0;
+    std::memcpy(&v, &d, sizeof v);
+    add(v);
+  }
+  void addInt(int64_t v) { add(static_cast<uint64_t>(v)); }
+};
+
+}  // namespace
+
+std::unique_ptr<const SweptFootprints> footprintTableFor(const PrimitiveSet& set, double map_resolution_m,
+                                                         const SweptFootprintOptions& options) {
+  const std::optional<schema::FootprintTable>& stored = set.library().footprints;
+  if (stored && stored->version == kFootprintTableVersion && stored->map_resolution_m == map_resolution_m &&
+      stored->key == footprintTableKey(set, map_resolution_m, options)) {
+    return std::make_unique<const SweptFootprints>(set, *stored);
+  }
+  return std::make_unique<const SweptFootprints>(set, map_resolution_m, 0.0, 0.0, options);
+}
+
+uint64_t footprintTableKey(const PrimitiveSet& set, double map_resolution_m, const SweptFootprintOptions& options) {
+  KeyHash h;
+  h.addInt(kFootprintTableVersion);
+  h.add(map_resolution_m);
+  h.add(options.max_point_step_cells);
+  h.addInt(options.block_cells);
+  h.add(options.margin_m);
+  h.addInt(options.reuse_symmetries ? 1 : 0);
+  const schema::Library& lib = set.library();
+  const model::VehicleParams& v = lib.vehicle;
+  for (double x : {v.geometry.L1, v.geometry.L2, v.geometry.L3, v.geometry.M1}) h.add(x);
+  for (const model::BodyRect* r : {&v.footprint.trailer, &v.footprint.dolly, &v.footprint.truck}) {
+    h.add(r->x_min);
+    h.add(r->x_max);
+    h.add(r->width);
+  }
+  const schema::LatticeInfo& l = lib.lattice;
+  h.add(l.resolution_m);
+  for (const model::GridVec& g : l.heading_vectors) {
+    h.addInt(g.x);
+    h.addInt(g.y);
+  }
+  for (const auto* col : {&l.heading_angles, &l.alpha_e, &l.beta3e, &l.beta2e}) {
+    h.addInt(static_cast<int64_t>(col->size()));
+    for (double x : *col) h.add(x);
+  }
+  h.addInt(static_cast<int64_t>(set.motions().size()));
+  for (const Motion& m : set.motions()) {
+    h.addInt(m.primitive);
+    h.addInt((static_cast<int64_t>(m.dx) << 32) ^ (static_cast<int64_t>(m.dy) << 16) ^ m.direction);
+    h.addInt((static_cast<int64_t>(m.end_heading) << 16) ^ m.end_alpha);
+    const schema::Primitive& p = lib.primitives[static_cast<std::size_t>(m.primitive)];
+    h.addInt((static_cast<int64_t>(p.start_heading) << 16) ^ p.start_alpha);
+    h.addInt(static_cast<int64_t>(p.samples()));
+    for (std::size_t i = 0; i < p.samples(); ++i) {
+      for (int c = 0; c < 5; ++c) h.add(p.state(i, c));  // x3, y3, theta3, beta3, beta2
+    }
+  }
+  return h.h;
 }
 
 }  // namespace g2t::runtime

@@ -202,6 +202,21 @@ void Reader::read(const Data& d, hid_t mem, void* out) const {
   if (H5Dread(d.ds.get(), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0) fail(d.path, "cannot read dataset");
 }
 
+void Reader::readRows(const Data& d, hsize_t first, hsize_t count, hid_t mem, void* out) const {
+  if (count == 0) return;
+  if (d.dims.empty() || d.dims.size() > 2 || first + count > d.dims[0]) fail(d.path, "row range outside the dataset");
+  Dataspace file_space(H5Dget_space(d.ds.get()));
+  if (!file_space.valid()) fail(d.path, "cannot get dataspace");
+  hsize_t start[2] = {first, 0}, extent[2] = {count, d.dims.size() == 2 ? d.dims[1] : 1};
+  const int rank = static_cast<int>(d.dims.size());
+  if (H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, extent, nullptr) < 0) {
+    fail(d.path, "cannot select rows");
+  }
+  Dataspace mem_space(H5Screate_simple(rank, extent, nullptr));
+  if (!mem_space.valid()) fail(d.path, "cannot create a memory dataspace");
+  if (H5Dread(d.ds.get(), mem, mem_space.get(), file_space.get(), H5P_DEFAULT, out) < 0) fail(d.path, "cannot read dataset");
+}
+
 void Reader::requireDims(const Data& d, const std::vector<hsize_t>& want, const std::string& why) const {
   if (d.dims == want) return;
   auto show = [](const std::vector<hsize_t>& v) {

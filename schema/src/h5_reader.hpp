@@ -64,6 +64,8 @@ class Reader {
   }
   /// Reads all of `d` converted to memory type `mem` into `out` (count elements of `elem_size` bytes).
   void read(const Data& d, hid_t mem, void* out) const;
+  /// Rows [first, first + count) of a rank-1 or rank-2 dataset (all columns), row-major into `out`.
+  void readRows(const Data& d, hsize_t first, hsize_t count, hid_t mem, void* out) const;
   template <typename T> std::vector<T> read(const Data& d) const {
     std::vector<T> v(static_cast<std::size_t>(d.count));
     read(d, TypeOf<T>::mem(), v.data());

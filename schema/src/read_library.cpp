@@ -8,6 +8,7 @@
 
 #include "g2t/schema/library_io.hpp"
 #include "g2t/schema/validate.hpp"
+#include "footprint_table.hpp"
 #include "h5_reader.hpp"
 #include "layout.hpp"
 
@@ -91,6 +92,32 @@ void readCost(const Reader& r, const Node& root, CostParams& c) {
   c.direction_switch_cost = r.attr<double>(n, "direction_switch_cost");
 }
 
+/// The trajectory rows into the primitives, a batch of primitives at a time (about 64 Ki rows), so that the
+/// only temporary is one batch, not a second copy of the whole datasets.
+void readTrajectories(const Reader& r, const Data& td, const Data& sd, const Data& ud, const std::vector<uint64_t>& offset,
+                      std::vector<Primitive>& out) {
+  constexpr hsize_t kBatchRows = hsize_t{1} << 16;
+  std::vector<double> t, states, u;
+  for (std::size_t first = 0; first < out.size();) {
+    std::size_t last = first + 1;  // batch [first, last): at least one primitive
+    while (last < out.size() && offset[last + 1] - offset[first] <= kBatchRows) ++last;
+    const hsize_t row0 = offset[first], rows = offset[last] - row0;
+    t.resize(rows);
+    u.resize(rows);
+    states.resize(7 * rows);
+    r.readRows(td, row0, rows, H5T_NATIVE_DOUBLE, t.data());
+    r.readRows(sd, row0, rows, H5T_NATIVE_DOUBLE, states.data());
+    r.readRows(ud, row0, rows, H5T_NATIVE_DOUBLE, u.data());
+    for (std::size_t i = first; i < last; ++i) {
+      const auto b = static_cast<std::ptrdiff_t>(offset[i] - row0), e = static_cast<std::ptrdiff_t>(offset[i + 1] - row0);
+      out[i].t.assign(t.begin() + b, t.begin() + e);
+      out[i].u.assign(u.begin() + b, u.begin() + e);
+      out[i].states.assign(states.begin() + 7 * b, states.begin() + 7 * e);
+    }
+    first = last;
+  }
+}
+
 void readPrimitives(const Reader& r, const Node& root, std::vector<Primitive>& out, bool load_traj) {
   h5::Group g = r.group(root, "primitives");
   const Node n{g.get(), "/primitives"};
@@ -154,12 +181,6 @@ void readPrimitives(const Reader& r, const Node& root, std::vector<Primitive>& o
                                                                       " does not equal the " + std::to_string(S) +
                                                                       " rows of /primitives/traj_t");
   }
-  std::vector<double> t, states, u;
-  if (load_traj) {
-    t = r.read<double>(td);
-    states = r.read<double>(sd);
-    u = r.read<double>(ud);
-  }
   out.resize(static_cast<std::size_t>(P));
   for (std::size_t i = 0; i < out.size(); ++i) {
     Primitive& p = out[i];
@@ -184,13 +205,8 @@ void readPrimitives(const Reader& r, const Node& root, std::vector<Primitive>& o
       p.replaced_by.assign(rb.begin() + static_cast<std::ptrdiff_t>(rb_offset[i]),
                            rb.begin() + static_cast<std::ptrdiff_t>(rb_offset[i + 1]));
     }
-    if (load_traj) {
-      const auto b = static_cast<std::ptrdiff_t>(offset[i]), e = static_cast<std::ptrdiff_t>(offset[i + 1]);
-      p.t.assign(t.begin() + b, t.begin() + e);
-      p.u.assign(u.begin() + b, u.begin() + e);
-      p.states.assign(states.begin() + 7 * b, states.begin() + 7 * e);
-    }
   }
+  if (load_traj) readTrajectories(r, td, sd, ud, offset, out);
 }
 
 /// Returns the number of OCP records; fills `out` only if `load`.
@@ -304,6 +320,7 @@ Library readOpen(const std::string& path, hid_t file, const ReadOptions& opt) {
   const std::size_t ocp_count = readOcps(r, root, lib.ocps, opt.load_ocps);
   readProvenance(r, root, lib.provenance);
   lib.heuristic = readHeuristic(r, root, lib.lattice, opt.load_heuristic);
+  lib.footprints = detail::readFootprints(r, root, opt.load_footprints);
   validateLibrary(lib, path, ocp_count);
   return lib;
 }

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "footprint_table.hpp"
 #include "g2t/model/vehicle.hpp"
 
 namespace g2t::schema {
@@ -311,6 +312,7 @@ void validateLibrary(const Library& lib, const std::string& file, std::optional<
     if (v < 0) c.fail(std::string("/provenance@") + name, "value " + std::to_string(v) + " is negative");
   }
   if (lib.heuristic) checkHeuristic(c, lib, *lib.heuristic);
+  if (lib.footprints) detail::checkFootprints(lib, *lib.footprints, file);
 }
 
 void validateForPlanning(const Library& lib, const std::string& file, const PlanningTolerances& tol) {

@@ -5,6 +5,7 @@
 #include "g2t/common/files.hpp"
 #include "g2t/schema/library_io.hpp"
 #include "g2t/schema/validate.hpp"
+#include "footprint_table.hpp"
 #include "h5_writer.hpp"
 #include "layout.hpp"
 
@@ -221,6 +222,7 @@ void writeContents(const h5::Writer& w, hid_t file, const Library& lib) {
   writeOcps(w, root, lib.ocps);
   writeProvenance(w, root, lib.provenance, lib.ocps);
   if (lib.heuristic) writeHeuristic(w, root, *lib.heuristic, lib.lattice);
+  if (lib.footprints) detail::writeFootprints(w, root, *lib.footprints);
 }
 
 /// The whole file as bytes: HDF5's core driver builds it in memory, so nothing touches the disk until the

@@ -8,10 +8,11 @@ g2t_add_test(test_runtime_core
   SOURCES test_lattice_state.cpp test_primitive_set.cpp test_collision_checker.cpp
   LIBS g2t_runtime g2t_runtime_testing)
 g2t_add_test(test_runtime_footprint
-  SOURCES test_footprint_runs.cpp test_footprint_raster.cpp test_checker_grid.cpp
+  SOURCES test_footprint_runs.cpp test_footprint_raster.cpp test_checker_grid.cpp test_stored_footprints.cpp
   LIBS g2t_runtime g2t_runtime_testing)
 # The footprint build's internal pieces (runtime/src/footprint_*.hpp, rasterize.hpp) are tested directly.
-target_include_directories(test_runtime_footprint PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
+target_include_directories(test_runtime_footprint PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src
+  ${PROJECT_SOURCE_DIR}/tests/support)  # temp_dir.hpp
 g2t_add_test(test_runtime_search
   SOURCES test_heuristic.cpp test_lateral_bound.cpp test_astar.cpp test_yard_bounds.cpp
   LIBS g2t_runtime g2t_runtime_testing)

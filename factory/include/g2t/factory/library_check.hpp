@@ -18,7 +18,10 @@
 /// Library-wide: the kept set is closed under the 8 grid symmetries (D4); no heuristic
 /// table entry exceeds the cost of a known path (every kept primitive and every chain of two from each
 /// slab's start, switch cost included); every reduction record chains from the reduced primitive's start to
-/// its end at a cost of at most m times its cost (m from the recorded config).
+/// its end at a cost of at most m times its cost (m from the recorded config); a stored swept-footprint
+/// table (/footprints) equals, value for value, the runtime's rebuild from this library's primitives (the
+/// same code the factory stored it with: a check of integrity and of the key, not an independent
+/// geometry proof - that is tests/e2e/test_footprint_bound.cpp's).
 /// Thread safety: pure functions of their arguments; checkLibrary runs the re-simulations on TBB threads.
 
 #include <cstddef>
@@ -44,6 +47,7 @@ struct LibraryCheckOptions {
 struct LibraryCheckReport {
   std::string file;
   std::size_t primitives = 0, kept = 0, resimulated = 0, reduced_checked = 0, heuristic_entries_checked = 0;
+  std::size_t footprints_checked = 0;  ///< stored swept footprints equal to the runtime's rebuild (0: none stored)
   double worst_end_position_m = 0.0, worst_end_angle_rad = 0.0, worst_sample_dev = 0.0, worst_bound_excess = -1e300;
   std::string worst_bound;
   double worst_length_rel = 0.0, worst_reduction_ratio = 0.0, reduction_m = 0.0;

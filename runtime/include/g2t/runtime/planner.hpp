@@ -79,6 +79,9 @@ class PlanningContext {
   const ContextOptions& options() const { return options_; }
   /// The checker resolution c, m (ContextOptions::checker_resolution_m resolved).
   double checkerResolution() const { return checker_resolution_m_; }
+  /// Whether the swept-footprint table is the library's stored one (/footprints) rather than built at
+  /// construction (a library without it, or one stored for other options).
+  bool footprintsStored() const;
   /// Heap memory of the context's own tables (motion set, bounds, footprints), bytes; the Library not included.
   std::size_t memoryBytes() const;
 

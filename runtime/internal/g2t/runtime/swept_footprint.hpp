@@ -15,37 +15,40 @@
 /// Immutable after construction; shareable between threads.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "g2t/runtime/occupancy_grid.hpp"
 #include "g2t/runtime/planner_options.hpp"
 #include "g2t/runtime/primitive_set.hpp"
+#include "g2t/schema/library.hpp"
 
 namespace g2t::runtime {
 
-/// Cells dx_begin <= dx < dx_end of row dy, offsets in map cells.
-struct FootprintRun {
-  int16_t dy = 0;
-  int16_t dx_begin = 0;
-  int16_t dx_end = 0;
-};
+/// The table's records are the library format's (schema/README.md, /footprints), so that a stored table
+/// is used in place: FootprintRun (cells dx_begin <= dx < dx_end of row dy), FootprintBlock (one B x B
+/// tile: runs [run_begin, run_begin + run_count) clipped to columns [dx_begin, dx_begin + B), all within
+/// squared distance r2 of the centre (cx, cy)), CellBox (extent, inclusive).
+using FootprintRun = schema::FootprintRun;
+using FootprintBlock = schema::FootprintBlock;
+using CellBox = schema::CellBox;
 
-/// One tile of a footprint: its cells are those of the runs [run_begin, run_begin + run_count) of the
-/// table clipped to columns dx_begin <= dx < dx_begin + blockCells(); all are within squared distance
-/// r2 (cells^2) of the centre offset (cx, cy). The runs are all in the tile's rows; some may miss its
-/// columns (they clip to nothing).
-struct FootprintBlock {
-  int16_t cx = 0, cy = 0;
-  int32_t r2 = 0;
-  uint32_t run_begin = 0;
-  uint16_t run_count = 0;
-  int16_t dx_begin = 0;
-};
+/// Layout version of the table as stored in a library (schema::FootprintTable::version); bump when what
+/// the table holds or how it is built changes, so that stored tables of older builds are not used.
+constexpr int32_t kFootprintTableVersion = 1;
 
-/// Extent of a footprint, cells (inclusive).
-struct CellBox {
-  int32_t min_dx = 0, max_dx = 0, min_dy = 0, max_dy = 0;
-};
+/// Hash of every input of the table for `set` at map resolution `map_resolution_m` with a lattice point on
+/// a cell corner: the layout version, the options, the vehicle, the lattice, and per motion its record and
+/// the stored samples (x3, y3, theta3, beta3, beta2) it is rasterised from. O(samples).
+uint64_t footprintTableKey(const PrimitiveSet& set, double map_resolution_m, const SweptFootprintOptions& options);
+
+class SweptFootprints;
+
+/// The table for `set` at map resolution `map_resolution_m` with a lattice point on a cell corner: the
+/// library's stored one (schema::Library::footprints, used in place) when its version, resolution and key
+/// are those of `options`, else built here. Throws what the constructors throw.
+std::unique_ptr<const SweptFootprints> footprintTableFor(const PrimitiveSet& set, double map_resolution_m,
+                                                         const SweptFootprintOptions& options);
 
 class SweptFootprints {
  public:
@@ -54,6 +57,18 @@ class SweptFootprints {
                   const SweptFootprintOptions& options = {});
   /// Same as above for `grid`'s resolution and origin.
   SweptFootprints(const PrimitiveSet& set, const OccupancyGrid& grid, const SweptFootprintOptions& options = {});
+  /// Uses `stored` in place (it must outlive this object): a table at stored.map_resolution_m with the
+  /// lattice point on a cell corner. The caller has compared stored.key with footprintTableKey() for the
+  /// options it wants; throws std::invalid_argument if `stored` does not fit `set` (version, resolution,
+  /// footprint count) - its structure was checked by the schema reader.
+  SweptFootprints(const PrimitiveSet& set, const schema::FootprintTable& stored);
+  SweptFootprints(const SweptFootprints&) = delete;
+  SweptFootprints& operator=(const SweptFootprints&) = delete;
+
+  /// The table in the library format (a copy), with `key`, for the factory to store.
+  schema::FootprintTable toStored(uint64_t key) const;
+  /// Whether the table is a library's stored one (not built here).
+  bool stored() const { return t_ != &own_; }
 
   /// Whether this table fits `grid` (same resolution and origin phase).
   bool compatibleWith(const OccupancyGrid& grid) const;
@@ -66,51 +81,49 @@ class SweptFootprints {
   int32_t cellY(int32_t lattice_y, const OccupancyGrid& grid) const;
 
   /// Runs of motion m (index into PrimitiveSet::motions()).
-  const FootprintRun* motionRunsBegin(uint32_t m) const { return runs_.data() + motion_runs_[m]; }
-  const FootprintRun* motionRunsEnd(uint32_t m) const { return runs_.data() + motion_runs_[m + 1]; }
-  const CellBox& motionBox(uint32_t m) const { return motion_box_[m]; }
+  const FootprintRun* motionRunsBegin(uint32_t m) const { return t_->runs.data() + t_->run_offset[m]; }
+  const FootprintRun* motionRunsEnd(uint32_t m) const { return t_->runs.data() + t_->run_offset[m + 1]; }
+  const CellBox& motionBox(uint32_t m) const { return t_->box[m]; }
   /// Runs of the rig standing at (heading, alpha).
   const FootprintRun* stateRunsBegin(int heading, int alpha) const;
   const FootprintRun* stateRunsEnd(int heading, int alpha) const;
   const CellBox& stateBox(int heading, int alpha) const;
   /// First run of the table: FootprintBlock::run_begin indexes from here.
-  const FootprintRun* runs() const { return runs_.data(); }
+  const FootprintRun* runs() const { return t_->runs.data(); }
 
   /// Blocks of motion m / of the standing rig, in tile order (by rows, then columns).
-  const FootprintBlock* motionBlocksBegin(uint32_t m) const { return blocks_.data() + motion_blocks_[m]; }
-  const FootprintBlock* motionBlocksEnd(uint32_t m) const { return blocks_.data() + motion_blocks_[m + 1]; }
+  const FootprintBlock* motionBlocksBegin(uint32_t m) const { return t_->blocks.data() + t_->block_offset[m]; }
+  const FootprintBlock* motionBlocksEnd(uint32_t m) const { return t_->blocks.data() + t_->block_offset[m + 1]; }
   const FootprintBlock* stateBlocksBegin(int heading, int alpha) const;
   const FootprintBlock* stateBlocksEnd(int heading, int alpha) const;
   /// First block of the table (all footprints' blocks are contiguous, motions first, in index order).
-  const FootprintBlock* blocks() const { return blocks_.data(); }
-  int blockCells() const { return block_cells_; }
+  const FootprintBlock* blocks() const { return t_->blocks.data(); }
+  int blockCells() const { return t_->block_cells; }
 
-  std::size_t motionCount() const { return motion_box_.size(); }
+  std::size_t motionCount() const { return motions_; }
   /// Number of cells the table represents (all motions and standing states).
-  std::size_t totalCells() const { return total_cells_; }
-  std::size_t totalRuns() const { return runs_.size(); }
-  std::size_t totalBlocks() const { return blocks_.size(); }
-  /// Heap memory of the table, bytes.
+  std::size_t totalCells() const { return t_->total_cells; }
+  std::size_t totalRuns() const { return t_->runs.size(); }
+  std::size_t totalBlocks() const { return t_->blocks.size(); }
+  /// Heap memory of the table, bytes (0 for a library's stored table: the Library holds it).
   std::size_t memoryBytes() const;
   /// Motions whose cells were mapped from a symmetric motion rather than rasterised.
-  std::size_t reusedMotionCount() const { return reused_motions_; }
+  std::size_t reusedMotionCount() const { return t_->reused_motions; }
   const PrimitiveSet& primitiveSet() const { return *set_; }
 
  private:
   void build(const SweptFootprintOptions& options);
+  /// Footprint index of the standing rig at (heading, alpha) (after the motions).
+  std::size_t stateIndex(int heading, int alpha) const;
 
   const PrimitiveSet* set_;
   double map_resolution_ = 0.0;
   int k_ = 1;
   double phase_x_ = 0.0, phase_y_ = 0.0;  // lattice point's position inside its cell, cells in [0, 1)
-  int block_cells_ = 16;
-  std::vector<FootprintRun> runs_;
-  std::vector<FootprintBlock> blocks_;
-  std::vector<uint32_t> motion_runs_, state_runs_;      // sizes motions + 1, starts + 1
-  std::vector<uint32_t> motion_blocks_, state_blocks_;  // sizes motions + 1, starts + 1
-  std::vector<CellBox> motion_box_, state_box_;
-  std::size_t total_cells_ = 0;
-  std::size_t reused_motions_ = 0;
+  std::size_t motions_ = 0;
+  // Footprints 0 .. motions - 1 are the motions, then one per start (heading, alpha).
+  schema::FootprintTable own_;                   // built here, unless a stored table is used
+  const schema::FootprintTable* t_ = &own_;      // the table in use
 };
 
 }  // namespace g2t::runtime

@@ -148,6 +148,48 @@ struct HeuristicTable {
   }
 };
 
+/// One row run of a stored swept footprint: the cells dx_begin <= dx < dx_end of row dy, offsets in map
+/// cells from the cell of the motion's start lattice point (runtime/internal/g2t/runtime/swept_footprint.hpp).
+struct FootprintRun {
+  int16_t dy = 0;
+  int16_t dx_begin = 0;
+  int16_t dx_end = 0;
+};
+
+/// One B x B tile of a footprint: its cells are the runs [run_begin, run_begin + run_count) clipped to
+/// columns dx_begin <= dx < dx_begin + B, all within squared distance r2 (cells^2) of the centre (cx, cy).
+struct FootprintBlock {
+  int16_t cx = 0, cy = 0;
+  int32_t r2 = 0;
+  uint32_t run_begin = 0;
+  uint16_t run_count = 0;
+  int16_t dx_begin = 0;
+};
+
+/// Extent of a footprint, map cells (inclusive).
+struct CellBox {
+  int32_t min_dx = 0, max_dx = 0, min_dy = 0, max_dy = 0;
+};
+
+/// A swept-footprint table the runtime would otherwise rasterise at start-up (runtime::SweptFootprints
+/// for one map resolution with a lattice point on a cell corner), precomputed by the factory; optional.
+/// The runtime uses it when `version` and `key` are those it computes for its own primitive set and
+/// options, and builds its own table otherwise. Footprint f (motion m, or standing start s after all
+/// motions) has runs [run_offset[f], run_offset[f + 1]) and blocks [block_offset[f], block_offset[f + 1]).
+struct FootprintTable {
+  int32_t version = 0;            ///< the runtime's table layout version it was written with
+  uint64_t key = 0;               ///< hash of every input of the table (runtime::footprintTableKey)
+  double map_resolution_m = 0.0;  ///< cell size c the table is for
+  int32_t block_cells = 0;        ///< B
+  uint64_t total_cells = 0;       ///< cells represented (all footprints)
+  uint64_t reused_motions = 0;    ///< motions mapped from a symmetric one rather than rasterised
+  std::vector<FootprintRun> runs;
+  std::vector<FootprintBlock> blocks;
+  std::vector<uint32_t> run_offset, block_offset;  ///< [motions + starts + 1] each
+  std::vector<CellBox> box;                        ///< [motions + starts]
+  std::size_t footprints() const { return box.size(); }
+};
+
 /// One complete primitive library.
 struct Library {
   int32_t schema_version = kSchemaVersion;
@@ -158,6 +200,7 @@ struct Library {
   std::vector<OcpRecord> ocps;
   Provenance provenance;
   std::optional<HeuristicTable> heuristic;
+  std::optional<FootprintTable> footprints;  ///< optional precomputed runtime table (/footprints)
 };
 
 }  // namespace g2t::schema

@@ -20,6 +20,7 @@ struct ReadOptions {
   bool load_trajectories = true;  ///< Primitive::t, states, u (the bulk of the file)
   bool load_ocps = true;          ///< Library::ocps (with their solve times from /provenance)
   bool load_heuristic = true;     ///< Library::heuristic, when the file has one
+  bool load_footprints = true;    ///< Library::footprints, when the file has one
 
   /// Everything a planner needs: no OCP records.
   static ReadOptions runtime() {

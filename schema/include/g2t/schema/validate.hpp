@@ -12,7 +12,9 @@
 /// trajectories: states = 7 x samples, u = samples, all finite, t non-decreasing, sample 0 at x3 = y3 = 0
 /// and theta3 = the start heading's angle (1e-6); OCP indices in range, level >= 0, iterations >= 0,
 /// objective finite when solved, solve_time_s >= 0 or NaN (unknown); provenance counts >= 0; heuristic
-/// radius in [0, 4096], start indices in range, cost of size K*W*W*H*A, no NaN, no negative cost.
+/// radius in [0, 4096], start indices in range, cost of size K*W*W*H*A, no NaN, no negative cost; footprint
+/// table (optional): one footprint per kept primitive and (heading, alpha), offsets from 0 non-decreasing to
+/// the array sizes, runs non-empty and inside their footprint's box, block runs inside their footprint's.
 
 #include <cstddef>
 #include <optional>

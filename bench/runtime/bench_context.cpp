@@ -152,8 +152,10 @@ int main() {
   const PlanningContext ctx(lib);
   const double ctx_ms = msSince(t_ctx);
   const double rss_ctx = rssMb("VmRSS:");
-  std::printf("## Context (%s)\n\n| step | ms |\n|---|---|\n| library load | %.0f |\n| PlanningContext | %.0f |\n\n",
-              std::filesystem::path(lib_path).filename().c_str(), load_ms, ctx_ms);
+  std::printf("## Context (%s)\n\n| step | ms |\n|---|---|\n| library load | %.0f |\n| PlanningContext (footprint "
+              "table %s) | %.0f |\n\n",
+              std::filesystem::path(lib_path).filename().c_str(), load_ms,
+              ctx.footprintsStored() ? "stored in the library" : "built", ctx_ms);
   std::printf("context tables: %.1f MiB; process RSS after the context: %.1f MiB\n\n",
               ctx.memoryBytes() / 1048576.0, rss_ctx);
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Process start to first plan, and peak resident memory, of lattice-plan on the paper scenarios (issue 12):
 #   bash bench/runtime/startup_memory.sh BUILD_DIR LIBRARY [RUNS]
-# Each scenario is planned RUNS (default 5) times as a fresh process (no --json/--svg); the table gives
+# Each scenario is planned RUNS (default 5) times as a fresh process (no --json/--svg), the lattice plan only
+# (--no-refine: the first plan; the refinement's own time is issue 11's figure); the table gives
 # the median wall time from exec to exit (GNU time; the plan is the last thing the process does) and the
 # median peak RSS. The library file is in the page cache after the first run (no root to drop caches), so
 # "cold" here means a fresh process, not a cold disk.
@@ -20,8 +21,8 @@ echo "|---|---|---|---|"
 for s in open_area reverse_parking parking_lot; do
   walls=() rss=() line=""
   for _ in $(seq "$runs"); do
-    out="$( { /usr/bin/time -f '%e %M' "$plan" --library "$library" "configs/scenarios/$s.scenario.yaml" >/tmp/startup_memory.$$ ; } 2>&1 | tail -1)"
-    line="$(cat /tmp/startup_memory.$$)"
+    out="$( { /usr/bin/time -f '%e %M' "$plan" --no-refine --library "$library" "configs/scenarios/$s.scenario.yaml" >/tmp/startup_memory.$$ ; } 2>&1 | tail -1)"
+    line="$(head -1 /tmp/startup_memory.$$)"
     walls+=("$(awk '{printf "%.0f", $1 * 1000}' <<<"$out")")
     rss+=("$(awk '{printf "%.1f", $2 / 1024}' <<<"$out")")
   done

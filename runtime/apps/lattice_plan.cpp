@@ -117,7 +117,9 @@ int main(int argc, char** argv) {
     opts.limits.max_time_s = max_time_s;
     opts.limits.max_expansions = max_expansions;
     opts.footprint.margin_m = margin_m;
+    const auto t_ctx = Clock::now();
     g2t::runtime::Planner planner(lib, opts);
+    const double context_ms = msSince(t_ctx);
     const auto t_fp = Clock::now();
     planner.prepareMap(grid);  // the per-map precomputation, reported apart from planning
     const double footprint_ms = msSince(t_fp);
@@ -183,9 +185,11 @@ int main(int argc, char** argv) {
     // With --json - (or --svg -) standard output carries the document: the summary goes to stderr.
     std::FILE* summary = json_path == "-" || svg_path == "-" ? stderr : stdout;
     std::fprintf(summary, "%s: status %s, cost %.2f, planning %.2f ms, expanded %zu, edges %zu, primitives %zu, switches %d, "
-                 "path %.1f m, lattice clearance %.2f m (library load %.0f ms, map preparation %.0f ms)\n",
+                 "path %.1f m, lattice clearance %.2f m (library load %.0f ms, context %.0f ms with %s footprints, map "
+                 "preparation %.0f ms)\n",
                  sc.name.c_str(), rep.status.c_str(), found ? rep.cost : 0.0, plan_ms, r.stats.expanded, r.stats.evaluated_edges,
-                 r.motions.size(), switches, path_m, found ? r.clearance_m : 0.0, load_ms, footprint_ms);
+                 r.motions.size(), switches, path_m, found ? r.clearance_m : 0.0, load_ms, context_ms,
+                 planner.context().footprintsStored() ? "stored" : "built", footprint_ms);
     if (!p.reason.empty()) std::fprintf(summary, "  reason: %s\n", p.reason.c_str());
     if (rep.refinement) {
       const g2t::io::PlanRefinement& f = *rep.refinement;

@@ -18,6 +18,8 @@
 #include <tuple>
 #include <vector>
 
+#include <sys/mman.h>
+
 #include "g2t/model/lattice.hpp"
 #include "g2t/model/thread_count.hpp"
 #include "symmetry_closure.hpp"
@@ -175,13 +177,92 @@ std::vector<double> sideBound(const std::vector<std::vector<Motion>>& by_start, 
   return dist;
 }
 
+// A fixed-size array of trivially copyable T in anonymous memory that the kernel is asked to back with
+// transparent huge pages (madvise; a no-op where they are off). The slab arrays are ~100-300 MB read at
+// random: with 4 KiB pages nearly every relaxation also missed the TLB (a nested page walk on a VM).
+template <class T>
+class HugePageArray {
+ public:
+  HugePageArray() = default;
+  HugePageArray(const HugePageArray& o) { *this = o; }
+  HugePageArray& operator=(const HugePageArray& o) {
+    if (this != &o) {
+      allocate(o.n_);
+      std::copy(o.data_, o.data_ + o.n_, data_);
+    }
+    return *this;
+  }
+  ~HugePageArray() { release(); }
+  // Resizes to n elements, each set to v.
+  void assign(std::size_t n, T v) {
+    allocate(n);
+    std::fill(data_, data_ + n_, v);
+  }
+  std::size_t size() const { return n_; }
+  T* data() { return data_; }
+  T& operator[](std::size_t i) { return data_[i]; }
+
+ private:
+  static constexpr std::size_t kHuge = std::size_t{2} << 20;
+  void allocate(std::size_t n) {
+    if (n != n_) {
+      release();
+      bytes_ = (n * sizeof(T) + kHuge - 1) / kHuge * kHuge;
+      if (bytes_ == 0) return;
+      // One huge page more than needed, so that the array can start on a huge-page boundary.
+      void* p = mmap(nullptr, bytes_ + kHuge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+      if (p == MAP_FAILED) throw std::bad_alloc();
+      base_ = p;
+      char* aligned = static_cast<char*>(p) + (kHuge - reinterpret_cast<std::uintptr_t>(p) % kHuge) % kHuge;
+#ifdef MADV_HUGEPAGE
+      madvise(aligned, bytes_, MADV_HUGEPAGE);
+#endif
+      data_ = reinterpret_cast<T*>(aligned);
+      n_ = n;
+    }
+  }
+  void release() {
+    if (base_) munmap(base_, bytes_ + kHuge);
+    base_ = nullptr;
+    data_ = nullptr;
+    n_ = bytes_ = 0;
+  }
+  void* base_ = nullptr;
+  T* data_ = nullptr;
+  std::size_t n_ = 0, bytes_ = 0;
+};
+
 // Per-thread arrays, reused across slabs and reset through the list of touched states.
 struct Workspace {
-  std::vector<double> dist;
-  std::vector<char> done;
+  HugePageArray<double> dist;
+  HugePageArray<char> done;
   std::vector<uint32_t> touched;
   std::vector<std::vector<uint32_t>> bucket;
+  std::vector<uint32_t> scratch;  // for radixSort
 };
+
+// Sorts v ascending: two counting passes over 16-bit digits (stable), through `scratch`. For the
+// ~10^4-10^5 state ids of a bucket this is several times cheaper than a comparison sort.
+void radixSort(std::vector<uint32_t>& v, std::vector<uint32_t>& scratch) {
+  if (v.size() < 4096) {  // below this the two 2^16 count passes cost more than they save
+    std::sort(v.begin(), v.end());
+    return;
+  }
+  scratch.resize(v.size());
+  std::vector<uint32_t> count(1u << 16);
+  for (int shift : {0, 16}) {
+    std::fill(count.begin(), count.end(), 0u);
+    for (const uint32_t x : v) ++count[(x >> shift) & 0xffffu];
+    uint32_t sum = 0;
+    for (uint32_t& c : count) {
+      const uint32_t k = c;
+      c = sum;
+      sum += k;
+    }
+    for (const uint32_t x : v) scratch[count[(x >> shift) & 0xffffu]++] = x;
+    v.swap(scratch);
+  }
+}
 
 // The Dijkstra of one slab capped at `cap` (<= sh.cap), written into `out` (H * A * W * W floats, [end
 // state][dy][dx]) as min(cost, cap). Returns the largest value written.
@@ -193,6 +274,7 @@ struct Workspace {
 // state innermost every relaxation touched a new cache line of a ~160 MB array.) The order within a bucket
 // does not change the result: its states never improve each other, and a minimum does not depend on the
 // order of its terms.
+constexpr std::size_t kPrefetchAhead = 3;  // states; see the prefetch in fillSlab
 double fillSlab(const SlabShared& sh, int start, double cap, Workspace& ws, float* out) {
   const int HA = sh.HA, R = sh.R, B = sh.B, Wb = sh.Wb, S = 2 * HA;
   const double unset = sh.cap * 2 + 1.0;
@@ -202,8 +284,8 @@ double fillSlab(const SlabShared& sh, int start, double cap, Workspace& ws, floa
     ws.dist.assign(n, unset);
     ws.done.assign(n, 0);
   }
-  std::vector<double>& dist = ws.dist;
-  std::vector<char>& done = ws.done;
+  HugePageArray<double>& dist = ws.dist;
+  HugePageArray<char>& done = ws.done;
   // Buckets of width w < every edge cost: a bucket's states never improve each other (Dial/radix-style),
   // so expanding them in any order is exact. The margin absorbs rounding in floor(d / w).
   const double w = sh.min_cost * (1.0 - 1e-9);
@@ -246,18 +328,37 @@ double fillSlab(const SlabShared& sh, int start, double cap, Workspace& ws, floa
     if (pending == 0 && b % kRescanBuckets == 0) limit = std::min(limit, largestTentative());
     if (static_cast<double>(b) * w > limit) break;  // every later state costs more than any entry
     std::vector<uint32_t>& cur = bucket[b];
-    std::sort(cur.begin(), cur.end());
+    radixSort(cur, ws.scratch);
     for (std::size_t i = 0; i < cur.size(); ++i) {
       const uint32_t s = cur[i];
       if (done[s]) continue;
       done[s] = 1;
       const double g = dist[s];
       const int st0 = static_cast<int>(s / cells);
+      // Dominated by the same (cell, end state) with the other last direction: from there every motion
+      // costs at most sw more (the switch), so when dist[o] + sw < g every relaxation from s loses to
+      // the one from o (o is expanded, or will be, with at most dist[o]: its bucket is not later), and
+      // (cell, end state)'s entry is min(dist[o], g) = dist[o]. The margin keeps this true after rounding.
+      if (dist[(st0 & 1) ? s - cells : s + cells] + sh.sw < g * (1.0 - 1e-12) - 1e-12) continue;
       const std::size_t cell = s - static_cast<std::size_t>(st0) * cells;
       const int x = static_cast<int>(cell % Wb) - B, y = static_cast<int>(cell / Wb) - B;
       const double reach = limit - g - sh.back_of[cell] + sh.slack_margin;
-      for (const Motion& mo : sh.lists[static_cast<std::size_t>(sh.region_of[cell]) * S + st0]) {
+      const uint8_t region = sh.region_of[cell];
+      // Prefetch: a state a few places ahead in this sorted bucket usually lies in the same plane and
+      // region, so it relaxes the same motions to targets shifted by the difference of the two cells.
+      std::ptrdiff_t ahead = 0;
+      if (i + kPrefetchAhead < cur.size()) {
+        const uint32_t a = cur[i + kPrefetchAhead];
+        if (a / cells == static_cast<uint32_t>(st0) && sh.region_of[a - st0 * cells] == region) ahead = static_cast<std::ptrdiff_t>(a) - s;
+      }
+      // As an integer: the address of a target beyond the array's edge (skipped below) is only prefetched.
+      const std::uintptr_t pf = reinterpret_cast<std::uintptr_t>(dist.data() + cell) + ahead * sizeof(double);
+      for (const Motion& mo : sh.lists[static_cast<std::size_t>(region) * S + st0]) {
         if (mo.slack > reach) break;
+        if (ahead) {
+          __builtin_prefetch(reinterpret_cast<const void*>(
+              pf + static_cast<std::uintptr_t>(static_cast<std::ptrdiff_t>(mo.state) * static_cast<std::ptrdiff_t>(cells) + mo.cell_offset) * sizeof(double)));
+        }
         const int nx = x + mo.dx, ny = y + mo.dy;
         if (std::abs(nx) > B || std::abs(ny) > B) continue;
         const double ng = g + mo.step;

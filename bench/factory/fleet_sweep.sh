@@ -9,6 +9,9 @@
 # full sweeps of 12 paper-sized libraries (~10 min of both cores each on a quiet machine).
 #   bash bench/factory/fleet_sweep.sh [BUILD_DIR (default build)]
 # Knobs: G2T_FLEET_SWEEP (default configs/sweeps/fleet.yaml; tests/data/tiny_sweep.yaml for a quick try),
+#        G2T_FLEET_VEHICLES (space-separated vehicle file stems, e.g. "paper_truck": run only the sweep's
+#          points with these vehicles - a subset sweep file is written into the scratch folder; the report
+#          then states the subset and scales its times by points_all / points_run as an estimate),
 #        G2T_FLEET_OUT (scratch folder, default a temporary one, removed at the end).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -20,6 +23,37 @@ sweep="${G2T_FLEET_SWEEP:-configs/sweeps/fleet.yaml}"
 scratch="${G2T_FLEET_OUT:-$(mktemp -d /tmp/g2t-fleet-bench.XXXXXX)}"
 mkdir -p "$scratch"
 trap 'rm -rf "$scratch"' EXIT
+
+# A subset: the same sweep file with only the chosen vehicles, its relative paths made absolute.
+points_factor=1
+if [ -n "${G2T_FLEET_VEHICLES:-}" ]; then
+  src="$(realpath "$sweep")"
+  sub="$scratch/subset.yaml"
+  points_factor=$(python3 - "$src" "$sub" $G2T_FLEET_VEHICLES <<'PY'
+import os, re, sys
+src, dst, keep = sys.argv[1], sys.argv[2], sys.argv[3:]
+here = os.path.dirname(src)
+out, found, total = [], [], 0
+for line in open(src):
+    m = re.match(r'^(\s*vehicles:\s*)\[(.*)\](.*)$', line)
+    if m:
+        items = [v.strip() for v in m.group(2).split(',') if v.strip()]
+        total = len(items)
+        found = [v for v in items if os.path.splitext(os.path.basename(v))[0] in keep]
+        if len(found) != len(keep):
+            sys.exit("fleet_sweep: G2T_FLEET_VEHICLES %s: not all in %s (%s)" % (keep, src, items))
+        line = m.group(1) + '[' + ', '.join(os.path.normpath(os.path.join(here, v)) for v in found) + ']' + m.group(3) + '\n'
+    else:
+        line = re.sub(r'^(\s*base:\s*)(\S+)', lambda k: k.group(1) + os.path.normpath(os.path.join(here, k.group(2))), line)
+    out.append(line)
+if not found:
+    sys.exit("fleet_sweep: %s has no one-line 'vehicles: [...]' list to take a subset of" % src)
+open(dst, 'w').writelines(out)
+print('%g' % (total / len(found)))
+PY
+)
+  sweep="$sub"
+fi
 
 now() { date +%s.%N; }
 calc() { awk "BEGIN { printf \"%.4f\", $1 }"; }
@@ -46,7 +80,8 @@ done
 ceiling=$("$speedup" --config tests/data/tiny_factory.yaml --workers 2 --repeats 1 2> /dev/null |
   awk -F'|' '/pure compute loop/ {gsub(/[ x]/, "", $5); print $5}')
 libs=$(ls "$scratch"/w2/*.h5 | wc -l)
-printf '## Fleet sweep (%s, %d libraries; load %s)\n\n' "$sweep" "$libs" "$(cut -d' ' -f1-3 /proc/loadavg)"
+printf '## Fleet sweep (%s%s, %d libraries; load %s)\n\n' "${G2T_FLEET_SWEEP:-configs/sweeps/fleet.yaml}" \
+  "${G2T_FLEET_VEHICLES:+, vehicles $G2T_FLEET_VEHICLES only}" "$libs" "$(cut -d' ' -f1-3 /proc/loadavg)"
 printf '| run | wall s | speed-up vs 1 worker |\n| --- | --- | --- |\n'
 printf '| unsharded, 1 worker | %.1f | 1.00x |\n' "$w1"
 printf '| unsharded, 2 workers | %.1f | %.2fx |\n' "$w2" "$(calc "$w1 / $w2")"
@@ -54,3 +89,7 @@ printf '| 2 shards as 2 processes (1 worker each) + merge | %.1f | %.2fx |\n' "$
 printf '| compute-loop ceiling, 2 processes | | %sx |\n\n' "${ceiling:-n/a}"
 printf 'Sharded / unsharded (2 workers) wall: %.2f; %d merged libraries equal to the unsharded ones.\n' \
   "$(calc "$ws / $w2")" "$same"
+if [ "$points_factor" != 1 ]; then
+  printf 'Estimate for the whole sweep (times x %s, the ratio of its vehicles to those run; assumes the vehicles cost alike): 1 worker %.0f s, 2 workers %.0f s, 2 shards %.0f s.\n' \
+    "$points_factor" "$(calc "$w1 * $points_factor")" "$(calc "$w2 * $points_factor")" "$(calc "$ws * $points_factor")"
+fi

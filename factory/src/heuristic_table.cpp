@@ -235,7 +235,7 @@ class HugePageArray {
 // Per-thread arrays, reused across slabs and reset through the list of touched states.
 struct Workspace {
   HugePageArray<double> dist;
-  HugePageArray<char> done;
+  HugePageArray<uint64_t> done;  // one bit per state: expanded (64x denser than the distances)
   std::vector<uint32_t> touched;
   std::vector<std::vector<uint32_t>> bucket;
   std::vector<uint32_t> scratch;  // for radixSort
@@ -282,10 +282,11 @@ double fillSlab(const SlabShared& sh, int start, double cap, Workspace& ws, floa
   const std::size_t n = cells * S;
   if (ws.dist.size() != n) {
     ws.dist.assign(n, unset);
-    ws.done.assign(n, 0);
+    ws.done.assign((n + 63) / 64, 0);
   }
   HugePageArray<double>& dist = ws.dist;
-  HugePageArray<char>& done = ws.done;
+  HugePageArray<uint64_t>& done = ws.done;
+  auto isDone = [&](uint32_t u) { return (done[u >> 6] >> (u & 63)) & 1u; };
   // Buckets of width w < every edge cost: a bucket's states never improve each other (Dial/radix-style),
   // so expanding them in any order is exact. The margin absorbs rounding in floor(d / w).
   const double w = sh.min_cost * (1.0 - 1e-9);
@@ -331,8 +332,8 @@ double fillSlab(const SlabShared& sh, int start, double cap, Workspace& ws, floa
     radixSort(cur, ws.scratch);
     for (std::size_t i = 0; i < cur.size(); ++i) {
       const uint32_t s = cur[i];
-      if (done[s]) continue;
-      done[s] = 1;
+      if (isDone(s)) continue;
+      done[s >> 6] |= uint64_t{1} << (s & 63);
       const double g = dist[s];
       const int st0 = static_cast<int>(s / cells);
       // Dominated by the same (cell, end state) with the other last direction: from there every motion
@@ -379,7 +380,8 @@ double fillSlab(const SlabShared& sh, int start, double cap, Workspace& ws, floa
         }
         if (ng + lb > limit) continue;
         const uint32_t t = static_cast<uint32_t>(static_cast<std::size_t>(st) * cells + tcell);
-        if (ng >= dist[t]) continue;
+        // An expanded target cannot improve (its cost is final and below ng); its bit is likelier cached.
+        if (isDone(t) || ng >= dist[t]) continue;
         if (dist[t] == unset) {
           ws.touched.push_back(t);
           // A new entry when the other direction bit of (cell, end state) has no cost yet either.
@@ -406,7 +408,7 @@ double fillSlab(const SlabShared& sh, int start, double cap, Workspace& ws, floa
   }
   for (const uint32_t u : ws.touched) {
     dist[u] = unset;
-    done[u] = 0;
+    done[u >> 6] = 0;
   }
   ws.touched.clear();
   return largest;

@@ -36,7 +36,8 @@ verification:
 reduction:
   m: 1.2
   # The table covers the paper scenarios' manoeuvres near the goal (the open-area U-turn reaches 29 m from
-  # it): 30 m cut open-area expansions from 6314 (10 m) and 2651 (20 m) to 281. Price: ~2 min of table
-  # build on 2 cores (10 m: 1 s) and 19.7 MB in the library (10 m: 2.3 MB). See factory/.../config.hpp.
+  # it): 30 m cut open-area expansions from 6314 (10 m) and 2651 (20 m) to 281. Price: ~20 CPU s of table
+  # build (2 threads: ~21 CPU s, 0.55 GB; 10 m: 1 s) and 19.7 MB in the library (10 m: 2.3 MB). Figures:
+  # bench/README.md (Heuristic table); keys: factory/README.md.
   heuristic_radius_m: 30.0   # m
   heuristic_cost_cap_m: 200.0  # m; above the costliest entry that matters (0 = 2 sqrt(2) x radius)

@@ -14,6 +14,8 @@ add_library(g2t_runtime
   src/heuristic.cpp
   src/obstacle_field.cpp
   src/axle_clearance.cpp
+  src/heading_obstacle_bound.cpp
+  src/staged_search.cpp
   src/informed_heuristic.cpp
   src/lateral_bound.cpp
   src/lookup_heuristic.cpp

@@ -18,7 +18,9 @@
 // Usage: bench_yards [--library F] [--seeds F] [--classes a,b] [--count N] [--check-every K]
 //        [--check-limit-s S] [--paper-every K] [--paper-limit-s S] [--files DIR] [--generate-only]
 //        [--weight W] [--our-limit-s S] [--paper-max-exp N] [--check-max-exp N] [--md F] [--csv F]
-//        [--instances-csv F]
+//        [--instances-csv F] [--heading-after N] [--heading-nodes N]
+// --heading-after / --heading-nodes set ours' InformedHeuristicOptions::heading_obstacle_after / _nodes
+// (the heading-aware obstacle bound; --heading-nodes 0 turns it off, for side-by-side runs).
 // Times: wall (the search's own clock: search + per-goal preparation) and the thread CPU time of the whole
 // plan() call; on a shared machine CPU time is the figure to compare, wall time includes waiting for a core.
 // --weight W runs ours in the bounded-suboptimal mode (cost <= W x optimum); the reference check then
@@ -70,6 +72,8 @@ struct Args {
   std::string files;  // empty: a temporary directory, removed at the end
   bool generate_only = false;
   double weight = 1.0;  // ours: PlannerOptions::suboptimality_bound
+  double heading_after = static_cast<double>(g2t::runtime::InformedHeuristicOptions{}.heading_obstacle_after);
+  double heading_nodes = static_cast<double>(g2t::runtime::InformedHeuristicOptions{}.heading_obstacle_nodes);
   double our_limit_s = 5.0;
   // Expansion limits of the paper's method and the reference: unlike wall-time limits, they stop the same
   // searches on a loaded and an idle machine.
@@ -82,7 +86,7 @@ struct Args {
             << "usage: bench_yards [--library F] [--seeds F] [--classes a,b] [--count N] [--check-every K]\n"
                "       [--check-limit-s S] [--paper-every K] [--paper-limit-s S] [--files DIR] [--generate-only]\n"
                "       [--weight W] [--our-limit-s S] [--paper-max-exp N] [--check-max-exp N] [--md F] [--csv F]\n"
-               "       [--instances-csv F]\n";
+               "       [--instances-csv F] [--heading-after N] [--heading-nodes N]\n";
   std::exit(2);
 }
 
@@ -114,6 +118,8 @@ Args parse(int argc, char** argv) {
     else if (f == "--files") a.files = val();
     else if (f == "--generate-only") a.generate_only = true;
     else if (f == "--weight") a.weight = number(f, val(), 1.0);
+    else if (f == "--heading-after") a.heading_after = number(f, val(), 1);
+    else if (f == "--heading-nodes") a.heading_nodes = number(f, val(), 0);
     else if (f == "--our-limit-s") a.our_limit_s = number(f, val(), 1e-3);
     else if (f == "--paper-max-exp") a.paper_max_exp = number(f, val(), 1);
     else if (f == "--check-max-exp") a.check_max_exp = number(f, val(), 1);
@@ -221,6 +227,7 @@ PlannerOptions paperOptions(double limit_s, double max_exp) {
   o.informed.directions = 0;
   o.informed.lateral_offset_cells = 0;
   o.informed.goal_arrival = false;
+  o.informed.heading_obstacle_nodes = 0;
   o.limits.max_time_s = limit_s;
   o.limits.max_expansions = static_cast<std::size_t>(max_exp);
   o.limits.max_states = 60'000'000;
@@ -263,6 +270,8 @@ int main(int argc, char** argv) {
   const auto t_con = std::chrono::steady_clock::now();
   PlannerOptions ours_opt;
   ours_opt.suboptimality_bound = args.weight;
+  ours_opt.informed.heading_obstacle_after = static_cast<std::size_t>(args.heading_after);
+  ours_opt.informed.heading_obstacle_nodes = static_cast<std::size_t>(args.heading_nodes);
   ours_opt.limits.max_time_s = args.our_limit_s;
   Planner ours(lib, ours_opt);
   const double construct_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_con).count();
@@ -417,6 +426,7 @@ int main(int argc, char** argv) {
      << " ms). Planner construction " << fmt(construct_s * 1e3, 0) << " ms. Ours limit " << args.our_limit_s
      << " s. Paper's method limits " << args.paper_max_exp << " expansions / " << args.paper_limit_s
      << " s, reference limits " << args.check_max_exp << " expansions / " << args.check_limit_s << " s. Ours with suboptimality bound " << args.weight
+     << ", heading-aware bound after " << args.heading_after << " expansions, " << args.heading_nodes << " nodes"
      << ". Disagreements with the reference: " << disagreements
      << ".\n";
   std::cout << md.str();

@@ -3,6 +3,7 @@
 #include "g2t/runtime/collision_checker.hpp"
 #include "g2t/runtime/lookup_heuristic.hpp"
 #include "axle_clearance.hpp"
+#include "heading_obstacle_bound.hpp"
 #include "float_bounds.hpp"
 #include "parallel_for.hpp"
 #include "g2t/model/thread_count.hpp"
@@ -252,8 +253,48 @@ void InformedHeuristic::prepareMap(const OccupancyGrid& grid, const CollisionChe
   }
 }
 
+bool InformedHeuristic::headingBoundFits(const CollisionChecker& checker) {
+  const InformedHeuristicOptions& o = bounds_->options();
+  if (o.heading_obstacle_nodes == 0 || !clearance_ || !bounds_->primitiveSet() || !bounds_->axleInsideTrailer()) {
+    return false;
+  }
+  const OccupancyGrid& eroded = clearance_->prepare(checker);
+  if (&eroded == &checker.grid()) return false;  // no erosion (radius 0): the disks would not be checked
+  if (!(have_free_nodes_ && free_nodes_key_ == eroded.contentHash())) {
+    free_nodes_ = detail::HeadingObstacleBound::freeNodes(eroded, bounds_->resolution(),
+                                                          bounds_->primitiveSet()->headingCount());
+    free_nodes_key_ = eroded.contentHash();
+    have_free_nodes_ = true;
+  }
+  return free_nodes_ <= o.heading_obstacle_nodes;
+}
+
+bool InformedHeuristic::prepareHeadingBound(const CollisionChecker& checker, const LatticeState& start,
+                                            const LatticeState& goal, std::chrono::steady_clock::time_point deadline) {
+  heading_for_goal_ = false;
+  if (!headingBoundFits(checker)) return false;
+  const InformedHeuristicOptions& o = bounds_->options();
+  const OccupancyGrid& eroded = clearance_->prepare(checker);
+  if (!heading_) {  // per library; built here, at first use, not with the planner
+    heading_ = std::make_unique<detail::HeadingObstacleBound>(*bounds_->primitiveSet(), bounds_->trailer(),
+                                                              clearance_->radius(), bounds_->scale());
+  }
+  heading_for_goal_ = heading_->compute(eroded, start, goal, o.heading_obstacle_nodes, deadline);
+  heading_goal_ = goal;
+  return heading_for_goal_;
+}
+
+std::size_t InformedHeuristic::memoryBytes() const {
+  return field_.memoryBytes() + (heading_ ? heading_->memoryBytes() : 0);
+}
+
+const detail::HeadingObstacleBound* InformedHeuristic::headingBound() const {
+  return heading_for_goal_ ? heading_.get() : nullptr;
+}
+
 bool InformedHeuristic::prepare(const OccupancyGrid& grid, const LatticeState& goal, const CollisionChecker* checker) {
   const InformedHeuristicOptions& o = bounds_->options();
+  heading_for_goal_ = false;  // per (start, goal): the staged search rebuilds it when needed
   uint64_t hash = grid.contentHash();
   if (!checker || !o.goal_arrival) {
     arrival_for_goal_ = false;
@@ -288,6 +329,7 @@ double InformedHeuristic::estimateAfter(const LatticeState& from, int last, cons
   if (field_for_goal_ && goal.x == field_goal_.x && goal.y == field_goal_.y) {
     e = std::max(e, field_.lowerBound(from.x, from.y));
   }
+  if (heading_for_goal_ && goal == heading_goal_) e = std::max(e, heading_->lowerBound(from));
   return e;
 }
 

@@ -19,6 +19,7 @@
 #include "g2t/runtime/vehicle_state.hpp"
 #include "g2t/runtime/primitive_set.hpp"
 #include "g2t/runtime/swept_footprint.hpp"
+#include "staged_search.hpp"
 #include "weighted_heuristic.hpp"
 
 namespace g2t::runtime {
@@ -265,7 +266,7 @@ PlanResult Planner::plan(const OccupancyGrid& grid, const LatticeState& start, c
   const auto t1 = Clock::now();
   st.heuristic.prepare(grid, goal, st.checker.get());
   r.heuristic_prepare_s = secondsSince(t1);
-  SearchResult sr = st.search.search(*st.checker, start, goal, budget - secondsSince(t0));
+  SearchResult sr = detail::stagedSearch(st.search, st.heuristic, *st.checker, start, goal, budget - secondsSince(t0));
   r.status = sr.status;
   r.stats = sr.stats;
   if (sr.status != PlanStatus::kFound) return r;

@@ -13,8 +13,10 @@ g2t_add_test(test_runtime_footprint
 # The footprint build's internal pieces (runtime/src/footprint_*.hpp, rasterize.hpp) are tested directly.
 target_include_directories(test_runtime_footprint PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 g2t_add_test(test_runtime_search
-  SOURCES test_heuristic.cpp test_lateral_bound.cpp test_astar.cpp test_yard_bounds.cpp
+  SOURCES test_heuristic.cpp test_lateral_bound.cpp test_astar.cpp test_yard_bounds.cpp test_yard_heading_bound.cpp
   LIBS g2t_runtime g2t_runtime_testing)
+# test_yard_heading_bound reads the internal bound and eroded map (runtime/src) directly.
+target_include_directories(test_runtime_search PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 # The threaded heuristic construction (runtime/src/parallel_for.hpp), for the ThreadSanitizer stage.
 g2t_threaded_tests(test_runtime_search "LateralBound.SameBoundsForAnyThreadCount")
 

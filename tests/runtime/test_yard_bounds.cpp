@@ -78,6 +78,9 @@ void compare(const OccupancyGrid& grid, unsigned seed, int starts, int goals, in
   PlannerOptions fine_opt = untimed;
   fine_opt.informed.obstacle_coarsening = 1;
   Planner fine(sh.lib, fine_opt);
+  PlannerOptions staged_opt = untimed;  // the heading-aware obstacle bound from the first expansion on
+  staged_opt.informed.heading_obstacle_after = 1;
+  Planner staged(sh.lib, staged_opt);
   PlannerOptions w_opt = untimed;  // bounded-suboptimal mode
   w_opt.suboptimality_bound = 1.5;
   Planner weighted(sh.lib, w_opt);
@@ -101,7 +104,7 @@ void compare(const OccupancyGrid& grid, unsigned seed, int starts, int goals, in
         EXPECT_LE(wr.cost, 1.5 * it->second + 1e-9) << "weighted A* beyond its bound";
         EXPECT_GE(wr.cost, it->second - 1e-9);
       }
-      for (Planner* p : {&ours, &fine}) {
+      for (Planner* p : {&ours, &fine, &staged}) {
         const PlanResult res = p->plan(grid, start, goal);
         const double h = internal::Access::heuristic(*p).estimate(start, goal);
         if (it == dist.end()) {
@@ -110,7 +113,7 @@ void compare(const OccupancyGrid& grid, unsigned seed, int starts, int goals, in
           continue;
         }
         ASSERT_EQ(res.status, PlanStatus::kFound) << toString(res.status) << " seed " << seed;
-        EXPECT_NEAR(res.cost, it->second, 1e-6) << (p == &ours ? "default" : "fine field") << " A* not optimal";
+        EXPECT_NEAR(res.cost, it->second, 1e-6) << (p == &ours ? "default" : p == &fine ? "fine field" : "heading bound") << " A* not optimal";
         EXPECT_LE(h, it->second + 1e-9) << "heuristic not admissible at the start";
         EXPECT_EQ(res.suboptimality_bound, 1.0);
         ++n.found;

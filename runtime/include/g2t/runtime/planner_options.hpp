@@ -101,6 +101,15 @@ struct InformedHeuristicOptions {
   /// come nearer to an obstacle, so gaps narrower than the trailer block the bound and prove goals behind
   /// them unreachable. Applied when the map is checked as it is (checker-aligned); ~3 ms per 800 x 800-cell map.
   bool axle_clearance = true;
+  /// Heading-aware obstacle bound (runtime/README.md, "Heading-aware obstacle bound"; needs axle_clearance):
+  /// a backward search over (x, y, trailer heading) with the library's motions; 0 turns it off. Built only
+  /// on maps whose free x-y-heading nodes (lattice points in free eroded cells x headings) are at most
+  /// heading_obstacle_nodes - so that it can search them whole: exact values or a no_path proof - and only
+  /// once the search has expanded heading_obstacle_after states without finishing (it then restarts with
+  /// the bound). Trade-off: ~10-35 us per settled node (more than a forward expansion), 4 B per node of
+  /// the map's x-y-heading grid; 400 k nodes take a 16-20 m x 200 m corridor, not an open 200 m yard.
+  std::size_t heading_obstacle_nodes = 400'000;
+  std::size_t heading_obstacle_after = 2'000;
 };
 
 /// What a PlanningContext is built with (all per library).

@@ -48,11 +48,17 @@
 ///    for the paper rig): the axle never comes nearer to an obstacle, so a gap narrower than the trailer
 ///    blocks the field, and a goal behind it gets +infinity everywhere - no_path without a search.
 ///
+/// 7. Heading-aware obstacle bound (runtime/src/heading_obstacle_bound.hpp; issue 15): the distance to
+///    the goal in a relaxed lattice over (x, y, trailer heading) with the library's motions, checked with
+///    disks inside the trailer on the eroded map; built by the planner's staged search (staged_search.hpp)
+///    once a search has run long, for one (start, goal). Proves no_path when the start cannot reach it.
+///
 /// State, for sharing (issue 12): per library and immutable after construction - the heading table, D_u,
 /// the lateral bound, the axle's clearance radius; per map (prepareMap) - the eroded map, the field's
 /// masks and components; per goal (prepare) - the field and the arrival restriction. estimate() is const
 /// and reads all three; prepare()/prepareMap() must not run concurrently with it.
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -71,7 +77,8 @@ namespace g2t::runtime {
 class CollisionChecker;
 class LookupTableHeuristic;
 namespace detail {
-class AxleClearanceMap;  // runtime/src/axle_clearance.hpp
+class AxleClearanceMap;      // runtime/src/axle_clearance.hpp
+class HeadingObstacleBound;  // runtime/src/heading_obstacle_bound.hpp
 }
 
 /// kappa_max of the library's (non-reduced) primitives, rad per metre of trailer path; 0 when no
@@ -132,6 +139,8 @@ class InformedBounds {
   const model::BodyRect& trailer() const { return trailer_; }
   /// Heap memory of the bounds (heading, directional and lateral tables), bytes.
   std::size_t memoryBytes() const;
+  /// The motion set (null with the Library-only constructor).
+  const PrimitiveSet* primitiveSet() const { return set_; }
 
  private:
   const Heuristic* base_;
@@ -188,13 +197,28 @@ class InformedHeuristic final : public Heuristic {
   void forget() {
     field_for_goal_ = false;
     arrival_for_goal_ = false;
+    heading_for_goal_ = false;
   }
+
+  /// Item 7 of the file comment: builds the heading-aware obstacle bound for (start, goal) on the map of
+  /// the last prepare() (which must have had `checker`, for the eroded map), within the node budget of
+  /// options().heading_obstacle_nodes. Returns false (bound unused) when it is off or cannot be built
+  /// (no motion set, no eroded map, the map too large). Dropped by the next prepare() or forget().
+  bool prepareHeadingBound(const CollisionChecker& checker, const LatticeState& start, const LatticeState& goal,
+                           std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
+  /// Whether prepareHeadingBound() would build the bound on `checker`'s map: it is on, and the relaxed
+  /// lattice's free nodes (lattice points in free eroded cells x headings) fit its node budget. Per map
+  /// (cached): one pass over the lattice points.
+  bool headingBoundFits(const CollisionChecker& checker);
+  /// The bound of the last prepareHeadingBound(), or null.
+  const detail::HeadingObstacleBound* headingBound() const;
 
   double headingRate() const { return bounds_->headingRate(); }
   const ObstacleDistanceField& field() const { return field_; }
   const InformedBounds& bounds() const { return *bounds_; }
-  /// Heap memory of the per-(map, goal) state (obstacle field), bytes; the bounds are not included.
-  std::size_t memoryBytes() const { return field_.memoryBytes(); }
+  /// Heap memory of the per-(map, goal) state (obstacle field, heading-aware bound), bytes; the bounds are
+  /// not included.
+  std::size_t memoryBytes() const;
 
  private:
   std::unique_ptr<InformedBounds> owned_;  // set by the owning constructors
@@ -210,6 +234,12 @@ class InformedHeuristic final : public Heuristic {
   LatticeState arrival_goal_{};
   const CollisionChecker* arrival_checker_ = nullptr;
   uint64_t arrival_grid_hash_ = 0;
+  std::unique_ptr<detail::HeadingObstacleBound> heading_;  // built at first use (item 7)
+  bool heading_for_goal_ = false;
+  LatticeState heading_goal_{};
+  std::size_t free_nodes_ = 0;  // HeadingObstacleBound::freeNodes of the eroded map with this hash
+  uint64_t free_nodes_key_ = 0;
+  bool have_free_nodes_ = false;
   bool field_for_goal_ = false;
   LatticeState field_goal_{};
   uint64_t field_grid_hash_ = 0;

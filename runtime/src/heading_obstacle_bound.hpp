@@ -1,0 +1,128 @@
+#pragma once
+/// @file heading_obstacle_bound.hpp
+/// (internal) HeadingObstacleBound: an admissible, heading-aware obstacle bound - the cost of reaching one
+/// goal in a relaxed lattice over (x, y, trailer heading) whose motions are the library's own, checked
+/// against the map with disks inside the trailer body (issue 15; theory in runtime/README.md, "Heading-aware
+/// obstacle bound").
+///
+/// Relaxation. A node is a lattice point with a trailer heading (the equilibrium alpha is dropped); its
+/// edges are all motions of the library from that heading (any alpha), at their costs. A motion is
+/// dropped only if at one of its stored samples a disk of radius rho (the eroded map's radius,
+/// axle_clearance.hpp) centred on the trailer's centre line inside the trailer rectangle has its centre in
+/// an occupied cell of the eroded map - then the trailer rectangle meets an occupied cell and the
+/// collision checker rejects the motion at any alpha. Every collision-free lattice plan therefore maps to
+/// a path of this graph with the same cost (switch costs >= 0 dropped), so its distances are lower bounds.
+///
+/// Computation: a backward A* from the goal node, guided by scale x the straight-line distance to the
+/// start (consistent), stopped when the start node is settled and the open list's minimum F exceeds its
+/// value by a margin, or after a node budget. Settled nodes keep their exact relaxed distance; any other
+/// node v gets max(0, F - scale |start - v|) (a shortest path from v to the goal leaves the settled set
+/// through an open node u: d(v) >= g(u) + h(u) - h(v) >= F - h(v)); +infinity when the open list ran
+/// empty (v cannot reach the goal at all - a proof of no_path when v is the start).
+///
+/// State: the per-library motion records are immutable after construction; compute() fills the per-(map,
+/// start, goal) arrays. lowerBound() is const and may run concurrently with itself, not with compute().
+
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "g2t/model/vehicle.hpp"
+#include "g2t/runtime/lattice_state.hpp"
+#include "g2t/runtime/occupancy_grid.hpp"
+#include "g2t/runtime/primitive_set.hpp"
+
+namespace g2t::runtime::detail {
+
+class HeadingObstacleBound {
+ public:
+  /// Over the motions of `set`; `trailer` the trailer rectangle (body frame, origin at the rear axle), `rho`
+  /// the disk radius the eroded map was made for (0: the bound is unusable, compute() returns false);
+  /// `scale` = min(1, backward_factor).
+  HeadingObstacleBound(const PrimitiveSet& set, const model::BodyRect& trailer, double rho, double scale);
+
+  /// The backward search for `goal` on `eroded` (the map eroded by rho), guided towards `start`, settling
+  /// at most `max_nodes` nodes and stopping at `deadline` (the bound stays admissible wherever it stops).
+  /// Returns false (bound empty: lowerBound gives 0) if the goal is off the map, the map has more than
+  /// 16 M x-y-heading nodes, or the bound is unusable.
+  bool compute(const OccupancyGrid& eroded, const LatticeState& start, const LatticeState& goal,
+               std::size_t max_nodes,
+               std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
+
+  /// Nodes of the relaxed lattice on `eroded` that a search can reach at most: lattice points (resolution
+  /// `res`) in free eroded cells x `headings`; one pass over the lattice points. The planner builds the
+  /// bound only where this fits the node budget, so that its search can run to the end (exact values or
+  /// a proof).
+  static std::size_t freeNodes(const OccupancyGrid& eroded, double res, int headings);
+
+  bool valid() const { return valid_; }
+  /// Lower bound (m) on the cost of any collision-free lattice plan from `s` to the goal (0 off the map
+  /// or without a bound; +infinity if no plan exists).
+  double lowerBound(const LatticeState& s) const;
+  /// Whether compute() proved that the start cannot reach the goal.
+  bool startUnreachable() const { return valid_ && lowerBound(start_) == std::numeric_limits<double>::infinity(); }
+
+  /// Nodes the last compute() settled; for benchmarks and tests.
+  std::size_t settled() const { return settled_; }
+  std::size_t memoryBytes() const {
+    return g_.capacity() * sizeof(float) + points_.capacity() * sizeof(double) +
+           edges_.capacity() * sizeof(Edge) + members_.capacity() * sizeof(Member) + padded_.capacity() +
+           offsets_.capacity() * sizeof(int32_t);
+  }
+
+ private:
+  struct Member {  // one motion of an edge
+    float cost;                       // m, rounded down
+    uint32_t point_begin, point_end;  // its disk centres: indices into points_ / 2 (and offsets_)
+  };
+  struct Edge {  // the motions with one (start heading, displacement, end heading), reversed
+    int16_t dx, dy;  // lattice cells, start to end
+    int16_t from_heading;
+    float cost;                         // the cheapest member's
+    uint32_t member_begin, member_end;  // into members_, by increasing cost
+  };
+  bool memberFree(const Member& m, int32_t sx, int32_t sy) const;
+  void prepareOffsets(const OccupancyGrid& eroded);
+  std::size_t index(int32_t x, int32_t y, int h) const {
+    return (static_cast<std::size_t>(y - y0_) * nx_ + (x - x0_)) * headings_ + h;
+  }
+
+  /// Lower bound on the relaxed distance from the start to (x, y, h): the directional potential bound of
+  /// informed_heuristic.hpp item 3 over the heading graph (no alpha, no switch costs) - consistent.
+  double fromStart(int32_t x, int32_t y, int h) const;
+  void buildDirectional(const PrimitiveSet& set);
+
+  int headings_ = 0;
+  double res_ = 0.0, scale_ = 0.0;
+  static constexpr int kDirections = 16;
+  double ux_[kDirections], uy_[kDirections];  // scale * res * unit direction k
+  std::vector<double> dir_;                    // [start heading][heading][k]: cheapest sum of c - scale d.u, m
+  bool usable_ = false;
+  std::vector<Edge> edges_;            // grouped by end heading
+  std::vector<uint32_t> edge_offsets_; // size headings_ + 1
+  std::vector<Member> members_;
+  std::vector<double> points_;         // (x, y) pairs, m from the motion's start lattice point
+  double extent_ = 0.0;                // largest |coordinate| in points_, m
+
+  // Per map (cached): when lattice resolution / map resolution is an integer k, the eroded map padded by
+  // pad_ occupied cells, and every point as an offset into it from its start lattice point's cell.
+  bool fast_ = false;
+  int k_ = 0, pad_ = 0, pw_ = 0;
+  int64_t phase_x_ = 0, phase_y_ = 0;  // cell of lattice point 0 in the padded map
+  std::vector<uint8_t> padded_;
+  std::vector<int32_t> offsets_;
+  uint64_t offsets_key_ = 0;
+  bool have_offsets_ = false;
+
+  // Per compute().
+  const OccupancyGrid* map_ = nullptr;  // the eroded map of the last compute()
+  bool valid_ = false;
+  int32_t x0_ = 0, y0_ = 0, nx_ = 0, ny_ = 0;
+  LatticeState start_{};
+  std::vector<float> g_;  // relaxed distance to the goal (m, rounded down), +inf unseen; negated when settled
+  double frontier_ = 0.0;        // F: the open list's minimum f at the stop (+inf when it ran empty)
+  std::size_t settled_ = 0;
+};
+
+}  // namespace g2t::runtime::detail

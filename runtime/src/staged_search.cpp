@@ -1,0 +1,51 @@
+#include "staged_search.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace g2t::runtime::detail {
+
+namespace {
+void addStats(SearchStats& to, const SearchStats& from) {
+  to.expanded += from.expanded;
+  to.evaluated_edges += from.evaluated_edges;
+  to.generated += from.generated;
+  to.reopened += from.reopened;
+  to.rescans += from.rescans;
+  to.time_s += from.time_s;
+}
+}  // namespace
+
+SearchResult stagedSearch(AStarSearch& search, InformedHeuristic& heuristic, const CollisionChecker& checker,
+                          const LatticeState& start, const LatticeState& goal, double time_budget_s) {
+  const InformedHeuristicOptions& o = heuristic.bounds().options();
+  const SearchLimits limits = search.limits();
+  if (o.heading_obstacle_after == 0 || o.heading_obstacle_after >= limits.max_expansions ||
+      !heuristic.headingBoundFits(checker)) {
+    return search.search(checker, start, goal, time_budget_s);
+  }
+  SearchLimits first = limits;
+  first.max_expansions = o.heading_obstacle_after;
+  search.setLimits(first);
+  SearchResult a = search.search(checker, start, goal, time_budget_s);
+  search.setLimits(limits);
+  if (a.status != PlanStatus::kLimitReached || a.stats.expanded < first.max_expansions) return a;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const double left_s = time_budget_s - a.stats.time_s;
+  const auto deadline = left_s < 1e6 ? t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                std::chrono::duration<double>(std::max(0.0, left_s)))
+                                     : std::chrono::steady_clock::time_point::max();
+  heuristic.prepareHeadingBound(checker, start, goal, deadline);
+  const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  SearchLimits second = limits;
+  second.max_expansions = limits.max_expansions - a.stats.expanded;
+  search.setLimits(second);
+  SearchResult b = search.search(checker, start, goal, time_budget_s - a.stats.time_s - build_s);
+  search.setLimits(limits);
+  b.stats.time_s += build_s;
+  addStats(b.stats, a.stats);
+  return b;
+}
+
+}  // namespace g2t::runtime::detail

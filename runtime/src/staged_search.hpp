@@ -1,0 +1,23 @@
+#pragma once
+/// @file staged_search.hpp
+/// (internal) The planner's search in two stages (issue 15): where the heading-aware obstacle bound fits
+/// the map (InformedHeuristic::headingBoundFits), A* with the heuristic as prepared; if it expands
+/// InformedHeuristicOptions::heading_obstacle_after states without finishing, the bound
+/// (heading_obstacle_bound.hpp) is built for this (start, goal) and A* starts again with it. Elsewhere one
+/// plain A*.
+/// Both stages are optimal A* with admissible bounds, so the result is the one-stage result; the stats
+/// add up both stages (expansions, edges, time incl. building the bound), and the limits hold for the sum.
+/// Not thread-safe (uses the caller's search and heuristic).
+
+#include "g2t/runtime/astar.hpp"
+#include "g2t/runtime/collision_checker.hpp"
+#include "g2t/runtime/informed_heuristic.hpp"
+
+namespace g2t::runtime::detail {
+
+/// `search` must use `heuristic` (directly or weighted); `heuristic` prepared for `goal` on checker's map.
+/// time_budget_s as AStarSearch::search.
+SearchResult stagedSearch(AStarSearch& search, InformedHeuristic& heuristic, const CollisionChecker& checker,
+                          const LatticeState& start, const LatticeState& goal, double time_budget_s);
+
+}  // namespace g2t::runtime::detail

@@ -1,0 +1,170 @@
+// The heading-aware obstacle bound (runtime/src/heading_obstacle_bound.hpp, issue 15) against the
+// exhaustive Dijkstra (reference.cpp) on small yard maps: for every pair of a Dijkstra source s and a goal
+// g, the bound built for g (guided towards one start, with a full and a tiny node budget) never exceeds
+// the Dijkstra cost from s to g, and is +infinity only where Dijkstra finds no way. The planner with the
+// bound forced on from the first expansion (heading_obstacle_after = 1) is covered by test_yard_bounds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "axle_clearance.hpp"
+#include "g2t/runtime/collision_checker.hpp"
+#include "g2t/runtime/planner.hpp"
+#include "g2t/runtime/planner_access.hpp"
+#include "heading_obstacle_bound.hpp"
+#include "reference.hpp"
+#include "synthetic_library.hpp"
+
+using namespace g2t::runtime;
+
+namespace {
+
+const g2t::schema::Library& library() {
+  static const g2t::schema::Library lib = g2t::runtime::synth::makeSyntheticLibrary();
+  return lib;
+}
+
+OccupancyGrid corridor() {
+  // 36 m x 12 m at 0.25 m, 0.5 m border; walls from alternating sides reaching 40 % across: the rig swings.
+  const double res = 0.25;
+  const int nx = 144, ny = 48;
+  std::vector<uint8_t> c(static_cast<std::size_t>(nx) * ny, 0);
+  auto fill = [&](double x0, double y0, double x1, double y1) {
+    for (int j = static_cast<int>(y0 / res); j < static_cast<int>(std::ceil(y1 / res)) && j < ny; ++j)
+      for (int i = static_cast<int>(x0 / res); i < static_cast<int>(std::ceil(x1 / res)) && i < nx; ++i)
+        c[static_cast<std::size_t>(j) * nx + i] = 1;
+  };
+  fill(0, 0, 36, 0.5);
+  fill(0, 11.5, 36, 12);
+  fill(0, 0, 0.5, 12);
+  fill(35.5, 0, 36, 12);
+  const double reach = 4.8;
+  for (int k = 0; k < 3; ++k) {
+    const double x = 9.0 + 8.0 * k;
+    if (k % 2 == 0) fill(x, 0, x + 0.5, reach);
+    else fill(x, 12.0 - reach, x + 0.5, 12.0);
+  }
+  return OccupancyGrid(nx, ny, res, 0.0, 0.0, c);
+}
+
+// 30 m x 20 m: an open room (x < 14 m) joined to a goal room (x > 22 m, y > 14 m) only by a 1.6 m wide
+// corridor with a right-angle corner - wider than the 1.2 m trailer (the axle's eroded map stays connected)
+// but far too narrow to turn the 4 m trailer through the corner.
+OccupancyGrid cornerRooms() {
+  const double res = 0.25;
+  const int nx = 120, ny = 80;
+  std::vector<uint8_t> c(static_cast<std::size_t>(nx) * ny, 1);
+  auto clear = [&](double x0, double y0, double x1, double y1) {
+    for (int j = static_cast<int>(std::lround(y0 / res)); j < static_cast<int>(std::lround(y1 / res)); ++j)
+      for (int i = static_cast<int>(std::lround(x0 / res)); i < static_cast<int>(std::lround(x1 / res)); ++i)
+        c[static_cast<std::size_t>(j) * nx + i] = 0;
+  };
+  clear(0.5, 0.5, 14.0, 19.5);   // start room
+  clear(14.0, 9.25, 25.5, 10.75);  // corridor along x (1.5 m of free cells, 1.6 m between wall faces at most)
+  clear(24.0, 9.25, 25.5, 14.0);   // corridor along y
+  clear(22.0, 14.0, 29.5, 19.5);   // goal room
+  return OccupancyGrid(nx, ny, res, 0.0, 0.0, c);
+}
+
+LatticeState freeState(std::mt19937& rng, const CollisionChecker& c, int x0, int x1, int y0, int y1) {
+  for (;;) {
+    const LatticeState s{x0 + static_cast<int32_t>(rng() % (x1 - x0)), y0 + static_cast<int32_t>(rng() % (y1 - y0)),
+                         static_cast<int16_t>(rng() % 16), static_cast<int16_t>(rng() % 3)};
+    if (c.stateFree(s)) return s;
+  }
+}
+
+struct Tally {
+  int finite = 0, infinite = 0, infinite_full = 0, tight = 0;  // infinite_full: with the full budget
+};
+
+struct Region {
+  int x0, x1, y0, y1;  // lattice cells, half-open
+};
+
+void check(const OccupancyGrid& grid, unsigned seed, Region from, Region to, Tally& t) {
+  const g2t::schema::Library& lib = library();
+  PlannerOptions o;
+  o.limits.max_time_s = 1e9;
+  Planner planner(lib, o);
+  const CollisionChecker& checker = internal::Access::checkerFor(planner, grid);
+  const PrimitiveSet& set = internal::Access::primitives(planner);
+  detail::AxleClearanceMap clearance(lib.vehicle.footprint.trailer);
+  ASSERT_GT(clearance.radius(), 0.0);
+  const OccupancyGrid& eroded = clearance.prepare(checker);
+  const double scale = std::min(1.0, lib.cost.backward_factor);
+  detail::HeadingObstacleBound bound(set, lib.vehicle.footprint.trailer, clearance.radius(), scale);
+  std::mt19937 rng(seed);
+  std::vector<LatticeState> sources;
+  std::vector<std::map<synth::Key, double>> dist;
+  for (int i = 0; i < 3; ++i) {
+    sources.push_back(freeState(rng, checker, from.x0, from.x1, from.y0, from.y1));
+    dist.push_back(synth::dijkstraAll(set, sources.back(),
+                                      [&](const LatticeState& s, uint32_t m) { return checker.motionFree(s, m); }, 100000));
+  }
+  for (int gi = 0; gi < 6; ++gi) {
+    const LatticeState goal = freeState(rng, checker, to.x0, to.x1, to.y0, to.y1);
+    for (const std::size_t budget : {std::size_t{1'000'000}, std::size_t{40}}) {
+      ASSERT_TRUE(bound.compute(eroded, sources[0], goal, budget));
+      for (std::size_t si = 0; si < sources.size(); ++si) {
+        const auto it = dist[si].find({goal.x, goal.y, goal.heading, goal.alpha});
+        const double b = bound.lowerBound(sources[si]);
+        if (it == dist[si].end()) {
+          if (std::isinf(b)) {
+            ++t.infinite;
+            if (budget > 40) ++t.infinite_full;
+          }
+          continue;
+        }
+        ++t.finite;
+        EXPECT_LE(b, it->second + 1e-9) << "seed " << seed << " goal " << gi << " source " << si << " budget "
+                                        << budget;
+        if (b >= 0.8 * it->second) ++t.tight;
+      }
+      // Sources 1 and 2 are not the start the search was guided to: they read the frontier part of the
+      // bound (F - h) unless settled. The goal itself is 0.
+      EXPECT_EQ(bound.lowerBound(goal), 0.0);
+    }
+  }
+}
+
+}  // namespace
+
+TEST(YardHeadingBound, NeverExceedsDijkstraInCorridor) {
+  Tally t;
+  check(corridor(), 3, {2, 16, 1, 23}, {2, 70, 1, 23}, t);
+  EXPECT_GT(t.finite, 5);
+  EXPECT_GT(t.tight, 0) << "the bound never came near the cost";
+}
+
+TEST(YardHeadingBound, ProvesTightCornerUnreachable) {
+  Tally t;
+  check(cornerRooms(), 5, {2, 26, 2, 38}, {46, 58, 30, 38}, t);
+  EXPECT_EQ(t.finite, 0) << "the goal room should be out of reach for the rig";
+  // With the full budget the backward search runs dry: every goal proved unreachable. 40 nodes cannot.
+  EXPECT_EQ(t.infinite_full, 18) << "the bound should prove every goal in the far room unreachable";
+  EXPECT_EQ(t.infinite, 18);
+  // The planner's staged search builds it after heading_obstacle_after expansions and stops there; without
+  // it A* would exhaust the start room (~50 k states).
+  PlannerOptions o;
+  o.limits.max_time_s = 1e9;
+  Planner planner(library(), o);
+  const OccupancyGrid grid = cornerRooms();
+  const CollisionChecker& checker = internal::Access::checkerFor(planner, grid);
+  std::mt19937 rng(11);
+  const LatticeState start = freeState(rng, checker, 2, 26, 2, 38), goal = freeState(rng, checker, 46, 58, 30, 38);
+  const PlanResult r = planner.plan(grid, start, goal);
+  EXPECT_EQ(r.status, PlanStatus::kNoPath);
+  EXPECT_LE(r.stats.expanded, o.informed.heading_obstacle_after);
+}
+
+TEST(YardHeadingBound, OffWithoutErosionRadius) {
+  const g2t::schema::Library& lib = library();
+  const PrimitiveSet set(lib);
+  detail::HeadingObstacleBound bound(set, lib.vehicle.footprint.trailer, 0.0, 1.0);
+  const OccupancyGrid grid = corridor();
+  EXPECT_FALSE(bound.compute(grid, {4, 4, 0, 0}, {60, 4, 0, 0}, 1000));
+  EXPECT_EQ(bound.lowerBound({4, 4, 0, 0}), 0.0);
+}

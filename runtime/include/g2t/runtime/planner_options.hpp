@@ -109,7 +109,7 @@ struct InformedHeuristicOptions {
   /// the bound). Trade-off: ~10-35 us per settled node (more than a forward expansion), 4 B per node of
   /// the map's x-y-heading grid; 400 k nodes take a 16-20 m x 200 m corridor, not an open 200 m yard.
   std::size_t heading_obstacle_nodes = 400'000;
-  std::size_t heading_obstacle_after = 2'000;
+  std::size_t heading_obstacle_after = 4'000;
 };
 
 /// What a PlanningContext is built with (all per library).

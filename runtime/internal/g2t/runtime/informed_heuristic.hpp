@@ -1,14 +1,16 @@
 #pragma once
 /// @file informed_heuristic.hpp
 /// The planner's heuristic: max(look-up table or Euclidean base, heading bound, directional bound,
-/// lateral bound, goal-arrival restriction, obstacle-distance field on the axle-clearance map), every
+/// lateral bound, goal-arrival restriction, obstacle-distance field on the axle-clearance map, and - built
+/// by the staged search on small maps only - the heading-aware obstacle bound), every
 /// term an admissible lower bound on the remaining cost (m of weighted trailer path, the unit of
 /// primitive costs); the arguments are in runtime/README.md ("Why the heuristic is admissible", items
-/// 1-6 referenced below). State: per library and immutable after construction (InformedBounds: heading
+/// 1-7 referenced below). State: per library and immutable after construction (InformedBounds: heading
 /// table, D_u, lateral bound, the axle's clearance radius) - shareable between threads; per map
 /// (prepareMap: eroded map, field masks and components) and per goal (prepare: field, arrival) in
 /// InformedHeuristic - one per thread; prepare()/prepareMap() must not run concurrently with estimate().
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -27,7 +29,8 @@ namespace g2t::runtime {
 class CollisionChecker;
 class LookupTableHeuristic;
 namespace detail {
-class AxleClearanceMap;  // runtime/src/axle_clearance.hpp
+class AxleClearanceMap;      // runtime/src/axle_clearance.hpp
+class HeadingObstacleBound;  // runtime/src/heading_obstacle_bound.hpp
 }
 
 /// kappa_max of the library's (non-reduced) primitives, rad per metre of trailer path; 0 when no
@@ -88,6 +91,8 @@ class InformedBounds {
   const model::BodyRect& trailer() const { return trailer_; }
   /// Heap memory of the bounds (heading, directional and lateral tables), bytes.
   std::size_t memoryBytes() const;
+  /// The motion set (null with the Library-only constructor).
+  const PrimitiveSet* primitiveSet() const { return set_; }
 
  private:
   const Heuristic* base_;
@@ -144,13 +149,28 @@ class InformedHeuristic final : public Heuristic {
   void forget() {
     field_for_goal_ = false;
     arrival_for_goal_ = false;
+    heading_for_goal_ = false;
   }
+
+  /// Item 7 of the file comment: builds the heading-aware obstacle bound for (start, goal) on the map of
+  /// the last prepare() (which must have had `checker`, for the eroded map), within the node budget of
+  /// options().heading_obstacle_nodes. Returns false (bound unused) when it is off or cannot be built
+  /// (no motion set, no eroded map, the map too large). Dropped by the next prepare() or forget().
+  bool prepareHeadingBound(const CollisionChecker& checker, const LatticeState& start, const LatticeState& goal,
+                           std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
+  /// Whether prepareHeadingBound() would build the bound on `checker`'s map: it is on, and the relaxed
+  /// lattice's free nodes (lattice points in free eroded cells x headings) fit its node budget. Per map
+  /// (cached): one pass over the lattice points.
+  bool headingBoundFits(const CollisionChecker& checker);
+  /// The bound of the last prepareHeadingBound(), or null.
+  const detail::HeadingObstacleBound* headingBound() const;
 
   double headingRate() const { return bounds_->headingRate(); }
   const ObstacleDistanceField& field() const { return field_; }
   const InformedBounds& bounds() const { return *bounds_; }
-  /// Heap memory of the per-(map, goal) state (obstacle field), bytes; the bounds are not included.
-  std::size_t memoryBytes() const { return field_.memoryBytes(); }
+  /// Heap memory of the per-(map, goal) state (obstacle field, heading-aware bound), bytes; the bounds are
+  /// not included.
+  std::size_t memoryBytes() const;
 
  private:
   std::unique_ptr<InformedBounds> owned_;  // set by the owning constructors
@@ -166,6 +186,12 @@ class InformedHeuristic final : public Heuristic {
   LatticeState arrival_goal_{};
   const CollisionChecker* arrival_checker_ = nullptr;
   uint64_t arrival_grid_hash_ = 0;
+  std::unique_ptr<detail::HeadingObstacleBound> heading_;  // built at first use (item 7)
+  bool heading_for_goal_ = false;
+  LatticeState heading_goal_{};
+  std::size_t free_nodes_ = 0;  // HeadingObstacleBound::freeNodes of the eroded map with this hash
+  uint64_t free_nodes_key_ = 0;
+  bool have_free_nodes_ = false;
   bool field_for_goal_ = false;
   LatticeState field_goal_{};
   uint64_t field_grid_hash_ = 0;

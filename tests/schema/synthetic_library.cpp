@@ -1,6 +1,8 @@
 // Test helpers: see synthetic_library.hpp.
 #include "synthetic_library.hpp"
 
+#include "temp_dir.hpp"
+
 #include <dirent.h>
 
 #include <cmath>
@@ -233,7 +235,9 @@ std::string firstDifference(const Library& a, const Library& b) {
 }
 
 std::string scratchDir(const std::string& test_name) {
-  const std::filesystem::path dir = std::filesystem::path(G2T_BINARY_DIR) / "test_scratch" / "schema" / test_name;
+  // Inside one mkdtemp folder per test process (removed at exit), so two runs at once never share a path.
+  static const g2t::testing::TempDir root("g2t_schema_test");
+  const std::filesystem::path dir = root / test_name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

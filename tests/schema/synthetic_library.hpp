@@ -17,7 +17,7 @@ Library syntheticLibrary(int per_start = 2, int samples = 12, bool with_heuristi
 /// Bit-exact comparison of every field; returns "" if equal, else the first difference.
 std::string firstDifference(const Library& a, const Library& b);
 
-/// A fresh, empty scratch directory for one test (under the build tree).
+/// A fresh, empty scratch directory for one test, inside a folder unique to this process (mkdtemp).
 std::string scratchDir(const std::string& test_name);
 
 std::vector<char> fileBytes(const std::string& path);

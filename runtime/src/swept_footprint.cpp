@@ -275,6 +275,9 @@ struct KeyHash {
   void addInt(int64_t v) { add(static_cast<uint64_t>(v)); }
 };
 
+/// v's two's-complement bits (sign-extended), for shifting.
+uint64_t u64(int64_t v) { return static_cast<uint64_t>(v); }
+
 }  // namespace
 
 std::unique_ptr<const SweptFootprints> footprintTableFor(const PrimitiveSet& set, double map_resolution_m,
@@ -316,10 +319,12 @@ uint64_t footprintTableKey(const PrimitiveSet& set, double map_resolution_m, con
   h.addInt(static_cast<int64_t>(set.motions().size()));
   for (const Motion& m : set.motions()) {
     h.addInt(m.primitive);
-    h.addInt((static_cast<int64_t>(m.dx) << 32) ^ (static_cast<int64_t>(m.dy) << 16) ^ m.direction);
-    h.addInt((static_cast<int64_t>(m.end_heading) << 16) ^ m.end_alpha);
+    // Shifted as unsigned (a left shift of a negative signed value is undefined before C++20); the same
+    // bits as the two's-complement values.
+    h.add((u64(m.dx) << 32) ^ (u64(m.dy) << 16) ^ u64(m.direction));
+    h.add((u64(m.end_heading) << 16) ^ u64(m.end_alpha));
     const schema::Primitive& p = lib.primitives[static_cast<std::size_t>(m.primitive)];
-    h.addInt((static_cast<int64_t>(p.start_heading) << 16) ^ p.start_alpha);
+    h.add((u64(p.start_heading) << 16) ^ u64(p.start_alpha));
     h.addInt(static_cast<int64_t>(p.samples()));
     for (std::size_t i = 0; i < p.samples(); ++i) {
       for (int c = 0; c < 5; ++c) h.add(p.state(i, c));  // x3, y3, theta3, beta3, beta2

@@ -44,6 +44,7 @@ if(G2T_BUILD_SHARED)
 endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(ZLIB REQUIRED)  # schema: the CRC-32 of the library seal
 find_package(Threads REQUIRED)
 
 # Version of the source tree: recorded in every library's provenance, printed by --version.

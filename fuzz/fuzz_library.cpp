@@ -1,8 +1,9 @@
-// libFuzzer: the library loader on arbitrary HDF5 bytes (schema::readLibraryImage, HDF5's core driver),
-// then the planner's rule set. Any outcome but a FormatError/invalid_argument or a valid library is a bug.
+// libFuzzer: the library loader on arbitrary bytes as a file would hold them (schema::readLibraryImage):
+// the seal check (schema/src/seal.hpp), then HDF5 and the layout checks, then the planner's rule set.
+// Nearly every mutation is refused by the seal; fuzz_library_sealed fuzzes what lies behind it.
+// Any outcome but a FormatError or a valid library is a bug.
 #include <cstddef>
 #include <cstdint>
-#include <stdexcept>
 
 #include "g2t/schema/library_io.hpp"
 #include "g2t/schema/validate.hpp"

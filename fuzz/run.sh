@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 secs=${1:-45}
 shift || true
 dir=build-fuzz
-targets=(library pgm map_yaml scenario config)
+targets=(library library_sealed pgm map_yaml scenario config)
 mkdir -p "$dir"
 if [ ! -f "$dir/CMakeCache.txt" ]; then
   CC=clang-14 CXX=clang++-14 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DG2T_FUZZ=ON \

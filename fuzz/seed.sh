@@ -6,8 +6,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 out=$1
 lib=${2:-}
-mkdir -p "$out"/{library,pgm,map_yaml,scenario,config}
-[ -n "$lib" ] && [ -f "$lib" ] && cp "$lib" "$out/library/seed.h5"
+mkdir -p "$out"/{library,library_sealed,pgm,map_yaml,scenario,config}
+if [ -n "$lib" ] && [ -f "$lib" ]; then
+  cp "$lib" "$out/library/seed.h5"
+  tail -c +513 "$lib" > "$out/library_sealed/seed.h5"  # the HDF5 bytes behind the 512-byte seal
+fi
 for f in configs/scenarios/*.yaml; do
   case "$f" in
     *.scenario.yaml) sed -E 's|^map: .*|map: m.yaml|' "$f" > "$out/scenario/$(basename "$f")" ;;

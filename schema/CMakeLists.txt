@@ -9,7 +9,8 @@ add_library(g2t_schema
   src/footprint_table.cpp
   src/validate_library.cpp
   src/write_library.cpp
-  src/read_library.cpp)
+  src/read_library.cpp
+  src/seal.cpp)
 add_library(g2t::schema ALIAS g2t_schema)
 set_target_properties(g2t_schema PROPERTIES EXPORT_NAME schema)
 target_include_directories(g2t_schema PUBLIC
@@ -23,7 +24,7 @@ else()
   target_link_libraries(g2t_schema PUBLIC g2t_model PRIVATE ${HDF5_C_LIBRARIES})
 endif()
 # g2t_warnings is build-only (not exported).
-target_link_libraries(g2t_schema PRIVATE g2t_common $<BUILD_INTERFACE:g2t_warnings>)
+target_link_libraries(g2t_schema PRIVATE g2t_common ZLIB::ZLIB $<BUILD_INTERFACE:g2t_warnings>)
 install(TARGETS g2t_schema EXPORT g2tTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

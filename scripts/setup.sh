@@ -9,7 +9,8 @@ packages=(
   coinor-libipopt-dev         # factory: Ipopt 3.11 with MUMPS (sequential)
   libtbb-dev                  # factory: task orchestration
   libhdf5-dev hdf5-tools      # schema/runtime: the primitive library format; h5dump for users
-  libsuitesparse-dev          # runtime (later): sparse refinement
+  zlib1g-dev                  # schema: CRC-32 of the library seal
+  libsuitesparse-dev          # refine: CHOLMOD factorises the refinement's sparse KKT systems
   libyaml-cpp-dev             # configs and scenario files
   libcli11-dev                # command-line programs
   nlohmann-json3-dev          # JSON output of plans and sweep indexes

@@ -11,6 +11,7 @@
 #include "footprint_table.hpp"
 #include "h5_reader.hpp"
 #include "layout.hpp"
+#include "seal.hpp"
 
 namespace g2t::schema {
 namespace {
@@ -357,6 +358,7 @@ Library readLibrary(const std::string& path, const ReadOptions& options) {
   if (::stat(path.c_str(), &st) != 0) throw FormatError(path, "/", std::string("cannot open: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode)) throw FormatError(path, "/", "not a regular file");
   if (st.st_size == 0) throw FormatError(path, "/", "empty file (0 bytes), not a primitive library");
+  detail::checkSealedFile(path, static_cast<std::uint64_t>(st.st_size));  // before HDF5 parses a byte
   h5::Session session;
   const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
   if (is_hdf5 <= 0) {
@@ -369,14 +371,15 @@ Library readLibrary(const std::string& path, const ReadOptions& options) {
 
 Library readLibraryImage(const void* bytes, std::size_t size, const std::string& name, const ReadOptions& options) {
   if (size == 0) throw FormatError(name, "/", "empty file (0 bytes), not a primitive library");
+  const std::string_view hdf5 = detail::checkSealedImage(bytes, size, name);  // before HDF5 parses a byte
   static const char kSignature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
-  if (size < sizeof kSignature || std::memcmp(bytes, kSignature, sizeof kSignature) != 0) {
-    throw FormatError(name, "/", "not an HDF5 file (no HDF5 signature at byte 0)");
+  if (hdf5.size() < sizeof kSignature || std::memcmp(hdf5.data(), kSignature, sizeof kSignature) != 0) {
+    throw FormatError(name, "/", "not an HDF5 file (no HDF5 signature after the 512-byte seal)");
   }
   h5::Session session;
   h5::Plist fapl = accessPlist(name);
   // The core driver reads the caller's buffer (copied once by HDF5); nothing touches the disk.
-  if (H5Pset_fapl_core(fapl.get(), 1 << 20, 0) < 0 || H5Pset_file_image(fapl.get(), const_cast<void*>(bytes), size) < 0) {
+  if (H5Pset_fapl_core(fapl.get(), 1 << 20, 0) < 0 || H5Pset_file_image(fapl.get(), const_cast<char*>(hdf5.data()), hdf5.size()) < 0) {
     Reader(name, 0).fail("/", "cannot set up the in-memory file");
   }
   static std::atomic<unsigned> counter{0};

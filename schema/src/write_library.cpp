@@ -7,6 +7,7 @@
 #include "g2t/schema/validate.hpp"
 #include "footprint_table.hpp"
 #include "h5_writer.hpp"
+#include "seal.hpp"
 #include "layout.hpp"
 
 namespace g2t::schema {
@@ -260,6 +261,7 @@ void writeLibrary(const Library& lib, const std::string& path, const WriteOption
     h5::Session session;
     bytes = fileImage(h5::Writer(path, options.deflate_level), lib);
   }
+  bytes.insert(0, detail::sealFor(bytes));  // the seal (seal.hpp) as the file's 512-byte user block
   try {
     common::writeFileAtomically(path, bytes);
   } catch (const common::FileError& e) {

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "reseal.hpp"
 #include "temp_dir.hpp"
 #include "g2t/factory/config.hpp"
 #include "g2t/factory/library_check.hpp"
@@ -45,17 +46,14 @@ fs::path scratch(const std::string& name) {
 struct Outcome {
   int rc = -1;
   std::string out;  // stdout and stderr
-  double seconds = 0;
 };
 Outcome run(const std::string& command) {
-  const auto t0 = std::chrono::steady_clock::now();
   Outcome r;
   FILE* p = ::popen((command + " 2>&1").c_str(), "r");
   char buf[4096];
   for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
   const int status = ::pclose(p);
   r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }
 std::string slurp(const fs::path& p) {
@@ -85,7 +83,8 @@ std::vector<std::string> names(const fs::path& d) {
   return v;
 }
 
-/// Adds `delta` to one stored trajectory value (dataset `ds`, flat element `at`) in place.
+/// Adds `delta` to one stored trajectory value (dataset `ds`, flat element `at`) in place and reseals the
+/// file, so that the damage reaches the checks behind the seal (verify's re-simulation, the cache check).
 void damage(const std::string& file, const char* ds, std::size_t at, double delta) {
   const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
   ASSERT_GE(f, 0);
@@ -100,6 +99,7 @@ void damage(const std::string& file, const char* ds, std::size_t at, double delt
   H5Sclose(space);
   H5Dclose(d);
   H5Fclose(f);
+  g2t::test::resealLibrary(file);
 }
 
 void damageInt(const std::string& file, const char* ds, std::size_t at, int delta) {
@@ -114,6 +114,7 @@ void damageInt(const std::string& file, const char* ds, std::size_t at, int delt
   H5Sclose(space);
   H5Dclose(d);
   H5Fclose(f);
+  g2t::test::resealLibrary(file);
 }
 
 /// A tiny library, built once per test binary run.
@@ -129,10 +130,13 @@ const std::string& tinyLibrary() {
 }
 
 TEST(Reliability, DevicesAsConfigOrVehicleAreRefusedAtOnce) {  // item 2
-  const Outcome r = run(kExe + " build /dev/zero -o /tmp/never.h5");
+  // Without the check the reader grows memory until bad_alloc (a different message) or blocks forever on
+  // a FIFO (the ctest timeout); no wall-clock assertion is needed.
+  const fs::path never = scratch("devices") / "never.h5";
+  const Outcome r = run(kExe + " build /dev/zero -o " + never.string());
   EXPECT_EQ(r.rc, 1) << r.out;
   EXPECT_NE(r.out.find("not a regular file"), std::string::npos) << r.out;
-  EXPECT_LT(r.seconds, 5.0);
+  EXPECT_FALSE(fs::exists(never));
   const std::string msg = errorOf(replaced(slurp(kPaper), "vehicle: vehicles/paper_truck.yaml", "vehicle: /dev/zero"));
   EXPECT_NE(msg.find("not a regular file"), std::string::npos) << msg;
 }

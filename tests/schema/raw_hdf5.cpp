@@ -3,7 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
 #include <stdexcept>
+
+#include "reseal.hpp"
 
 namespace g2t::schema::test {
 namespace {
@@ -13,9 +17,23 @@ hid_t ok(hid_t id, const char* what) {
   return id;
 }
 
+bool sealed(const std::string& f) {
+  std::ifstream in(f, std::ios::binary);
+  std::string head(16, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  return head == "g2t-library-seal";
+}
+
+/// Opened for writing; on close a sealed library is resealed, so the edit reaches the checks behind the seal.
 struct RwFile {
-  explicit RwFile(const std::string& f) : id(ok(H5Fopen(f.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "H5Fopen")) {}
-  ~RwFile() { H5Fclose(id); }
+  explicit RwFile(const std::string& f)
+      : path(f), was_sealed(sealed(f)), id(ok(H5Fopen(f.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "H5Fopen")) {}
+  ~RwFile() noexcept(false) {
+    H5Fclose(id);
+    if (was_sealed) g2t::test::resealLibrary(path);
+  }
+  std::string path;
+  bool was_sealed;
   hid_t id;
 };
 
@@ -103,7 +121,7 @@ void deleteAttr(const std::string& file, const std::string& obj, const std::stri
   H5Oclose(o);
 }
 
-void writeForeignHdf5(const std::string& file, const std::string& format_attr) {
+void writeForeignHdf5(const std::string& file, const std::string& format_attr, bool seal) {
   const hid_t f = ok(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "H5Fcreate");
   const hsize_t n = 10;
   const hid_t s = ok(H5Screate_simple(1, &n, nullptr), "H5Screate_simple");
@@ -114,6 +132,14 @@ void writeForeignHdf5(const std::string& file, const std::string& format_attr) {
   H5Sclose(s);
   H5Fclose(f);
   if (!format_attr.empty()) setRootText(file, "format", format_attr);
+  if (!seal) return;
+  std::string bytes(512, '\0');  // HDF5 finds its superblock after the 512-byte user block
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  std::ofstream(file, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  g2t::test::resealLibrary(file);
 }
 
 }  // namespace g2t::schema::test

@@ -1,6 +1,8 @@
 #pragma once
 // Test helpers: damage a valid library file with raw HDF5 C calls (no g2t code), to test that the reader
 // rejects what a buggy writer or a foreign tool could produce. Every helper aborts the test on HDF5 errors.
+// Helpers that edit a sealed library reseal it (tests/support/reseal.hpp), so the edit reaches the checks
+// behind the seal.
 
 #include <hdf5.h>
 
@@ -29,7 +31,8 @@ void replaceDataset(const std::string& file, const std::string& path, hid_t type
 void setDoubleAttr(const std::string& file, const std::string& obj, const std::string& attr, double value);
 /// Deletes attribute `attr` of object `obj` (throws if it does not exist).
 void deleteAttr(const std::string& file, const std::string& obj, const std::string& attr);
-/// A valid HDF5 file that is not a library: one dataset /data, optionally a root string attribute format.
-void writeForeignHdf5(const std::string& file, const std::string& format_attr = "");
+/// A valid HDF5 file that is not a library: one dataset /data, optionally a root string attribute format;
+/// with `seal`, behind a valid library seal (as a library's bytes would be).
+void writeForeignHdf5(const std::string& file, const std::string& format_attr = "", bool seal = false);
 
 }  // namespace g2t::schema::test

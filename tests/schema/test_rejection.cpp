@@ -8,6 +8,7 @@
 
 #include "g2t/schema/library_io.hpp"
 #include "raw_hdf5.hpp"
+#include "reseal.hpp"
 #include "synthetic_library.hpp"
 
 namespace g2t::schema::test {
@@ -60,7 +61,22 @@ TEST_F(SchemaRejection, EmptyFile) {
 
 TEST_F(SchemaRejection, TextFile) {
   std::ofstream(dir_ + "/text.h5") << "lattice:\n  headings: 16\n";
-  EXPECT_CONTAINS(rejection(dir_ + "/text.h5"), "not an HDF5 file");
+  EXPECT_CONTAINS(rejection(dir_ + "/text.h5"), "/(seal): shorter than the 512-byte seal");
+  // A valid seal over bytes that are not HDF5: refused by the signature check, not by HDF5's parser.
+  std::ofstream(dir_ + "/sealed_text.h5", std::ios::binary) << std::string(512, '\0') << "lattice:\n  headings: 16\n";
+  g2t::test::resealLibrary(dir_ + "/sealed_text.h5");
+  EXPECT_CONTAINS(rejection(dir_ + "/sealed_text.h5"), "not an HDF5 file");
+}
+
+TEST_F(SchemaRejection, DamagedSealHeaderIsRefused) {
+  const auto bytes = fileBytes(valid_);
+  for (std::size_t at : {std::size_t{0}, std::size_t{20}, std::size_t{27}, std::size_t{40}, std::size_t{300}}) {
+    auto damaged = bytes;
+    damaged[at] = static_cast<char>(damaged[at] ^ 0x01);
+    const std::string p = dir_ + "/seal" + std::to_string(at) + ".h5";
+    writeBytes(p, damaged);
+    EXPECT_CONTAINS(rejection(p), "/(seal)");
+  }
 }
 
 TEST_F(SchemaRejection, TruncatedCopies) {
@@ -71,20 +87,30 @@ TEST_F(SchemaRejection, TruncatedCopies) {
     const std::string p = dir_ + "/cut" + std::to_string(cut) + ".h5";
     writeBytes(p, std::vector<char>(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(cut)));
     const std::string msg = rejection(p);
-    EXPECT_TRUE(msg.find("truncated") != std::string::npos || msg.find("not an HDF5 file") != std::string::npos)
+    EXPECT_CONTAINS(msg, "/(seal)");
+    EXPECT_TRUE(msg.find("truncated") != std::string::npos || msg.find("shorter than the 512-byte seal") != std::string::npos ||
+                msg.find("damaged seal header") != std::string::npos)
         << "cut at " << cut << ": " << msg;
+    // Resealed, the cut reaches HDF5 and the layout checks, which must refuse it too.
+    if (cut < 512) continue;
+    g2t::test::resealLibrary(p);
+    const std::string inner = rejection(p);
+    EXPECT_TRUE(inner.find("truncated") != std::string::npos || inner.find("not an HDF5 file") != std::string::npos)
+        << "resealed cut at " << cut << ": " << inner;
   }
 }
 
 TEST_F(SchemaRejection, ForeignHdf5WithoutFormat) {
   writeForeignHdf5(dir_ + "/foreign.h5");
+  EXPECT_CONTAINS(rejection(dir_ + "/foreign.h5"), "/(seal): no g2t library seal");
+  writeForeignHdf5(dir_ + "/foreign.h5", "", /*seal=*/true);
   const std::string msg = rejection(dir_ + "/foreign.h5");
   EXPECT_CONTAINS(msg, "/@format");
   EXPECT_CONTAINS(msg, "not a g2t primitive library");
 }
 
 TEST_F(SchemaRejection, ForeignHdf5WithOtherFormat) {
-  writeForeignHdf5(dir_ + "/foreign.h5", "some-other-format");
+  writeForeignHdf5(dir_ + "/foreign.h5", "some-other-format", /*seal=*/true);
   EXPECT_CONTAINS(rejection(dir_ + "/foreign.h5"), "'some-other-format'");
 }
 
@@ -220,6 +246,7 @@ TEST_F(SchemaRejection, ImplausibleSizeIsNotAllocated) {
     H5Pclose(dcpl);
     H5Sclose(s);
     H5Fclose(f);
+    g2t::test::resealLibrary(p);
     const std::string msg = rejection(p);
     EXPECT_CONTAINS(msg, "/primitives/traj_t: claims 68719476736 elements");
     EXPECT_CONTAINS(msg, compressed ? "stored compressed bytes" : "bytes can hold");
@@ -250,6 +277,11 @@ TEST_F(SchemaRejection, RandomByteDamageGivesFormatErrorOrValidLibrary) {
       for (int k = 0; k < 1 + i % 8; ++k) damaged[next() % damaged.size()] = static_cast<char>(next() & 0xff);
       const std::string p = dir_ + "/damaged.h5";
       writeBytes(p, damaged);
+      if (damaged != bytes) {
+        EXPECT_CONTAINS(rejection(p), "/(seal)") << "damage round " << i;
+      }
+      // Resealed, the damage reaches HDF5 and the layout checks: a FormatError or a valid library.
+      g2t::test::resealLibrary(p);
       ::testing::internal::CaptureStderr();
       try {
         readLibrary(p);

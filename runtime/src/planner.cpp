@@ -10,6 +10,7 @@
 #include <string>
 
 #include "checker_grid.hpp"
+#include "deadline.hpp"
 #include "g2t/model/body_poses.hpp"
 #include "g2t/runtime/astar.hpp"
 #include "g2t/runtime/collision_checker.hpp"
@@ -260,7 +261,7 @@ PlanResult Planner::plan(const OccupancyGrid& grid, const ContinuousState& start
 PlanResult Planner::plan(const OccupancyGrid& grid, const LatticeState& start, const LatticeState& goal) {
   const auto t0 = Clock::now();
   const double budget = options_.limits.max_time_s;
-  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(budget));
+  const auto deadline = detail::deadlineAfter(t0, budget);
   const schema::Library& lib = context_->library();
   State& st = *state_;
   PlanResult r;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "deadline.hpp"
+
 namespace g2t::runtime::detail {
 
 namespace {
@@ -33,9 +35,7 @@ SearchResult stagedSearch(AStarSearch& search, InformedHeuristic& heuristic, con
 
   const auto t0 = std::chrono::steady_clock::now();
   const double left_s = time_budget_s - a.stats.time_s;
-  const auto deadline = left_s < 1e6 ? t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                std::chrono::duration<double>(std::max(0.0, left_s)))
-                                     : std::chrono::steady_clock::time_point::max();
+  const auto deadline = deadlineAfter(t0, left_s);
   heuristic.prepareHeadingBound(checker, start, goal, deadline);
   const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   SearchLimits second = limits;

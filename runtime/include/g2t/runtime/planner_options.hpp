@@ -17,6 +17,7 @@ struct SearchLimits {
   /// Expanded states. 2e6 is ~100x a hard Euclidean-heuristic search on a 100 m map; more rarely pays.
   std::size_t max_expansions = 2'000'000;
   /// Wall time, s (checked every 64 expansions). 5 s: far above any plan the caller can still use.
+  /// +inf (or anything >= 1e6 s) = no time limit: results then depend only on the inputs, not on load.
   double max_time_s = 5.0;
   /// Stored search states, the memory bound: ~48 B per node + ~32 B of hash slots + heap entries (lazy
   /// mode: one entry (32 B) per pushed candidate - with partial expansion a few per expansion, at worst

@@ -41,4 +41,12 @@ add_test(NAME factory.reduction_matches_reference_on_paper_ci_library
 set_tests_properties(factory.reduction_matches_reference_on_paper_ci_library PROPERTIES
   FIXTURES_REQUIRED paper_ci_library ENVIRONMENT "G2T_LIBRARY=${G2T_PAPER_CI_DIR}/paper_ci.h5" TIMEOUT 600
   FAIL_REGULAR_EXPRESSION "SKIPPED")
+# The refinement on the paper maps (tests/refine/test_refine_paper.cpp) with the library CI builds: without
+# it those cases skip on a machine that has no paper library (~11 s CPU).
+if(TARGET test_refine_paper)
+  add_test(NAME refine.paper_maps_on_paper_ci_library COMMAND test_refine_paper)
+  set_tests_properties(refine.paper_maps_on_paper_ci_library PROPERTIES
+    FIXTURES_REQUIRED paper_ci_library ENVIRONMENT "G2T_LIBRARY=${G2T_PAPER_CI_DIR}/paper_ci.h5" TIMEOUT 900
+    FAIL_REGULAR_EXPRESSION "SKIPPED")
+endif()
 endif()

@@ -13,6 +13,7 @@
 #include "g2t/model/equilibrium.hpp"
 #include "g2t/runtime/library_loader.hpp"
 #include "refine_checks.hpp"
+#include "untimed.hpp"
 
 namespace {
 using namespace g2t;
@@ -57,7 +58,7 @@ runtime::GoalPose goalOf(const io::ScenarioState& s) { return {s.x, s.y, s.headi
 
 TEST(RefinePaper, OffLatticeStartsReachTheExactGoal) {
   REQUIRE_PAPER();
-  runtime::Planner planner(P->lib);
+  runtime::Planner planner(P->lib, g2t::test::untimed());
   refine::Refiner refiner(P->lib);
   struct Offset {
     double dx, dy, dth, db3, db2, dalpha;
@@ -82,7 +83,7 @@ TEST(RefinePaper, OffLatticeStartsReachTheExactGoal) {
 
 TEST(RefinePaper, OffGridGoal) {
   REQUIRE_PAPER();
-  runtime::Planner planner(P->lib);
+  runtime::Planner planner(P->lib, g2t::test::untimed());
   refine::Refiner refiner(P->lib);
   for (int i : {0, 2}) {
     const runtime::VehicleState s = startOf(P->lib, P->sc[i].start);
@@ -95,7 +96,7 @@ TEST(RefinePaper, OffGridGoal) {
 
 TEST(RefinePaper, OnTheLatticeTheObjectiveDoesNotIncrease) {
   REQUIRE_PAPER();
-  runtime::Planner planner(P->lib);
+  runtime::Planner planner(P->lib, g2t::test::untimed());
   refine::Refiner refiner(P->lib);
   for (int i = 0; i < 3; ++i) {
     const runtime::VehicleState s = startOf(P->lib, P->sc[i].start);
@@ -110,7 +111,7 @@ TEST(RefinePaper, OnTheLatticeTheObjectiveDoesNotIncrease) {
 
 TEST(RefinePaper, NoCollisionFreeRefinementKeepsTheLatticePlan) {
   REQUIRE_PAPER();
-  runtime::Planner planner(P->lib);
+  runtime::Planner planner(P->lib, g2t::test::untimed());
   refine::Refiner refiner(P->lib);
   // Reverse parking with a post beside the slot: the lattice goal's trailer (x <= 61.3 m) is clear of it
   // (x >= 61.5 m), the exact goal 0.24 m to the right (it snaps back to x = 60 m) would overlap it.
@@ -134,7 +135,7 @@ TEST(RefinePaper, NoCollisionFreeRefinementKeepsTheLatticePlan) {
 TEST(RefinePaper, TwoThreadsGiveTheSingleThreadResults) {
   REQUIRE_PAPER();
   auto run = [&](int i) {
-    runtime::Planner planner(P->lib);
+    runtime::Planner planner(P->lib, g2t::test::untimed());
     refine::Refiner refiner(P->lib);
     runtime::VehicleState s = startOf(P->lib, P->sc[i].start);
     s.x3 += 0.2, s.beta3 += 0.05;
@@ -163,7 +164,7 @@ TEST(RefinePaper, TwoThreadsGiveTheSingleThreadResults) {
 // refined plan starts from one of them.
 TEST(RefinePaper, LatticeCandidatesRescueANonConvergingStart) {
   REQUIRE_PAPER();
-  runtime::Planner planner(P->lib);
+  runtime::Planner planner(P->lib, g2t::test::untimed());
   refine::RefineOptions no_candidates;
   no_candidates.lattice_candidates = 0;
   refine::Refiner nearest_only(P->lib, no_candidates), refiner(P->lib);

@@ -11,6 +11,7 @@
 #include "g2t/factory/build.hpp"
 #include "g2t/model/equilibrium.hpp"
 #include "refine_checks.hpp"
+#include "untimed.hpp"
 
 namespace {
 using namespace g2t;
@@ -50,7 +51,7 @@ const runtime::GoalPose kGoal{58.13, 64.22, M_PI / 2 + 0.04, 0.0};
 TEST(RefineTiny, OffLatticeStartToOffGridGoal) {
   const schema::Library& lib = tiny();
   const runtime::OccupancyGrid grid = yard();
-  runtime::Planner planner(lib);
+  runtime::Planner planner(lib, g2t::test::untimed());
   refine::Refiner refiner(lib);
   const runtime::VehicleState s = offStart(lib);
   const refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, grid, s, kGoal);
@@ -61,7 +62,7 @@ TEST(RefineTiny, OffLatticeStartToOffGridGoal) {
 TEST(RefineTiny, OnTheLatticeTheObjectiveDoesNotIncrease) {
   const schema::Library& lib = tiny();
   const runtime::OccupancyGrid grid = yard();
-  runtime::Planner planner(lib);
+  runtime::Planner planner(lib, g2t::test::untimed());
   refine::Refiner refiner(lib);
   const runtime::VehicleState s = runtime::equilibriumState(lib.vehicle.geometry, 20.0, 20.0, 0.0, 0.0);
   const runtime::GoalPose g{58.0, 64.0, M_PI / 2, 0.0};
@@ -74,7 +75,7 @@ TEST(RefineTiny, OnTheLatticeTheObjectiveDoesNotIncrease) {
 TEST(RefineTiny, NoCollisionFreeRefinementKeepsTheLatticePlan) {
   const schema::Library& lib = tiny();
   const runtime::OccupancyGrid grid = yard(true);
-  runtime::Planner planner(lib);
+  runtime::Planner planner(lib, g2t::test::untimed());
   refine::Refiner refiner(lib);
   // The exact goal 0.24 m to the left snaps back to x = 58 m, whose trailer (x >= 56.7 m) is clear of the
   // block (x < 56.5 m); the exact goal's trailer (x >= 56.46 m) overlaps it.
@@ -91,7 +92,7 @@ TEST(RefineTiny, NoCollisionFreeRefinementKeepsTheLatticePlan) {
 TEST(RefineTiny, InvalidStatesAreRefusedWithAReason) {
   const schema::Library& lib = tiny();
   const runtime::OccupancyGrid grid = yard();
-  runtime::Planner planner(lib);
+  runtime::Planner planner(lib, g2t::test::untimed());
   refine::Refiner refiner(lib);
   runtime::VehicleState s = offStart(lib);
   s.alpha = 1.0;
@@ -118,7 +119,7 @@ TEST(RefineTiny, TwoThreadsGiveTheSingleThreadResults) {
   const schema::Library& lib = tiny();
   const runtime::OccupancyGrid grid = yard();
   auto run = [&](double dy) {
-    runtime::Planner planner(lib);
+    runtime::Planner planner(lib, g2t::test::untimed());
     refine::Refiner refiner(lib);
     runtime::VehicleState s = offStart(lib);
     s.y3 += dy;

@@ -24,6 +24,7 @@ g2t_threaded_tests(test_runtime_search "LateralBound.SameBoundsForAnyThreadCount
 # Planners on several threads sharing one PlanningContext; label `threaded` (the CI's ThreadSanitizer
 # stage runs ctest -L threaded).
 add_executable(test_runtime_threaded test_threaded.cpp)
+target_include_directories(test_runtime_threaded PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # untimed.hpp
 target_link_libraries(test_runtime_threaded PRIVATE g2t_runtime g2t_runtime_testing g2t_warnings GTest::gtest
   GTest::gtest_main)
 gtest_discover_tests(test_runtime_threaded DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS threaded)

@@ -10,6 +10,7 @@
 #include "heuristic_table.hpp"
 #include "reference.hpp"
 #include "synthetic_library.hpp"
+#include "untimed.hpp"
 
 using namespace g2t::runtime;
 
@@ -88,7 +89,7 @@ void compareWithDijkstra(double res, int width, int blocks, unsigned seed, int s
   const OccupancyGrid grid = randomMap(width, width, res, blocks, seed);
   PlannerOptions base;
   base.checker_resolution_m = res;  // the collision check on the map's own cells (it is checker-aligned)
-  base.limits.max_time_s = 1e9;  // no wall-clock limit: exhaustive searches for unreachable goals, bounded by expansions
+  base = g2t::test::untimed(base);  // exhaustive searches for unreachable goals, bounded by expansions
   PlannerOptions eu_opt = base;
   eu_opt.use_lookup_table = false;
   Planner eu(sh.lib, eu_opt);
@@ -187,7 +188,7 @@ TEST(AStar, EnclosedGoalGivesNoPath) {
     cells[30 * 60 + i] = cells[50 * 60 + i] = cells[i * 60 + 30] = cells[i * 60 + 50] = 1;
   }
   const OccupancyGrid grid(60, 60, 0.5, 0, 0, cells);
-  PlannerOptions blind;
+  PlannerOptions blind = g2t::test::untimed();
   blind.informed.obstacle_distance = false;  // the search has to exhaust the reachable lattice
   Planner planner(sh.lib_lut, blind);
   const PlanResult r = planner.plan(grid, LatticeState{34, 40, 0, 1}, LatticeState{6, 10, 0, 1});
@@ -195,7 +196,7 @@ TEST(AStar, EnclosedGoalGivesNoPath) {
   EXPECT_GT(r.stats.expanded, 10u);
   EXPECT_LT(r.stats.expanded, r.stats.evaluated_edges);
   // The obstacle-distance bound proves it up front: the goal's vertex is cut off from the start's.
-  Planner informed(sh.lib_lut);
+  Planner informed(sh.lib_lut, g2t::test::untimed());
   const PlanResult q = informed.plan(grid, LatticeState{34, 40, 0, 1}, LatticeState{6, 10, 0, 1});
   EXPECT_EQ(q.status, PlanStatus::kNoPath);
   EXPECT_EQ(q.stats.expanded, 0u);
@@ -207,7 +208,7 @@ TEST(AStar, InvalidStartAndGoal) {
   std::vector<uint8_t> cells(40 * 40, 0);
   cells[20 * 40 + 23] = 1;  // under a rig at (10, 10) m heading 0 (trailer body)
   const OccupancyGrid grid(40, 40, 0.5, 0, 0, cells);
-  Planner planner(sh.lib);
+  Planner planner(sh.lib, g2t::test::untimed());
   EXPECT_EQ(planner.plan(grid, LatticeState{20, 20, 0, 1}, LatticeState{10, 30, 0, 1}).status,
             PlanStatus::kInvalidStart);
   EXPECT_EQ(planner.plan(grid, LatticeState{10, 30, 0, 1}, LatticeState{20, 20, 0, 1}).status,
@@ -220,7 +221,7 @@ TEST(AStar, InvalidStartAndGoal) {
 TEST(AStar, LimitsGiveLimitReached) {
   auto& sh = shared();
   const OccupancyGrid grid = randomMap(60, 60, 0.5, 0, 1);
-  PlannerOptions opt;
+  PlannerOptions opt = g2t::test::untimed();
   opt.use_lookup_table = false;
   opt.limits.max_expansions = 50;
   Planner planner(sh.lib, opt);
@@ -243,7 +244,7 @@ TEST(AStar, LimitsGiveLimitReached) {
 TEST(AStar, StartEqualsGoalAndSnapping) {
   auto& sh = shared();
   const OccupancyGrid grid = randomMap(60, 60, 0.5, 0, 1);
-  Planner planner(sh.lib);
+  Planner planner(sh.lib, g2t::test::untimed());
   const PlanResult same = planner.plan(grid, LatticeState{20, 20, 0, 1}, LatticeState{20, 20, 0, 1});
   EXPECT_EQ(same.status, PlanStatus::kFound);
   EXPECT_EQ(same.cost, 0.0);

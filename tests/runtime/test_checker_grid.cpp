@@ -10,6 +10,7 @@
 #include "g2t/runtime/planner.hpp"
 #include "reference.hpp"
 #include "synthetic_library.hpp"
+#include "untimed.hpp"
 
 using namespace g2t::runtime;
 
@@ -102,7 +103,7 @@ TEST(CheckerGrid, AlignedMapsAreUnchanged) {
 TEST(CheckerGrid, PlansOnOffsetFineMapsDoNotCollideOnTheMap) {
   const g2t::schema::Library lib = synth::makeSyntheticLibrary();
   const PlanningContext context(lib);
-  Planner planner(context);
+  Planner planner(context, g2t::test::untimed());
   int found = 0;
   for (const double res : {0.05, 0.1}) {
     const int n = static_cast<int>(30.0 / res);
@@ -140,7 +141,7 @@ TEST(CheckerGrid, MaxTimeBoundsThePreparationToo) {
   Planner planner(context, tight);
   const PlanResult r = planner.plan(grid, LatticeState{20, 20, 0, 1}, LatticeState{60, 20, 0, 1});
   EXPECT_EQ(r.status, PlanStatus::kLimitReached);
-  Planner patient(context);
+  Planner patient(context, g2t::test::untimed());
   EXPECT_EQ(patient.plan(grid, LatticeState{20, 20, 0, 1}, LatticeState{60, 20, 0, 1}).status, PlanStatus::kFound);
 }
 
@@ -161,7 +162,7 @@ TEST(SafetyMargin, ClearanceIsALowerBoundAndTheMarginKeepsItsDistance) {
   const OccupancyGrid grid(nx, ny, res, ox, oy, cells);
   const LatticeState start{12, 20, 0, 1}, goal{50, 20, 0, 1};
   for (const double margin : {0.0, 1.0}) {
-    PlannerOptions opt;
+    PlannerOptions opt = g2t::test::untimed();
     opt.footprint.margin_m = margin;
     Planner planner(lib, opt);
     const PlanResult r = planner.plan(grid, start, goal);
@@ -172,7 +173,7 @@ TEST(SafetyMargin, ClearanceIsALowerBoundAndTheMarginKeepsItsDistance) {
     EXPECT_GE(r.clearance_m, gap - (1.5 * std::sqrt(2.0) + 1.5) * c) << margin;
   }
   // A margin wider than the gap: the start itself is too close.
-  PlannerOptions wide;
+  PlannerOptions wide = g2t::test::untimed();
   wide.footprint.margin_m = gap + 0.3;
   EXPECT_EQ(Planner(lib, wide).plan(grid, start, goal).status, PlanStatus::kInvalidStart);
   wide.footprint.margin_m = -0.1;

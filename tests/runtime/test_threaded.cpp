@@ -12,6 +12,7 @@
 #include "g2t/runtime/planner_access.hpp"
 #include "heuristic_table.hpp"
 #include "synthetic_library.hpp"
+#include "untimed.hpp"
 
 using namespace g2t::runtime;
 
@@ -50,7 +51,7 @@ struct Shared {
   Shared() {
     // Maps of several resolutions and origin offsets (checker-aligned and derived checker grids).
     const struct { double res, ox, oy; } maps[] = {{0.25, 0, 0}, {0.5, 0, 0}, {0.1, 0.03, -0.07}, {0.2, 0.13, 0.05}};
-    Planner probe(context);
+    Planner probe(context, g2t::test::untimed());
     unsigned seed = 1;
     for (const auto& m : maps) {
       const OccupancyGrid grid = randomMap(30.0, m.res, m.ox, m.oy, 8, seed++);
@@ -92,7 +93,7 @@ void planConcurrently(int threads) {
   const std::size_t n = sh.scenarios.size();
   std::vector<PlanResult> reference(n);
   {
-    Planner single(sh.context);
+    Planner single(sh.context, g2t::test::untimed());
     for (std::size_t i = 0; i < n; ++i) reference[i] = single.plan(sh.scenarios[i].grid, sh.scenarios[i].start, sh.scenarios[i].goal);
   }
   int found = 0;
@@ -104,7 +105,7 @@ void planConcurrently(int threads) {
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) {
     pool.emplace_back([&, t] {
-      Planner planner(sh.context);
+      Planner planner(sh.context, g2t::test::untimed());
       for (std::size_t k = 0; k < 2 * n; ++k) {
         const std::size_t i = (k + static_cast<std::size_t>(t) * 3) % n;
         got[t][k] = planner.plan(sh.scenarios[i].grid, sh.scenarios[i].start, sh.scenarios[i].goal);
@@ -127,7 +128,7 @@ TEST(SharedContext, OwnsASharedLibraryAndOutlivesTheCallersCopy) {
   auto lib = std::make_shared<const g2t::schema::Library>(shared().lib);
   const PlanningContext owning(lib);
   lib.reset();  // the context keeps it alive
-  Planner a(owning), b(shared().context);
+  Planner a(owning, g2t::test::untimed()), b(shared().context, g2t::test::untimed());
   const PlanResult ra = a.plan(sc.grid, sc.start, sc.goal), rb = b.plan(sc.grid, sc.start, sc.goal);
   expectSame(ra, rb, 0);
   EXPECT_THROW(PlanningContext(std::shared_ptr<const g2t::schema::Library>()), std::invalid_argument);

@@ -3,6 +3,7 @@
 // off the lattice, on two threads sharing one PlanningContext, and prints each thread's status and cost.
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <thread>
 
 #include "g2t/runtime/library_loader.hpp"
@@ -16,9 +17,11 @@ int main(int argc, char** argv) {
     const g2t::runtime::OccupancyGrid grid(400, 400, 0.1, 0.05, -0.03, std::vector<uint8_t>(400 * 400, 0));
     const g2t::runtime::ContinuousState start{std::atof(argv[2]), std::atof(argv[3]), 0.0, 0.0};
     const g2t::runtime::ContinuousState goal{std::atof(argv[4]), std::atof(argv[5]), 0.0, 0.0};
+    g2t::runtime::SearchOptions untimed;  // the printed plans must not depend on the machine's load
+    untimed.limits.max_time_s = std::numeric_limits<double>::infinity();
     g2t::runtime::PlanResult results[2];
-    std::thread other([&] { results[1] = g2t::runtime::Planner(context).plan(grid, start, goal); });
-    results[0] = g2t::runtime::Planner(context).plan(grid, start, goal);
+    std::thread other([&] { results[1] = g2t::runtime::Planner(context, untimed).plan(grid, start, goal); });
+    results[0] = g2t::runtime::Planner(context, untimed).plan(grid, start, goal);
     other.join();
     for (const auto& r : results) std::printf("status %s cost %.6f\n", g2t::runtime::toString(r.status), r.cost);
   } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 // refined with the installed g2t::refine from its exact start state to its exact goal pose; prints the
 // refinement's status, the lattice and refined costs and the goal error.
 #include <cstdio>
+#include <limits>
 
 #include "g2t/io/map_loader.hpp"
 #include "g2t/io/scenario_loader.hpp"
@@ -15,7 +16,9 @@ int main(int argc, char** argv) {
     const g2t::schema::Library lib = g2t::runtime::loadLibrary(argv[1]);
     const g2t::io::Scenario sc = g2t::io::loadScenario(argv[2]);
     const g2t::runtime::OccupancyGrid grid = g2t::io::loadMap(sc.map_path);
-    g2t::runtime::Planner planner(lib);
+    g2t::runtime::PlannerOptions untimed;  // the printed plan must not depend on the machine's load
+    untimed.limits.max_time_s = std::numeric_limits<double>::infinity();
+    g2t::runtime::Planner planner(lib, untimed);
     g2t::refine::Refiner refiner(lib);
     const g2t::runtime::VehicleState start =
         g2t::runtime::equilibriumState(lib.vehicle.geometry, sc.start.x, sc.start.y, sc.start.heading, sc.start.steering);

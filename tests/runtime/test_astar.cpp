@@ -2,6 +2,7 @@
 // of every returned path, and the failure statuses.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "g2t/runtime/lookup_heuristic.hpp"
@@ -237,6 +238,12 @@ TEST(AStar, LimitsGiveLimitReached) {
   opt.limits.max_states = 8'000'000;
   Planner unlimited(sh.lib, opt);
   EXPECT_EQ(unlimited.plan(grid, LatticeState{15, 15, 0, 1}, LatticeState{45, 45, 8, 1}).status, PlanStatus::kFound);
+  // A budget beyond the clock's range is no deadline (it used to overflow into one in the past).
+  for (const double huge : {1e12, 1e300, std::numeric_limits<double>::infinity()}) {
+    opt.limits.max_time_s = huge;
+    EXPECT_EQ(Planner(sh.lib, opt).plan(grid, LatticeState{15, 15, 0, 1}, LatticeState{45, 45, 8, 1}).status,
+              PlanStatus::kFound) << huge;
+  }
   opt.limits.expansion_cache_mb = -1.0;
   EXPECT_THROW(Planner(sh.lib, opt), std::invalid_argument);
 }

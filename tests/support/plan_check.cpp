@@ -158,14 +158,29 @@ RigPose rigRate(const model::Geometry& g, const RigPose& p, double alpha, double
 }
 
 namespace {
-/// Cubic Hermite of alpha on stored interval i = [t_i, t_{i+1}] at time t.
-void hermite(const schema::Primitive& p, std::size_t i, double t, double& alpha, double& omega) {
-  const double t0 = p.t[i], t1 = p.t[i + 1], h = t1 - t0;
-  const double a0 = p.state(i, kAlpha), a1 = p.state(i + 1, kAlpha);
-  const double w0 = p.state(i, kOmega), w1 = p.state(i + 1, kOmega);
-  const double s = (t - t0) / h, s2 = s * s, s3 = s2 * s;
-  alpha = (2 * s3 - 3 * s2 + 1) * a0 + (s3 - 2 * s2 + s) * h * w0 + (-2 * s3 + 3 * s2) * a1 + (s3 - s2) * h * w1;
-  omega = ((6 * s2 - 6 * s) * a0 + (-6 * s2 + 6 * s) * a1) / h + (3 * s2 - 4 * s + 1) * w0 + (3 * s2 - 2 * s) * w1;
+/// u at time t by the library's documented profile (schema/README.md, "The steering profile between
+/// samples"): the quadratic through the samples 2k, 2k + 1, 2k + 2 of the Hermite-Simpson interval that holds
+/// stored interval i when the sample count is odd, else linear on [t_i, t_{i+1}].
+double controlOn(const schema::Primitive& p, std::size_t i, double t) {
+  const std::size_t n = p.t.size();
+  if (n % 2 == 1 && n >= 3) {
+    const std::size_t k = std::min(i - i % 2, n - 3);
+    const double t0 = p.t[k], t1 = p.t[k + 1], t2 = p.t[k + 2];
+    return p.u[k] * (t - t1) * (t - t2) / ((t0 - t1) * (t0 - t2)) + p.u[k + 1] * (t - t0) * (t - t2) / ((t1 - t0) * (t1 - t2)) +
+           p.u[k + 2] * (t - t0) * (t - t1) / ((t2 - t0) * (t2 - t1));
+  }
+  const double f = (t - p.t[i]) / (p.t[i + 1] - p.t[i]);
+  return p.u[i] + f * (p.u[i + 1] - p.u[i]);
+}
+
+/// alpha and omega at t on stored interval i: the stored sample i plus the integrals of u. The integrands
+/// (u, and (t - s) u(s)) are polynomials of degree <= 3 in s, so Simpson's rule is exact.
+void steeringOn(const schema::Primitive& p, std::size_t i, double t, double& alpha, double& omega) {
+  const double t0 = p.t[i], h = t - t0;
+  const double ua = controlOn(p, i, t0), um = controlOn(p, i, t0 + 0.5 * h), ub = controlOn(p, i, t);
+  const double a0 = p.state(i, kAlpha), w0 = p.state(i, kOmega);
+  omega = w0 + h / 6.0 * (ua + 4.0 * um + ub);
+  alpha = a0 + w0 * h + h / 6.0 * (h * ua + 4.0 * (0.5 * h) * um);
 }
 }  // namespace
 
@@ -174,7 +189,7 @@ void steeringAt(const schema::Primitive& p, double t, double& alpha, double& ome
   const auto it = std::upper_bound(p.t.begin(), p.t.end(), t);
   std::size_t i = it == p.t.begin() ? 0 : static_cast<std::size_t>(it - p.t.begin()) - 1;
   i = std::min(i, p.t.size() - 2);
-  hermite(p, i, t, alpha, omega);
+  steeringOn(p, i, t, alpha, omega);
 }
 
 RigPose resimulate(const model::Geometry& g, const schema::Primitive& p, const RigPose& from, double max_step_m,
@@ -195,7 +210,7 @@ RigPose resimulate(const model::Geometry& g, const schema::Primitive& p, const R
     const double h = dt / steps;
     auto alphaAt = [&](double t) {
       double a, w;
-      hermite(p, i, t, a, w);
+      steeringOn(p, i, t, a, w);
       return a;
     };
     const double t_begin = reversed ? p.t[i + 1] : p.t[i], dir = reversed ? -1.0 : 1.0;
@@ -331,7 +346,9 @@ PlanCheckReport checkPlan(const schema::Library& lib, const CheckGrid& grid, con
     checkEquilibrium(joints.back(), "joint");
   }
   std::vector<std::vector<FinePoint>> per(n);
-  auto resimulateOne = [&](std::size_t k, const RigPose& from, bool reversed) {
+  // m: the primitive's place in its run (1 = integrated from a lattice joint); the tolerances scale with it.
+  auto resimulateOne = [&](std::size_t k, const RigPose& from, bool reversed, std::size_t m) {
+    const double tol_scale = static_cast<double>(m);
     const schema::Primitive& p = lib.primitives[plan.primitives[k]];
     const double ox = joints[k].x * r, oy = joints[k].y * r;
     const RigPose end = resimulate(
@@ -343,7 +360,7 @@ PlanCheckReport checkPlan(const schema::Library& lib, const CheckGrid& grid, con
           const double ep = std::hypot(pose.x3 - stored.x3, pose.y3 - stored.y3), ea = poseAngleError(pose, stored);
           rep.max_sample_position_error_m = std::max(rep.max_sample_position_error_m, ep);
           rep.max_sample_angle_error_rad = std::max(rep.max_sample_angle_error_rad, ea);
-          if (ep > opt.sample_position_tol_m || ea > opt.sample_angle_tol_rad) {
+          if (ep > tol_scale * opt.sample_position_tol_m || ea > tol_scale * opt.sample_angle_tol_rad) {
             fail.add("resimulation", "primitive ", k, " (id ", plan.primitives[k], ") sample ", i, ": ", ep, " m / ", ea,
                      " rad from the stored state");
           }
@@ -356,7 +373,7 @@ PlanCheckReport checkPlan(const schema::Library& lib, const CheckGrid& grid, con
     const double ep = std::hypot(end.x3 - target.x3, end.y3 - target.y3), ea = poseAngleError(end, target);
     rep.max_joint_position_error_m = std::max(rep.max_joint_position_error_m, ep);
     rep.max_joint_angle_error_rad = std::max(rep.max_joint_angle_error_rad, ea);
-    if (ep > opt.joint_position_tol_m || ea > opt.joint_angle_tol_rad) {
+    if (ep > tol_scale * opt.joint_position_tol_m || ea > tol_scale * opt.joint_angle_tol_rad) {
       fail.add("joint", "primitive ", k, " (id ", plan.primitives[k], ", ", reversed ? "backward, re-simulated from its end" : "forward",
                "): the re-simulated rig reaches its ", reversed ? "start" : "end", " joint ", ep, " m / ", ea,
                " rad from the lattice state");
@@ -384,10 +401,10 @@ PlanCheckReport checkPlan(const schema::Library& lib, const CheckGrid& grid, con
     while (e + 1 < n && (lib.primitives[plan.primitives[e + 1]].direction == schema::Direction::kForward) == forward) ++e;
     if (forward) {
       RigPose x = latticePose(lat, joints[k].x, joints[k].y, joints[k].heading, joints[k].alpha);
-      for (std::size_t q = k; q <= e; ++q) x = resimulateOne(q, x, false);
+      for (std::size_t q = k; q <= e; ++q) x = resimulateOne(q, x, false, q - k + 1);
     } else {
       RigPose x = latticePose(lat, joints[e + 1].x, joints[e + 1].y, joints[e + 1].heading, joints[e + 1].alpha);
-      for (std::size_t q = e + 1; q-- > k;) x = resimulateOne(q, x, true);
+      for (std::size_t q = e + 1; q-- > k;) x = resimulateOne(q, x, true, e + 1 - q);
     }
     k = e + 1;
   }

@@ -20,9 +20,12 @@
 ///     joint through all of its primitives; a backward run from its last joint in reversed time, its
 ///     stable direction (backward driving is unstable, paper Section II: open-loop, a 2 mm error grows to
 ///     over a metre within four backward primitives; Theorem 1 makes the reversed run a forward motion).
-///     The re-simulated configuration must stay within sample_position_tol_m / sample_angle_tol_rad of
-///     every stored sample (placed at the primitive's lattice start) and reach every joint and the
-///     goal (position, theta3, beta3e, beta2e) within joint_position_tol_m / joint_angle_tol_rad; each
+///     The re-simulated configuration must stay within m x sample_position_tol_m / sample_angle_tol_rad
+///     of every stored sample (placed at the primitive's lattice start) and reach every joint and the
+///     goal (position, theta3, beta3e, beta2e) within m x joint_position_tol_m / joint_angle_tol_rad,
+///     m = 1, 2, ... the primitive's place in its run: the factory accepts each primitive within the
+///     tolerance from its own start, and the open-loop drift of a run adds up (in the stable direction
+///     in which runs are integrated it is not amplified); each
 ///     primitive's stored length_m must match the re-simulated trailer path length within length_rel_tol,
 ///     its alpha must start and end at its joints' alpha_e.
 ///  3. Bounds of eq. (4): |beta3| <= beta3_max, |beta2| <= beta2_max (re-simulated, every step),
@@ -88,8 +91,9 @@ struct PlanUnderTest {
 
 /// Tolerances. The defaults are tight against what a factory library achieves: the factory accepts a
 /// primitive whose own RK4 re-integration (of the control u) ends within 1e-3 m / 1e-3 rad of its target;
-/// this re-simulation (of the steering profile, whole runs without reset) must stay within 1e-3 of every
-/// stored sample and joint. Measured on the e2e library's plans: worst 9e-5 m / 3e-4 rad.
+/// this re-simulation (of the steering profile, whole runs without reset) must stay within m x 1e-3 of
+/// every stored sample and joint of a run's m-th primitive. Measured on the e2e library's plans: worst
+/// 9e-5 m / 3e-4 rad; on the paper library's plans, a forward run of 6 primitives drifts 2.0 mm.
 struct PlanCheckOptions {
   double max_integration_step_m = 2e-3;  ///< RK4 step bound, m of truck travel (the factory's is 1e-3
                                          ///< on the control; this one is on the steering profile)
@@ -143,8 +147,9 @@ struct RigPose {
 /// Eq. (1): d/dt of (x3, y3, theta3, beta3, beta2) at steering angle alpha and speed v (+-1).
 RigPose rigRate(const model::Geometry& g, const RigPose& p, double alpha, double v);
 
-/// The steering profile of a stored primitive at time t in [0, T]: cubic Hermite through the stored
-/// (t, alpha, omega) samples. Outputs alpha and its derivative omega.
+/// The steering profile of a stored primitive at time t in [0, T], as schema/README.md documents it ("The
+/// steering profile between samples"): u quadratic on each Hermite-Simpson interval (linear for an even
+/// sample count), alpha and omega its integrals from the stored sample. Outputs alpha and omega.
 void steeringAt(const schema::Primitive& p, double t, double& alpha, double& omega);
 
 /// Re-simulates one primitive with eq. (1) driven by its own steering profile (steeringAt), RK4 with steps

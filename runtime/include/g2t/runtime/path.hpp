@@ -3,7 +3,8 @@
 /// Turns a sequence of lattice primitives into a densely sampled path in the world frame: each stored
 /// primitive trajectory is translated to its start lattice position (x * r, y * r) and appended;
 /// samples farther apart than max_spacing_m (trailer axle) are filled in by linear interpolation of
-/// (x3, y3, theta3, beta3, beta2, alpha) - the same interpolation the collision checker covers.
+/// (x3, y3, theta3, beta3, beta2) - the same interpolation the collision checker covers - and alpha from
+/// the library's steering profile between samples (schema/README.md), so it can serve as feed-forward.
 ///
 /// Units: m, rad. theta3 is kept continuous (unwrapped) along the path. s_m is the accumulated trailer
 /// rear-axle arc length (sum of sample-to-sample distances), non-decreasing in both directions.

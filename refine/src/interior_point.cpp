@@ -153,8 +153,8 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
   Slacks sl = slacks(x, s);
   VectorXd zl = VectorXd::Zero(s.n), zu = VectorXd::Zero(s.n);
   for (int i = 0; i < s.n; ++i) {
-    if (std::isfinite(s.xl[i])) zl[i] = mu / sl.sl[i];
-    if (std::isfinite(s.xu[i])) zu[i] = mu / sl.su[i];
+    if (std::isfinite(s.xl[i])) zl[i] = std::min(o.bound_mult_init_max, mu / sl.sl[i]);
+    if (std::isfinite(s.xu[i])) zu[i] = std::min(o.bound_mult_init_max, mu / sl.su[i]);
   }
   VectorXd g(s.n), c(s.m), c_trial(s.m);
   std::vector<double> jac(s.jac_row.size()), hess(s.hess_row.size());

@@ -38,16 +38,24 @@ class NlpProblem {
 
 struct IpmOptions {
   int max_iterations = 150;
-  double tol_primal = 1e-9;    ///< ||c||_inf at convergence
+  // The refined path is re-simulated, shot onto the goal and checked afterwards (refiner.cpp), so the
+  // solver needs a nearly optimal, nearly feasible point, not 1e-9: primal 1e-6 and a barrier floor of
+  // tol_compl / 10 = 1e-4 save ~20 % of the iterations against 1e-9 / 1e-6 at the same refined cost
+  // (measured figures: bench/README.md).
+  double tol_primal = 1e-6;    ///< ||c||_inf at convergence
   double tol_dual = 1e-4;      ///< scaled ||grad L||_inf at convergence
-  double tol_compl = 1e-6;     ///< complementarity at convergence
+  double tol_compl = 1e-3;     ///< complementarity at convergence; the barrier's floor is a tenth of it
   double mu_init = 1e-2;       ///< initial barrier (warm starts start close to a solution)
   double bound_push = 1e-3;    ///< initial point pushed this far (relative) inside its bounds
-  int max_rescues = 5;
+  /// Initial bound multipliers z = min(mu_init / slack, this): a warm start puts many variables within
+  /// bound_push of a bound that is not active at the solution (clamped u, steering), and mu / slack would
+  /// give them multipliers up to 10 that take several short dual steps to release.
+  double bound_mult_init_max = 1.0;
+  int max_rescues = 5;         ///< line-search failures answered by a short step and a filter reset
   double acceptable_dual = 1e-2;   ///< acceptable level: scaled ||grad L||_inf
-  double acceptable_compl = 1e-4;  ///< acceptable level: complementarity
-  int acceptable_iterations = 3;
-  bool trace = false;              ///< one line per iteration on stderr (development)   ///< consecutive iterations at the acceptable level that end the solve         ///< line-search failures answered by a short step and a filter reset
+  double acceptable_compl = 1e-3;  ///< acceptable level: complementarity
+  int acceptable_iterations = 3;   ///< consecutive iterations at the acceptable level that end the solve
+  bool trace = false;              ///< one line per iteration on stderr (development)
 };
 
 enum class IpmStatus { kConverged, kAcceptable, kIterationLimit, kLineSearchFailed, kFactorisationFailed, kNotFinite };

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "g2t/model/integrate.hpp"
 #include "g2t/model/kinematics.hpp"
 
 namespace g2t::refine::detail {
@@ -42,6 +44,15 @@ void integrateInterval(const model::Geometry& g, const Vec7& x0, const ShootingP
     (*B)[i] = x[i].derivatives()[7];
   }
 }
+/// One interval without sensitivities (the same RK4 steps as the refiner's final re-simulation).
+Vec7 integrateValue(const model::Geometry& g, const Vec7& x0, const ShootingPiece& p, double substep) {
+  const int n = std::max(1, static_cast<int>(std::ceil(p.duration_m / substep)));
+  const double h = p.duration_m / n;
+  const double u = p.u;
+  model::State<double> x = x0;
+  for (int s = 0; s < n; ++s) x = model::rk4Step(g, x, s * h, h, p.direction, [u](double) { return u; });
+  return x;
+}
 }  // namespace
 
 int correctByShooting(const model::Geometry& g, const std::array<double, 7>& start, const std::array<double, 7>& goal,
@@ -54,33 +65,57 @@ int correctByShooting(const model::Geometry& g, const std::array<double, 7>& sta
   const int rows = 7 + static_cast<int>(switch_at.size());
   std::vector<Mat7> A(N);
   std::vector<Vec7> B(N);
+  Eigen::MatrixXd J;
+  Eigen::LDLT<Eigen::MatrixXd> JJt;
+  // Chord iterations: the Jacobian is computed (by AD, ~8x the cost of a plain integration) at the first
+  // point and again only when a step reduced the residual by less than 10x; the other steps integrate
+  // values only. The corrections are small (the collocation's truncation error), so one Jacobian usually
+  // serves every step.
+  bool fresh = true;
+  double last = std::numeric_limits<double>::infinity();
   int steps = 0;
   for (;; ++steps) {
-    Vec7 x = Eigen::Map<const Vec7>(start.data());
-    Eigen::VectorXd r(rows);
-    int sw = 0;
-    for (int k = 0; k < N; ++k) {
-      Vec7 x1;
-      integrateInterval(g, x, pieces[k], substep_m, &x1, &A[k], &B[k]);
-      x = x1;
-      if (pieces[k].switch_after) r[7 + sw++] = x[6];
-    }
-    for (int i = 0; i < 7; ++i) r[i] = x[i] - goal[i];
-    r[2] = std::remainder(r[2], 2 * M_PI);
+    auto residualAt = [&](bool sensitivities) {
+      Vec7 x = Eigen::Map<const Vec7>(start.data());
+      Eigen::VectorXd r(rows);
+      int sw = 0;
+      for (int k = 0; k < N; ++k) {
+        if (sensitivities) {
+          Vec7 x1;
+          integrateInterval(g, x, pieces[k], substep_m, &x1, &A[k], &B[k]);
+          x = x1;
+        } else {
+          x = integrateValue(g, x, pieces[k], substep_m);
+        }
+        if (pieces[k].switch_after) r[7 + sw++] = x[6];
+      }
+      for (int i = 0; i < 7; ++i) r[i] = x[i] - goal[i];
+      r[2] = std::remainder(r[2], 2 * M_PI);
+      return r;
+    };
+    Eigen::VectorXd r = residualAt(fresh);
     *residual = r.lpNorm<Eigen::Infinity>();
     if (*residual <= tolerance || steps >= max_steps) break;
-    // Jacobian of r w.r.t. u: end rows by the backward product of the interval sensitivities; omega at a
-    // switch is linear in u (omega' = u): d omega / d u_k = duration_k for the pieces before it.
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(rows, N);
-    Mat7 P = Mat7::Identity();
-    for (int k = N - 1; k >= 0; --k) {
-      J.block<7, 1>(0, k) = P * B[k];
-      P = P * A[k];
+    if (!fresh && *residual > 0.1 * last) {  // the chord step was slow: a new Jacobian at this point
+      fresh = true;
+      r = residualAt(true);
     }
-    for (std::size_t s = 0; s < switch_at.size(); ++s)
-      for (int k = 0; k <= switch_at[s]; ++k) J(7 + static_cast<int>(s), k) = pieces[k].duration_m;
-    const Eigen::VectorXd lambda = (J * J.transpose()).ldlt().solve(r);
-    const Eigen::VectorXd du = -J.transpose() * lambda;
+    last = *residual;
+    if (fresh) {
+      // Jacobian of r w.r.t. u: end rows by the backward product of the interval sensitivities; omega at
+      // a switch is linear in u (omega' = u): d omega / d u_k = duration_k for the pieces before it.
+      J = Eigen::MatrixXd::Zero(rows, N);
+      Mat7 P = Mat7::Identity();
+      for (int k = N - 1; k >= 0; --k) {
+        J.block<7, 1>(0, k) = P * B[k];
+        P = P * A[k];
+      }
+      for (std::size_t s = 0; s < switch_at.size(); ++s)
+        for (int k = 0; k <= switch_at[s]; ++k) J(7 + static_cast<int>(s), k) = pieces[k].duration_m;
+      JJt.compute(J * J.transpose());
+      fresh = false;
+    }
+    const Eigen::VectorXd du = -J.transpose() * JJt.solve(r);
     if (!du.allFinite()) break;
     for (int k = 0; k < N; ++k) pieces[k].u += du[k];
   }

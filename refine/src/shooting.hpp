@@ -4,7 +4,8 @@
 /// piecewise-constant steering accelerations u_k are re-integrated with RK4 from the start and corrected
 /// by Gauss-Newton (minimum-norm steps) until the end state meets the goal and omega stays 0 at every
 /// switch. Backward driving is unstable, so the collocation's small truncation error grows along a
-/// reversing segment; this step removes it. Sensitivities by forward-mode AD through RK4.
+/// reversing segment; this step removes it. Sensitivities by forward-mode AD through RK4,
+/// recomputed only when a chord step (old Jacobian) reduced the residual by less than 10x.
 
 #include <array>
 #include <vector>
@@ -20,7 +21,7 @@ struct ShootingPiece {
   bool switch_after = false;  ///< omega must be 0 at its end (a change of direction follows)
 };
 
-/// Corrects `pieces[].u` in place. Returns the number of Gauss-Newton steps taken; `residual` gets the
+/// Corrects `pieces[].u` in place. Returns the number of (chord) Gauss-Newton steps taken; `residual` gets the
 /// final largest end error (m or rad) including omega at the switches.
 int correctByShooting(const model::Geometry& g, const std::array<double, 7>& start, const std::array<double, 7>& goal,
                       double substep_m, int max_steps, double tolerance, std::vector<ShootingPiece>& pieces,

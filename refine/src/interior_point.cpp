@@ -13,6 +13,7 @@ const char* toString(IpmStatus s) {
     case IpmStatus::kConverged: return "converged";
     case IpmStatus::kAcceptable: return "converged to the acceptable level";
     case IpmStatus::kIterationLimit: return "iteration limit";
+    case IpmStatus::kStalled: return "no progress towards feasibility (stalled)";
     case IpmStatus::kLineSearchFailed: return "line search failed";
     case IpmStatus::kFactorisationFailed: return "KKT factorisation failed";
     case IpmStatus::kNotFinite: return "non-finite values";
@@ -159,6 +160,8 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
   VectorXd g(s.n), c(s.m), c_trial(s.m);
   std::vector<double> jac(s.jac_row.size()), hess(s.hess_row.size());
   int rescues = 0, acceptable_run = 0;
+  double best_primal = kInf;  // smallest ||c||_inf so far (updated when it halves) and its iteration
+  int best_primal_it = 0;
   bool dw_needed = false;
   double dw_last = 0.0, theta_max = 0.0, theta_min = 0.0;
   std::vector<std::pair<double, double>> filter;  // (theta, phi) pairs, reset when mu changes
@@ -207,6 +210,14 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     }
     if (it >= o.max_iterations) {
       res.status = IpmStatus::kIterationLimit;
+      break;
+    }
+    if (res.primal_inf < 0.5 * best_primal) {
+      best_primal = res.primal_inf;
+      best_primal_it = it;
+    }
+    if (o.stall_iterations > 0 && it - best_primal_it >= o.stall_iterations && best_primal > o.stall_primal) {
+      res.status = IpmStatus::kStalled;
       break;
     }
     // Barrier update (possibly several times when the barrier problem is already solved).

@@ -55,10 +55,17 @@ struct IpmOptions {
   double acceptable_dual = 1e-2;   ///< acceptable level: scaled ||grad L||_inf
   double acceptable_compl = 1e-3;  ///< acceptable level: complementarity
   int acceptable_iterations = 3;   ///< consecutive iterations at the acceptable level that end the solve
+  /// Stall detector: the solve ends (kStalled) when the smallest ||c||_inf so far has not halved within
+  /// this many iterations while it is above stall_primal. A warm start that converges is feasible to
+  /// ~1e-6 within ~20 iterations; one that creeps (tiny steps cut by the bounds, a large Hessian
+  /// regularisation) used to run to the iteration limit, and the refiner's next attempt or lattice
+  /// candidate then starts that much later. 0 disables it.
+  int stall_iterations = 25;
+  double stall_primal = 1e-4;
   bool trace = false;              ///< one line per iteration on stderr (development)
 };
 
-enum class IpmStatus { kConverged, kAcceptable, kIterationLimit, kLineSearchFailed, kFactorisationFailed, kNotFinite };
+enum class IpmStatus { kConverged, kAcceptable, kIterationLimit, kStalled, kLineSearchFailed, kFactorisationFailed, kNotFinite };
 const char* toString(IpmStatus s);
 
 struct IpmResult {

@@ -344,6 +344,7 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
                       attempt == 0 ? options_.trust_region_m : 2.0 * options_.trust_region_m, res)) {
         return finish();
       }
+      if (options_.trace) std::fprintf(stderr, "attempt %d failed: %s\n", attempt, res.reason.c_str());
       if (attempt == 0 && res.reason.find("collides") != std::string::npos) break;
     }
     return finish();

@@ -4,10 +4,13 @@
 // default 1): the start moved by +-0.5 m in x and y, +-0.2 rad in heading, its steering by +-0.1 rad and
 // beta3, beta2 by +-0.1 rad off the equilibrium of that steering; the goal unchanged.
 // Prints per scenario and overall: success rate, refinement wall and CPU time median / p95, iterations median,
-// cost change against the lattice plan (median), goal errors (max), and one line per failure.
+// cost change against the lattice plan (median), goal errors (max), and one line per failure. Then, per
+// paper scenario (variant 0, planned G2T_REFINE_PAPER_REPEATS times, default 5): the CPU medians of lattice
+// search and of refinement and their sum, beside the paper's lattice planning times (76 / 39 / 161 ms).
 //   bench_refine [--csv FILE]
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -29,6 +32,12 @@ using namespace g2t;
 double envNumber(const char* name, double fallback) {
   const char* v = std::getenv(name);
   return v && *v ? std::atof(v) : fallback;
+}
+
+double threadCpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
 }
 
 double quantile(std::vector<double> v, double q) {
@@ -71,6 +80,15 @@ int main(int argc, char** argv) {
   ro.trace = envNumber("G2T_REFINE_TRACE", 0) != 0;
   refine::Refiner refiner(lib, ro);
   std::vector<Row> rows;
+  struct PaperRow {
+    std::string scenario;
+    double paper_ms = 0;
+    std::vector<double> search_cpu, refine_cpu, total_cpu;
+    std::string status;
+  };
+  std::vector<PaperRow> paper_rows;
+  const int paper_repeats = std::max(1, static_cast<int>(envNumber("G2T_REFINE_PAPER_REPEATS", 5)));
+  const double paper_ms[3] = {76.0, 39.0, 161.0};  // the paper's planning times (Section V)
   const std::string dir = std::string(G2T_SOURCE_DIR) + "/configs/scenarios/";
   const char* only = std::getenv("G2T_REFINE_SCENARIO");
   const int only_variant = static_cast<int>(envNumber("G2T_REFINE_VARIANT", -1));  // one variant only (diagnosis)
@@ -97,6 +115,21 @@ int main(int argc, char** argv) {
         s.beta2 = e.beta2e + 0.1 * U(rng);
       }
       if (only_variant >= 0 && v != only_variant) continue;
+      if (v == 0) {  // the paper scenario itself: lattice search + refinement, CPU, repeated
+        PaperRow pr;
+        pr.scenario = name;
+        pr.paper_ms = paper_ms[scenario_index];
+        for (int rep = 0; rep < paper_repeats; ++rep) {
+          const double c0 = threadCpuMs();
+          const refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, grid, s, goal);
+          const double total = threadCpuMs() - c0;
+          pr.status = p.status == "found" ? refine::toString(p.refinement.status) : p.status;
+          pr.total_cpu.push_back(total);
+          pr.refine_cpu.push_back(p.refinement.cpu_ms);
+          pr.search_cpu.push_back(total - p.refinement.cpu_ms);
+        }
+        paper_rows.push_back(pr);
+      }
       const auto t0 = std::chrono::steady_clock::now();
       refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, grid, s, goal);
       for (int rep = 1; rep < repeats && p.status == "found"; ++rep) {  // median of repeated refinements
@@ -146,6 +179,12 @@ int main(int argc, char** argv) {
   };
   for (const char* name : {"open_area", "reverse_parking", "parking_lot"}) summary(name);
   summary("");
+  for (const PaperRow& pr : paper_rows) {
+    const double total = quantile(pr.total_cpu, 0.5);
+    std::printf("paper %-16s %s  lattice search + refinement cpu ms median of %d: search %6.1f + refine %6.1f = %6.1f  (paper's lattice planner %3.0f ms: %.2fx)\n",
+                pr.scenario.c_str(), pr.status.c_str(), paper_repeats, quantile(pr.search_cpu, 0.5), quantile(pr.refine_cpu, 0.5), total,
+                pr.paper_ms, total / pr.paper_ms);
+  }
   if (!csv.empty()) {
     std::ofstream f(csv);
     f << "scenario,variant,status,time_ms,cpu_ms,plan_refine_ms,iterations,lattice_cost,refined_cost,goal_error_m,goal_error_rad,reason\n";

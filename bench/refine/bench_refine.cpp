@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
   refine::RefineOptions ro;
   ro.step_m = envNumber("G2T_REFINE_STEP", ro.step_m);
   ro.trust_region_m = envNumber("G2T_REFINE_TRUST", ro.trust_region_m);
+  ro.steering_backoff_rad = envNumber("G2T_REFINE_STEERING_BACKOFF", ro.steering_backoff_rad);
   ro.max_iterations = static_cast<int>(envNumber("G2T_REFINE_MAX_ITERATIONS", ro.max_iterations));
   ro.lattice_candidates = static_cast<int>(envNumber("G2T_REFINE_CANDIDATES", ro.lattice_candidates));
   ro.trace = envNumber("G2T_REFINE_TRACE", 0) != 0;

@@ -67,41 +67,37 @@ int correctByShooting(const model::Geometry& g, const std::array<double, 7>& sta
   std::vector<Vec7> B(N);
   Eigen::MatrixXd J;
   Eigen::LDLT<Eigen::MatrixXd> JJt;
-  // Chord iterations: the Jacobian is computed (by AD, ~8x the cost of a plain integration) at the first
-  // point and again only when a step reduced the residual by less than 10x; the other steps integrate
-  // values only. The corrections are small (the collocation's truncation error), so one Jacobian usually
-  // serves every step.
-  bool fresh = true;
+  // Chord iterations: the residual is always re-integrated with the given substep (the same RK4 steps as
+  // the refiner's final re-simulation); the Jacobian (forward AD, ~8x the cost of a plain integration) is
+  // computed at the first point and again only after a step that reduced the residual by less than 10x,
+  // with substeps kSensitivityStride times longer (its O(h^4) error only slows the chord steps slightly).
+  // The corrections are small (the collocation's truncation error), so one Jacobian usually serves every
+  // step.
+  constexpr double kSensitivityStride = 3.0;
+  bool have_jacobian = false;
   double last = std::numeric_limits<double>::infinity();
   int steps = 0;
   for (;; ++steps) {
-    auto residualAt = [&](bool sensitivities) {
+    Eigen::VectorXd r(rows);
+    {
       Vec7 x = Eigen::Map<const Vec7>(start.data());
-      Eigen::VectorXd r(rows);
       int sw = 0;
       for (int k = 0; k < N; ++k) {
-        if (sensitivities) {
-          Vec7 x1;
-          integrateInterval(g, x, pieces[k], substep_m, &x1, &A[k], &B[k]);
-          x = x1;
-        } else {
-          x = integrateValue(g, x, pieces[k], substep_m);
-        }
+        x = integrateValue(g, x, pieces[k], substep_m);
         if (pieces[k].switch_after) r[7 + sw++] = x[6];
       }
       for (int i = 0; i < 7; ++i) r[i] = x[i] - goal[i];
       r[2] = std::remainder(r[2], 2 * M_PI);
-      return r;
-    };
-    Eigen::VectorXd r = residualAt(fresh);
+    }
     *residual = r.lpNorm<Eigen::Infinity>();
     if (*residual <= tolerance || steps >= max_steps) break;
-    if (!fresh && *residual > 0.1 * last) {  // the chord step was slow: a new Jacobian at this point
-      fresh = true;
-      r = residualAt(true);
-    }
-    last = *residual;
-    if (fresh) {
+    if (!have_jacobian || *residual > 0.1 * last) {
+      Vec7 x = Eigen::Map<const Vec7>(start.data());
+      for (int k = 0; k < N; ++k) {
+        Vec7 x1;
+        integrateInterval(g, x, pieces[k], kSensitivityStride * substep_m, &x1, &A[k], &B[k]);
+        x = x1;
+      }
       // Jacobian of r w.r.t. u: end rows by the backward product of the interval sensitivities; omega at
       // a switch is linear in u (omega' = u): d omega / d u_k = duration_k for the pieces before it.
       J = Eigen::MatrixXd::Zero(rows, N);
@@ -113,8 +109,9 @@ int correctByShooting(const model::Geometry& g, const std::array<double, 7>& sta
       for (std::size_t s = 0; s < switch_at.size(); ++s)
         for (int k = 0; k <= switch_at[s]; ++k) J(7 + static_cast<int>(s), k) = pieces[k].duration_m;
       JJt.compute(J * J.transpose());
-      fresh = false;
+      have_jacobian = true;
     }
+    last = *residual;
     const Eigen::VectorXd du = -J.transpose() * JJt.solve(r);
     if (!du.allFinite()) break;
     for (int k = 0; k < N; ++k) pieces[k].u += du[k];

@@ -57,15 +57,24 @@ OccupancyRows::OccupancyRows(const runtime::OccupancyGrid& grid) : grid_(&grid),
     r[0] = 0;
     for (int ix = 0; ix < w_; ++ix) r[ix + 1] = r[ix] + (c[ix] != 0 ? 1u : 0u);
   }
+  const std::size_t W = static_cast<std::size_t>(w_) + 1;
+  area_.assign((static_cast<std::size_t>(h_) + 1) * W, 0u);
+  for (int iy = 0; iy < h_; ++iy) {
+    const uint32_t* r = prefix_.data() + static_cast<std::size_t>(iy) * W;
+    for (std::size_t ix = 0; ix < W; ++ix) area_[(iy + 1) * W + ix] = area_[iy * W + ix] + r[ix];
+  }
 }
 
 bool quadFree(const Quad& quad, const OccupancyRows& rows) {
   const runtime::OccupancyGrid& grid = rows.grid();
   const Quad q = shrink(quad, kEps);
-  double ymin = INFINITY, ymax = -INFINITY;
-  for (const auto& p : q) ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
+  double xlo = INFINITY, xhi = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  for (const auto& p : q) xlo = std::min(xlo, p.x), xhi = std::max(xhi, p.x), ymin = std::min(ymin, p.y), ymax = std::max(ymax, p.y);
   const double r = grid.resolution(), oy = grid.originY();
   const int iy0 = grid.cellY(ymin), iy1 = grid.cellY(ymax);
+  // The cells of the bounding box contain every cell the polygon overlaps: when none is occupied (or
+  // outside), the polygon is free - one lookup; else the exact test row by row.
+  if (!rows.anyOccupied(grid.cellX(xlo), iy0, grid.cellX(xhi), iy1)) return true;
   for (int iy = iy0; iy <= iy1; ++iy) {
     const double y0 = std::max(ymin, oy + iy * r), y1 = std::min(ymax, oy + (iy + 1) * r);
     double xmin, xmax;

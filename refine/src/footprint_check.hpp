@@ -5,7 +5,8 @@
 /// semantics: unknown and outside count as occupied). Cells are closed squares; overlaps thinner than
 /// 1e-9 m are ignored. Also the safe boxes of the corridor constraints. Pure functions, thread-safe.
 /// The tests run on OccupancyRows, the grid with per-row prefix counts of its occupied cells, so that a
-/// polygon costs one lookup per grid row it covers rather than one per cell.
+/// polygon costs one lookup per grid row it covers rather than one per cell, and with a summed-area
+/// table, so that a polygon whose bounding cells are all free costs one lookup.
 
 #include <array>
 #include <cstdint>
@@ -18,8 +19,9 @@ namespace g2t::refine::detail {
 
 using Quad = std::array<model::Point<double>, 4>;
 
-/// The grid with, per row, the number of occupied cells left of every column (4 bytes per cell, built in
-/// one pass). Keeps a reference to the grid, which must outlive it.
+/// The grid with, per row, the number of occupied cells left of every column, and the summed-area table
+/// of the occupied cells (8 bytes per cell together, built in one pass). Keeps a reference to the grid,
+/// which must outlive it.
 class OccupancyRows {
  public:
   explicit OccupancyRows(const runtime::OccupancyGrid& grid);
@@ -30,11 +32,18 @@ class OccupancyRows {
     const uint32_t* r = prefix_.data() + static_cast<std::size_t>(iy) * (w_ + 1);
     return r[ix1 + 1] != r[ix0];
   }
+  /// True when a cell of columns ix0..ix1 and rows iy0..iy1 is occupied or outside the grid.
+  bool anyOccupied(int ix0, int iy0, int ix1, int iy1) const {
+    if (iy0 < 0 || iy1 >= h_ || ix0 < 0 || ix1 >= w_) return true;
+    const std::size_t W = static_cast<std::size_t>(w_) + 1;
+    return area_[(iy1 + 1) * W + ix1 + 1] + area_[iy0 * W + ix0] != area_[iy0 * W + ix1 + 1] + area_[(iy1 + 1) * W + ix0];
+  }
 
  private:
   const runtime::OccupancyGrid* grid_;
   int w_ = 0, h_ = 0;
   std::vector<uint32_t> prefix_;
+  std::vector<uint32_t> area_;  ///< (h + 1) x (w + 1): occupied cells in rows < iy, columns < ix
 };
 
 /// True when the convex quadrilateral overlaps no occupied or outside cell.

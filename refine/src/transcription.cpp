@@ -291,6 +291,18 @@ void Transcription::hessian(const VectorXd& x, const VectorXd& y, std::vector<do
   using J3 = Jet<3>;
   std::size_t q_ = 0;
   const model::Geometry& g = d_.vehicle.geometry;
+  auto jetsAt = [&](int o, NodeJets* out) {
+    J4 z[4];
+    for (int a = 0; a < 4; ++a) z[a] = J4::variable(x[o + 2 + a], a);
+    model::Pose<J4> p;
+    p << J4(0.0), J4(0.0), z[0], z[1], z[2];
+    const model::Pose<J4> f = model::poseRate<J4>(g, p, z[3], 1.0);
+    for (int i = 0; i < 5; ++i) out->f[i] = f(i);
+    out->speed = trailerSpeedSigned<J4>(g, z[1], z[2], z[3]);
+  };
+  node_jets_.resize(N_ + 1);
+  for (int n = 0; n <= N_; ++n) jetsAt(15 * n, &node_jets_[n]);
+  NodeJets mid;
   for (int k = 0; k < N_; ++k) {
     const Segment& sg = d_.segments[seg_of_[k]];
     const int rc = 7 + 14 * k, rm = rc + 7;
@@ -305,14 +317,13 @@ void Transcription::hessian(const VectorXd& x, const VectorXd& y, std::vector<do
       // psi = h (q(theta3, beta3, beta2, alpha) + w5 omega + w6 u + c w_omega omega^2) + [mid] h w_u u^2 with
       // q = sum_{i<5} w_i F_i + c factor speed: only q is nonlinear, its jet has four variables.
       const int o = P == 0 ? 15 * k : P == 1 ? 15 * k + 7 : 15 * (k + 1);
-      J4 z[4];
-      for (int a = 0; a < 4; ++a) z[a] = J4::variable(x[o + 2 + a], a);
-      model::Pose<J4> p;
-      p << J4(0.0), J4(0.0), z[0], z[1], z[2];
-      const model::Pose<J4> F = model::poseRate<J4>(g, p, z[3], sg.v);
-      J4 q = (kSimpson[P] * sg.factor) * trailerSpeedSigned<J4>(g, z[1], z[2], z[3]);
-      for (int i = 2; i < 5; ++i) q = q + w[P][i] * F(i);
-      q = q + w[P][0] * F(0) + w[P][1] * F(1);
+      if (P == 1) jetsAt(o, &mid);
+      const NodeJets& J = P == 0 ? node_jets_[k] : P == 1 ? mid : node_jets_[k + 1];
+      J4 F[5];
+      for (int i = 0; i < 5; ++i) F[i] = sg.v * J.f[i];
+      J4 q = (kSimpson[P] * sg.factor) * J.speed;
+      for (int i = 2; i < 5; ++i) q = q + w[P][i] * F[i];
+      q = q + w[P][0] * F[0] + w[P][1] * F[1];
       const double c = kSimpson[P], omega = x[o + 6], wu = P == 1 ? d_.w_u : 0.0;
       double Hm[7][7] = {};
       for (int a = 0; a < 4; ++a) {

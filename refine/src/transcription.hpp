@@ -18,6 +18,7 @@
 
 #include "g2t/model/vehicle.hpp"
 #include "interior_point.hpp"
+#include "jet.hpp"
 
 namespace g2t::refine::detail {
 
@@ -82,6 +83,13 @@ class Transcription : public NlpProblem {
   std::vector<int> seg_of_;
   std::vector<int> switch_nodes_;
   std::vector<std::vector<int>> corners_at_;  ///< corner rows per point
+  /// hessian(): per node, the second-order jets in (theta3, beta3, beta2, alpha) of the pose rate for
+  /// v = 1 and of the trailer speed (a node is shared by two intervals; F = v f exactly for v = +-1).
+  struct NodeJets {
+    std::array<Jet<4>, 5> f;
+    Jet<4> speed{0.0};
+  };
+  std::vector<NodeJets> node_jets_;
   int corner_row0_ = 0;
   NlpStructure s_;
 };

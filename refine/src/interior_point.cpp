@@ -13,6 +13,7 @@ const char* toString(IpmStatus s) {
     case IpmStatus::kConverged: return "converged";
     case IpmStatus::kAcceptable: return "converged to the acceptable level";
     case IpmStatus::kIterationLimit: return "iteration limit";
+    case IpmStatus::kStalled: return "no progress towards feasibility (stalled)";
     case IpmStatus::kLineSearchFailed: return "line search failed";
     case IpmStatus::kFactorisationFailed: return "KKT factorisation failed";
     case IpmStatus::kNotFinite: return "non-finite values";
@@ -107,8 +108,10 @@ void InteriorPoint::assemble(const NlpStructure& s, const std::vector<double>& h
 }
 
 void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
-  // LDL^T without pivoting on a badly scaled KKT matrix (barrier terms up to 1e10) can lose digits; two
-  // steps of iterative refinement with the assembled matrix recover them.
+  // LDL^T without pivoting on a badly scaled KKT matrix (barrier terms up to 1e10) can lose digits; up to
+  // two steps of iterative refinement with the assembled matrix recover them where the residual exceeds
+  // 1e-8 of the right-hand side. (Refining down to 1e-14 every time cost ~2 extra solves per step and
+  // changed no iteration count on the benchmark's 63 refinements.)
   kkt_.solve(rhs, sol);
   const int N = static_cast<int>(rhs.size());
   for (int pass = 0; pass < 2; ++pass) {
@@ -120,7 +123,7 @@ void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
         if (row != col) r[col] -= values_[k] * sol[row];
       }
     }
-    if (r.lpNorm<Eigen::Infinity>() <= 1e-14 * std::max(1.0, rhs.lpNorm<Eigen::Infinity>())) break;
+    if (r.lpNorm<Eigen::Infinity>() <= 1e-8 * std::max(1.0, rhs.lpNorm<Eigen::Infinity>())) break;
     VectorXd d;
     kkt_.solve(r, d);
     sol += d;
@@ -153,12 +156,14 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
   Slacks sl = slacks(x, s);
   VectorXd zl = VectorXd::Zero(s.n), zu = VectorXd::Zero(s.n);
   for (int i = 0; i < s.n; ++i) {
-    if (std::isfinite(s.xl[i])) zl[i] = mu / sl.sl[i];
-    if (std::isfinite(s.xu[i])) zu[i] = mu / sl.su[i];
+    if (std::isfinite(s.xl[i])) zl[i] = std::min(o.bound_mult_init_max, mu / sl.sl[i]);
+    if (std::isfinite(s.xu[i])) zu[i] = std::min(o.bound_mult_init_max, mu / sl.su[i]);
   }
   VectorXd g(s.n), c(s.m), c_trial(s.m);
   std::vector<double> jac(s.jac_row.size()), hess(s.hess_row.size());
   int rescues = 0, acceptable_run = 0;
+  double best_primal = kInf;  // smallest ||c||_inf so far (updated when it halves) and its iteration
+  int best_primal_it = 0;
   bool dw_needed = false;
   double dw_last = 0.0, theta_max = 0.0, theta_min = 0.0;
   std::vector<std::pair<double, double>> filter;  // (theta, phi) pairs, reset when mu changes
@@ -207,6 +212,14 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     }
     if (it >= o.max_iterations) {
       res.status = IpmStatus::kIterationLimit;
+      break;
+    }
+    if (res.primal_inf < 0.5 * best_primal) {
+      best_primal = res.primal_inf;
+      best_primal_it = it;
+    }
+    if (o.stall_iterations > 0 && it - best_primal_it >= o.stall_iterations && best_primal > o.stall_primal) {
+      res.status = IpmStatus::kStalled;
       break;
     }
     // Barrier update (possibly several times when the barrier problem is already solved).

@@ -36,8 +36,10 @@ verification:
 reduction:
   m: 1.2
   # The table covers the paper scenarios' manoeuvres near the goal (the open-area U-turn reaches 29 m from
-  # it): 30 m cut open-area expansions from 6314 (10 m) and 2651 (20 m) to 281. Price: ~20 CPU s of table
-  # build (2 threads: ~21 CPU s, 0.55 GB; 10 m: 1 s) and 19.7 MB in the library (10 m: 2.3 MB). Figures:
+  # it): 30 m cut open-area expansions from 6314 (10 m) and 2651 (20 m) to 281. Cap 120 m: entries hold
+  # min(true cost, 120 m) - 12 % of them are clipped (the costliest is 143.9 m), still admissible; the paper
+  # scenarios' expansions (53 / 77 / 122) and plans are those of cap 200 m, and the table costs ~5 CPU s
+  # instead of ~20-30 (the search area grows steeply with the cap). 19.7 MB in the library. Figures:
   # bench/README.md (Heuristic table); keys: factory/README.md.
   heuristic_radius_m: 30.0   # m
-  heuristic_cost_cap_m: 200.0  # m; above the costliest entry that matters (0 = 2 sqrt(2) x radius)
+  heuristic_cost_cap_m: 120.0  # m; entries above it are clipped to it (0 = 2 sqrt(2) x radius)

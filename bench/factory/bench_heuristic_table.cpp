@@ -2,7 +2,8 @@
 // stored) with the file's radius and cost cap, timed, and compared bit for bit with the table the file
 // holds: the check that a faster build still stores the same values.
 // Usage: bench_heuristic_table [LIB.h5 (default /work/libs/paper.h5)] [--threads N (0 = all cores)]
-//        [--repeats R]   prints the median wall and CPU time (all threads) and the number of entries that
+//        [--repeats R] [--cap C (m, <= the file's cap: build with C and compare with the stored table clipped
+//        at C)]   prints the median wall and CPU time (all threads) and the number of entries that
 //        differ (exit 1 if any).
 #include <algorithm>
 #include <chrono>
@@ -20,16 +21,19 @@
 int main(int argc, char** argv) {
   std::string path = "/work/libs/paper.h5";
   int threads = 0, repeats = 1;
+  double cap = 0.0;  // 0: the file's own cap
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--threads" && i + 1 < argc) {
       threads = std::atoi(argv[++i]);
+    } else if (a == "--cap" && i + 1 < argc) {
+      cap = std::atof(argv[++i]);
     } else if (a == "--repeats" && i + 1 < argc) {
       repeats = std::max(1, std::atoi(argv[++i]));
     } else if (!a.empty() && a[0] != '-') {
       path = a;
     } else {
-      std::cerr << "usage: bench_heuristic_table [LIB.h5] [--threads N] [--repeats R]\n";
+      std::cerr << "usage: bench_heuristic_table [LIB.h5] [--threads N] [--repeats R] [--cap C]\n";
       return 2;
     }
   }
@@ -41,7 +45,17 @@ int main(int argc, char** argv) {
     std::cerr << path << ": the library has no heuristic table to compare with\n";
     return 1;
   }
-  const auto& want = *lib.heuristic;
+  // A lower cap C' <= C: min(true, C') = min(min(true, C), C'), and rounding to float is monotone, so the
+  // table built with C' must equal the stored one clipped at float(C') bit for bit.
+  g2t::schema::HeuristicTable want = *lib.heuristic;
+  if (cap > 0.0) {
+    if (!(cap <= want.cost_cap_m)) {
+      std::cerr << "--cap " << cap << " exceeds the file's cap " << want.cost_cap_m << ": no reference to compare with\n";
+      return 2;
+    }
+    want.cost_cap_m = cap;
+    for (float& v : want.cost) v = std::min(v, static_cast<float>(cap));
+  }
   const double radius_m = want.radius_cells * lib.lattice.resolution_m;
   std::vector<double> secs, cpu;
   g2t::schema::HeuristicTable got;

@@ -428,12 +428,18 @@ double fillSlab(const SlabShared& sh, int start, double cap, Workspace& ws, floa
 // A guess from earlier slabs is close (the paper slabs' costliest entries lie within +-4 % of each other),
 // so a failed one is raised by only kCapGrowthInformed.
 constexpr double kCapGrowth = 1.15, kCapGrowthInformed = 1.05, kGuessMargin = 1.03;
+// A trial within one growth step of the cap is skipped for the cap itself: it could save at most the
+// work between it and the cap, and when the slab has entries above the cap (a cap below the costliest
+// entry, as in configs/paper.yaml) every trial fails, so such a trial is pure loss (paper, C = 120 m: the
+// first slab's trial at 112 m cost 65 % of its pass at 120 m).
 double fillSlabAdaptive(const SlabShared& sh, int start, double guess, bool informed, Workspace& ws, float* out) {
+  const double growth = informed ? kCapGrowthInformed : kCapGrowth;
   double c = std::min(sh.cap, guess);
   for (;;) {
+    if (c * growth >= sh.cap) c = sh.cap;
     const double largest = fillSlab(sh, start, c, ws, out);
     if (c >= sh.cap || largest <= c * (1.0 - 1e-9)) return largest;
-    c = std::min(sh.cap, c * (informed ? kCapGrowthInformed : kCapGrowth));
+    c = std::min(sh.cap, c * growth);
   }
 }
 

@@ -25,6 +25,7 @@ solver:
   intervals: 40                      # Hermite-Simpson intervals
   time_weight: 0.0                   # the paper's objective: integral of 10 omega^2 + u^2 only
   max_iterations: 50                 # decides when hopeless problems stop (deterministic)
+  stall_iterations: 10               # ... or earlier: still infeasible > 1e-3 and not halved in 10 iterations
   tolerance: 1.0e-8
   time_limit_s: 10.0                 # safety net only: CPU time depends on machine load
 

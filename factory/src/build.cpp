@@ -34,6 +34,7 @@ ocp::OcpOptions ocpOptions(const FactoryConfig& c) {
   o.intervals = c.solver.intervals;
   o.time_weight = c.solver.time_weight;
   o.max_iter = c.solver.max_iterations;
+  o.stall_window = c.solver.stall_iterations;
   o.tol = c.solver.tolerance;
   o.max_cpu_time_s = c.solver.time_limit_s;
   return o;
@@ -88,6 +89,7 @@ std::string solverOptionsText(const FactoryConfig& c) {
      << "tol " << o.tol << "\nconstr_viol_tol " << o.constr_viol_tol << "\n"
      << "acceptable_tol " << o.acceptable_tol << "\nacceptable_constr_viol_tol " << o.acceptable_constr_viol_tol << "\n"
      << "acceptable_iter " << o.acceptable_iter << "\nmax_iter " << o.max_iter << "\n"
+     << "stall_window " << o.stall_window << "\n"
      << "max_cpu_time " << o.max_cpu_time_s << "\n"
      << "bound_margin " << c.solver.bound_margin << "\n"
      << "retry_intervals " << c.solver.retry_intervals << "\n"

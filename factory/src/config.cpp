@@ -266,12 +266,13 @@ FactoryConfig parseConfig(const std::string& text, const std::string& file) {
     c.cost.direction_switch_cost = r.number(n, "cost", "direction_switch_cost", c.cost.direction_switch_cost);
   }
   if (const YAML::Node n = root["solver"]) {
-    r.checkKeys(n, "solver", {"intervals", "time_weight", "max_iterations", "tolerance", "time_limit_s", "bound_margin",
-                              "retry_intervals"});
+    r.checkKeys(n, "solver", {"intervals", "time_weight", "max_iterations", "stall_iterations", "tolerance", "time_limit_s",
+                              "bound_margin", "retry_intervals"});
     auto& s = c.solver;
     s.intervals = r.integer(n, "solver", "intervals", s.intervals);
     s.time_weight = r.number(n, "solver", "time_weight", s.time_weight);
     s.max_iterations = r.integer(n, "solver", "max_iterations", s.max_iterations);
+    s.stall_iterations = r.integer(n, "solver", "stall_iterations", s.stall_iterations);
     s.tolerance = r.number(n, "solver", "tolerance", s.tolerance);
     s.time_limit_s = r.number(n, "solver", "time_limit_s", s.time_limit_s);
     s.bound_margin = r.number(n, "solver", "bound_margin", s.bound_margin);
@@ -391,6 +392,9 @@ void validate(const FactoryConfig& c) {
   if (s.max_iterations < 1 || s.max_iterations > 100000) {
     r.fail("solver.max_iterations", "must be in [1, 100000], got " + std::to_string(s.max_iterations));
   }
+  if (s.stall_iterations < 0 || s.stall_iterations > 100000) {
+    r.fail("solver.stall_iterations", "must be in [0, 100000] (0 = off), got " + std::to_string(s.stall_iterations));
+  }
   if (!(s.tolerance > 0.0 && s.tolerance < 1.0)) r.fail("solver.tolerance", "must be in (0, 1), got " + fmt(s.tolerance));
   if (!(s.time_limit_s > 0.0 && s.time_limit_s <= 3600.0)) r.fail("solver.time_limit_s", "must be in (0, 3600] s, got " + fmt(s.time_limit_s));
   if (s.retry_intervals != 0 && (s.retry_intervals <= s.intervals || s.retry_intervals > 1000)) {
@@ -455,6 +459,7 @@ std::string resolvedYaml(const FactoryConfig& c) {
   const auto& s = c.solver;
   out << YAML::Key << "solver" << YAML::Value << YAML::BeginMap << YAML::Key << "intervals" << YAML::Value << s.intervals << YAML::Key
       << "time_weight" << YAML::Value << s.time_weight << YAML::Key << "max_iterations" << YAML::Value << s.max_iterations
+      << YAML::Key << "stall_iterations" << YAML::Value << s.stall_iterations
       << YAML::Key << "tolerance" << YAML::Value << s.tolerance << YAML::Key << "time_limit_s" << YAML::Value << s.time_limit_s
       << YAML::Key << "bound_margin" << YAML::Value << s.bound_margin << YAML::Key << "retry_intervals" << YAML::Value
       << s.retry_intervals << YAML::EndMap;

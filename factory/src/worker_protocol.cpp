@@ -12,7 +12,7 @@ namespace g2t::factory {
 namespace {
 
 constexpr uint32_t kMagic = 0x47325457;  // "G2TW"
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;
 constexpr uint64_t kMaxFrame = 64u << 20;  // no legitimate message comes near this
 
 class Out {
@@ -112,6 +112,7 @@ std::vector<uint8_t> encode(const SolveRequest& r) {
   o.put(op.acceptable_constr_viol_tol);
   o.put(op.acceptable_iter);
   o.put(op.max_iter);
+  o.put(op.stall_window);
   o.put(op.max_cpu_time_s);
   o.put(op.guess.shape);
   o.put(op.guess.tangent_scale);
@@ -137,6 +138,7 @@ SolveRequest decodeRequest(const std::vector<uint8_t>& bytes) {
   op.acceptable_constr_viol_tol = in.get<double>();
   op.acceptable_iter = in.get<int>();
   op.max_iter = in.get<int>();
+  op.stall_window = in.get<int>();
   op.max_cpu_time_s = in.get<double>();
   op.guess.shape = in.get<ocp::GuessShape>();
   op.guess.tangent_scale = in.get<double>();

@@ -98,6 +98,8 @@ TEST(Config, OutOfRangeValuesAreErrors) {
   expectError(replaced(paperText(), "m: 1.2", "m: 0.9"), "reduction.m", "[1, 100]");
   expectError(replaced(paperText(), "backward_factor: 1.5", "backward_factor: 0.5"), "cost.backward_factor", "[1, 1000]");
   expectError(replaced(paperText(), "intervals: 40", "intervals: 1"), "solver.intervals", "[4, 1000]");
+  expectError(replaced(paperText(), "stall_iterations: 10", "stall_iterations: -1"), "solver.stall_iterations",
+              "[0, 100000]");
   expectError(replaced(paperText(), "heading_changes: [0, 1, -1, 2, -2, 4, -4]", "heading_changes: [0, 1, 1]"),
               "primitives.heading_changes", "twice");
   expectError(replaced(paperText(), "heading_changes: [0, 1, -1, 2, -2, 4, -4]", "heading_changes: [0, 5]"),

@@ -104,6 +104,18 @@ bool OcpTnlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number o
   return true;
 }
 
+bool OcpTnlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number inf_pr,
+                                    Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                    Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                                    Ipopt::IpoptCalculatedQuantities*) {
+  const int w = options_.stall_window;
+  if (w <= 0) return true;
+  infeasibility_.push_back(inf_pr);
+  const std::size_t k = infeasibility_.size() - 1;  // calls so far = Ipopt's iteration count (0 = the start)
+  if (k < 2 * static_cast<std::size_t>(w) || !(inf_pr > kStallInfeasibility)) return true;
+  return !(infeasibility_[k - static_cast<std::size_t>(w)] < kStallProgressFactor * inf_pr);
+}
+
 void OcpTnlp::finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x, const Ipopt::Number*,
                                 const Ipopt::Number*, Ipopt::Index, const Ipopt::Number*, const Ipopt::Number*,
                                 Ipopt::Number obj_value, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) {

@@ -63,6 +63,7 @@ void validate(const OcpSpec& spec, const OcpOptions& o) {
     throw std::invalid_argument("mu_strategy = " + o.mu_strategy + ": must be monotone or adaptive");
   }
   if (o.max_iter < 1) fail("max_iter", o.max_iter, "must be >= 1");
+  if (o.stall_window < 0) fail("stall_window", o.stall_window, "must be >= 0");
   if (o.acceptable_iter < 0) fail("acceptable_iter", o.acceptable_iter, "must be >= 0");
   if (o.print_level < 0 || o.print_level > 12) fail("print_level", o.print_level, "must be in [0, 12]");
 }

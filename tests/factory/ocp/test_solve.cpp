@@ -118,3 +118,33 @@ TEST(OcpSolve, InfeasibleLaneChangeFailsQuicklyWithoutThrowing) {
   EXPECT_LE(r.iterations, OcpOptions{}.max_iter);
   EXPECT_GT(r.iterations, 0);
 }
+
+// The stall stop (OcpOptions::stall_window): a hopeless target stops earlier, as User_Requested_Stop, and
+// no later than 2 W iterations after its infeasibility last halved; a converging solve is not touched at all
+// (bit-identical result).
+TEST(OcpSolve, StallStopEndsHopelessSolvesEarlyAndLeavesConvergingOnesAlone) {
+  OcpSpec spec;  // the infeasible lane change above
+  spec.x0 = eqState(0, 0, 0, 0);
+  spec.xf = eqState(20, 2, 0, 0);
+  OcpOptions capped;
+  capped.max_cpu_time_s = 100.0;  // the iteration cap (or the stall stop) must decide, not the clock
+  OcpOptions stalled = capped;
+  stalled.stall_window = 5;
+  const OcpResult full = solve(spec, capped), cut = solve(spec, stalled);
+  EXPECT_FALSE(cut.converged);
+  EXPECT_EQ(cut.ipopt_status, 5) << "Ipopt::User_Requested_Stop";
+  EXPECT_GE(cut.iterations, 2 * stalled.stall_window);
+  EXPECT_LT(cut.iterations, full.iterations);
+
+  const OcpResult a = solve(leftTurn90(), capped), b = solve(leftTurn90(), stalled);
+  ASSERT_TRUE(a.converged);
+  ASSERT_TRUE(b.converged);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.T, b.T);
+  EXPECT_EQ(a.states, b.states);
+  EXPECT_EQ(a.u, b.u);
+
+  OcpOptions bad;
+  bad.stall_window = -1;
+  EXPECT_THROW(solve(leftTurn90(), bad), std::invalid_argument);
+}

@@ -88,6 +88,12 @@ struct SolverConfig {
   /// converge in 5-40 iterations; each further iteration costs ~3 ms. It is deterministic, so it (not
   /// the time limit) must be the binding limit for the library to be reproducible.
   int max_iterations = 50;
+  /// Stall stop window W, iterations (0 = off; ocp::OcpOptions::stall_window): from iteration 2 W on, a
+  /// solve still infeasible by more than 1e-3 whose infeasibility has not halved over the last W
+  /// iterations stops as failed. Deterministic. Paper: W = 10 stops its 31 hopeless OCPs after 19 instead
+  /// of 50 iterations on average, and no OCP that converges (its library is unchanged but for those 31
+  /// records' iterations, Ipopt status and objective).
+  int stall_iterations = 0;
   double tolerance = 1e-8;       ///< Ipopt tol
   /// Per OCP: Ipopt max_cpu_time, a safety net only; the worker is killed at 2x + 1 s wall. CPU time
   /// depends on machine load, so a limit that binds would make the library depend on the load: keep

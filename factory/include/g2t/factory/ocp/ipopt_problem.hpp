@@ -41,6 +41,12 @@ class OcpTnlp : public Ipopt::TNLP {
                          const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number* g,
                          const Ipopt::Number* lambda, Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+  /// The stall stop of OcpOptions::stall_window: returns false (Ipopt stops) when it fires.
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
+                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number d_norm,
+                             Ipopt::Number regularization_size, Ipopt::Number alpha_du, Ipopt::Number alpha_pr,
+                             Ipopt::Index ls_trials, const Ipopt::IpoptData* ip_data,
+                             Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
  private:
   const HermiteSimpson& nlp_;
@@ -48,6 +54,7 @@ class OcpTnlp : public Ipopt::TNLP {
   const OcpOptions& options_;
   std::vector<double> start_, solution_;
   double final_objective_ = 0.0;
+  std::vector<double> infeasibility_;  // inf_pr per iteration (stall stop)
 };
 
 /// Collects the derivative checker's flagged entries. Ipopt prints one line per entry whose relative

@@ -83,6 +83,14 @@ struct OcpOptions {
   /// iterations; hopeless ones otherwise wander for hundreds (~3 ms each). Too low a cap rejects hard but
   /// feasible primitives.
   int max_iter = 60;
+  /// Stall stop (0 = off): from iteration 2 W on, a solve whose primal infeasibility (Ipopt's inf_pr) is
+  /// still above kStallInfeasibility and has not halved over the last W = stall_window iterations is
+  /// stopped as hopeless (Ipopt status User_Requested_Stop; converged = false). Measured on the paper
+  /// library (W = 10): every OCP that converges has inf_pr < 1e-2 by iteration 20 and then falls by
+  /// orders of magnitude per few iterations; the 31 that fail plateau at 4e-3..3e-1 until max_iter. The
+  /// stop catches all 31 (61 % of their iterations saved) and no converging one. Deterministic, like
+  /// max_iter.
+  int stall_window = 0;
   /// CPU-time cap per solve, seconds (Ipopt's `max_cpu_time`). A backstop for max_iter on a loaded machine.
   double max_cpu_time_s = 0.5;
   /// Ipopt's barrier update. "monotone" measured 20-30 % faster than "adaptive" on feasible targets and it
@@ -103,6 +111,11 @@ struct OcpOptions {
 };
 
 /// The outcome of one solve. Samples are the 2N+1 knots and midpoints, in time order.
+/// The infeasibility above which the stall stop (OcpOptions::stall_window) may end a solve (m or rad: the
+/// largest collocation defect), and the least decrease over its window that counts as progress.
+constexpr double kStallInfeasibility = 1e-3;
+constexpr double kStallProgressFactor = 2.0;
+
 struct OcpResult {
   bool converged = false;   ///< Ipopt reported Solve_Succeeded or Solved_To_Acceptable_Level
   int ipopt_status = 0;     ///< Ipopt::ApplicationReturnStatus as int

@@ -12,7 +12,7 @@
 #        G2T_FLEET_VEHICLES (space-separated vehicle file stems, e.g. "paper_truck": run only the sweep's
 #          points with these vehicles - a subset sweep file is written into the scratch folder; the report
 #          then states the subset and scales its times by points_all / points_run as an estimate),
-#        G2T_FLEET_OUT (scratch folder, default a temporary one, removed at the end).
+#        G2T_FLEET_OUT (scratch folder, kept; default a temporary one, removed at the end).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build="$(realpath "${1:-build}")"
@@ -20,9 +20,14 @@ factory="$build/factory/lattice-factory"
 speedup="$build/bench/factory/factory_speedup"
 sweep="${G2T_FLEET_SWEEP:-configs/sweeps/fleet.yaml}"
 [ -x "$factory" ] && [ -x "$speedup" ] || { echo "fleet_sweep: build lattice-factory and factory_speedup first" >&2; exit 2; }
-scratch="${G2T_FLEET_OUT:-$(mktemp -d /tmp/g2t-fleet-bench.XXXXXX)}"
-mkdir -p "$scratch"
-trap 'rm -rf "$scratch"' EXIT
+if [ -n "${G2T_FLEET_OUT:-}" ]; then
+  scratch="$G2T_FLEET_OUT"  # kept, for inspecting the libraries
+  mkdir -p "$scratch"
+else
+  scratch="$(mktemp -d /tmp/g2t-fleet-bench.XXXXXX)"
+  trap 'rm -rf "$scratch"' EXIT
+fi
+load_start="$(cut -d' ' -f1-3 /proc/loadavg)"
 
 # A subset: the same sweep file with only the chosen vehicles, its relative paths made absolute.
 points_factor=1
@@ -61,7 +66,9 @@ calc() { awk "BEGIN { printf \"%.4f\", $1 }"; }
 run() { local rc=0; "$@" > /dev/null 2>> "$scratch/log" || rc=$?; [ "$rc" -eq 0 ] || [ "$rc" -eq 3 ] || { tail "$scratch/log" >&2; exit 1; }; }
 
 t=$(now); run "$factory" sweep "$sweep" -o "$scratch/w1" -j 1; w1=$(calc "$(now) - $t")
+echo "fleet_sweep: 1 worker $w1 s (load $(cut -d' ' -f1-3 /proc/loadavg))" >&2
 t=$(now); run "$factory" sweep "$sweep" -o "$scratch/w2" -j 2; w2=$(calc "$(now) - $t")
+echo "fleet_sweep: 2 workers $w2 s (load $(cut -d' ' -f1-3 /proc/loadavg))" >&2
 t=$(now)
 run "$factory" sweep "$sweep" -o "$scratch/sh" -j 1 --shard 0/2 &
 p0=$!
@@ -71,6 +78,7 @@ wait "$p0"
 wait "$p1"
 "$factory" index "$scratch/sh" > /dev/null
 ws=$(calc "$(now) - $t")
+echo "fleet_sweep: 2 shards $ws s (load $(cut -d' ' -f1-3 /proc/loadavg))" >&2
 same=0
 for f in "$scratch"/w2/*.h5; do
   h5diff -q --exclude-path /provenance "$f" "$scratch/sh/$(basename "$f")" > /dev/null 2>&1 || { echo "fleet_sweep: $(basename "$f") differs" >&2; exit 1; }
@@ -80,8 +88,9 @@ done
 ceiling=$("$speedup" --config tests/data/tiny_factory.yaml --workers 2 --repeats 1 2> /dev/null |
   awk -F'|' '/pure compute loop/ {gsub(/[ x]/, "", $5); print $5}')
 libs=$(ls "$scratch"/w2/*.h5 | wc -l)
-printf '## Fleet sweep (%s%s, %d libraries; load %s)\n\n' "${G2T_FLEET_SWEEP:-configs/sweeps/fleet.yaml}" \
-  "${G2T_FLEET_VEHICLES:+, vehicles $G2T_FLEET_VEHICLES only}" "$libs" "$(cut -d' ' -f1-3 /proc/loadavg)"
+printf '## Fleet sweep (%s%s, %d libraries; load average at start %s, at end %s)\n\n' \
+  "${G2T_FLEET_SWEEP:-configs/sweeps/fleet.yaml}" "${G2T_FLEET_VEHICLES:+, vehicles $G2T_FLEET_VEHICLES only}" "$libs" \
+  "$load_start" "$(cut -d' ' -f1-3 /proc/loadavg)"
 printf '| run | wall s | speed-up vs 1 worker |\n| --- | --- | --- |\n'
 printf '| unsharded, 1 worker | %.1f | 1.00x |\n' "$w1"
 printf '| unsharded, 2 workers | %.1f | %.2fx |\n' "$w2" "$(calc "$w1 / $w2")"

@@ -31,9 +31,10 @@ namespace fs = std::filesystem;
 
 // estimatePointWork() calibration on configs/paper.yaml (units of 10 us of one core): the solve, 381 OCPs
 // x 40 intervals, takes ~29 CPU s, so ~190 units per interval; the heuristic table, 4.9 M entries x ~115
-// primitives per start, ~25 CPU s (measured 27-39 on a loaded machine), so ~250 entry-motions per unit.
+// primitives per start, ~5 CPU s with the paper's 120 m cap (~25 with 200 m), so ~1250 entry-motions per
+// unit. (The table's cost grows steeply with the cap, which this estimate ignores: it only balances shards.)
 constexpr long long kSolveUnitsPerInterval = 190;
-constexpr long long kTableEntryMotionsPerUnit = 250;
+constexpr long long kTableEntryMotionsPerUnit = 1250;
 
 std::string flow(const YAML::Node& n) {
   YAML::Emitter e;

@@ -9,6 +9,9 @@
 #include <cstdlib>
 #include <atomic>
 #include <chrono>
+#include <future>
+#include <optional>
+#include <utility>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -210,23 +213,38 @@ schema::Library buildLibrary(const FactoryConfig& config, const BuildOptions& op
   const ReductionReport red = reducePrimitives(lib, config.reduction.m, options.workers);
   r.reduction_summary = toString(red);
   r.reduction_s = std::chrono::duration<double>(Clock::now() - t_red).count();
+  // The two tables only read the (reduced) primitives, so they are built at once: the footprint table
+  // (what the runtime would otherwise build at start-up, schema/README.md /footprints) fills the cores
+  // that the heuristic table's last slabs leave idle. Each phase's time is its own (they overlap).
+  auto footprints = std::async(std::launch::async, [&]() -> std::pair<std::optional<schema::FootprintTable>, double> {
+    const auto t_fp = Clock::now();
+    std::optional<schema::FootprintTable> table;
+    if (!lib.primitives.empty()) {
+      runtime::ContextOptions ctx;
+      ctx.footprint.threads = options.workers;
+      table = runtime::storedFootprintTable(lib, ctx);
+    }
+    return {std::move(table), std::chrono::duration<double>(Clock::now() - t_fp).count()};
+  });
   const auto t_h = Clock::now();
-  if (config.reduction.heuristic_radius_m > 0.0 && !lib.primitives.empty()) {
-    lib.heuristic = config.reduction.heuristic_cost_cap_m > 0.0
-                        ? buildHeuristicTable(lib, config.reduction.heuristic_radius_m, options.workers,
-                                              config.reduction.heuristic_cost_cap_m)
-                        : buildHeuristicTable(lib, config.reduction.heuristic_radius_m, options.workers);
-    r.heuristic_bytes = heuristicTableBytes(*lib.heuristic);
+  std::optional<schema::HeuristicTable> heuristic;
+  try {
+    if (config.reduction.heuristic_radius_m > 0.0 && !lib.primitives.empty()) {
+      heuristic = config.reduction.heuristic_cost_cap_m > 0.0
+                      ? buildHeuristicTable(lib, config.reduction.heuristic_radius_m, options.workers,
+                                            config.reduction.heuristic_cost_cap_m)
+                      : buildHeuristicTable(lib, config.reduction.heuristic_radius_m, options.workers);
+      r.heuristic_bytes = heuristicTableBytes(*heuristic);
+    }
+  } catch (...) {
+    footprints.wait();  // it reads lib: let it finish before lib goes away
+    throw;
   }
   r.heuristic_s = std::chrono::duration<double>(Clock::now() - t_h).count();
-  // What the runtime would otherwise build at start-up (schema/README.md, /footprints).
-  const auto t_fp = Clock::now();
-  if (!lib.primitives.empty()) {
-    runtime::ContextOptions ctx;
-    ctx.footprint.threads = options.workers;
-    lib.footprints = runtime::storedFootprintTable(lib, ctx);
-  }
-  r.footprints_s = std::chrono::duration<double>(Clock::now() - t_fp).count();
+  auto [fp_table, fp_s] = footprints.get();  // rethrows the footprint table's error, if any
+  lib.heuristic = std::move(heuristic);
+  lib.footprints = std::move(fp_table);
+  r.footprints_s = fp_s;
   r.ocps = n;
   for (const Solved& s : solved) {
     r.solve_times_s.push_back(s.record.solve_time_s);

@@ -44,8 +44,8 @@ struct BuildReport {
   int primitives_kept = 0;         ///< after the reduction (|P'|)
   double solve_wall_s = 0.0;       ///< posing + solving + assembly
   double reduction_s = 0.0;        ///< primitive reduction
-  double heuristic_s = 0.0;        ///< heuristic table
-  double footprints_s = 0.0;       ///< the runtime's swept-footprint table (/footprints)
+  double heuristic_s = 0.0;        ///< heuristic table (built at the same time as the footprint table)
+  double footprints_s = 0.0;       ///< the runtime's swept-footprint table (/footprints), beside the heuristic table
   std::size_t heuristic_bytes = 0;
   std::string reduction_summary;   ///< |P|, |P'|, per-start ranges
   double wall_time_s = 0.0;

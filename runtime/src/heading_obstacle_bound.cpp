@@ -6,6 +6,7 @@
 #include <queue>
 
 #include "float_bounds.hpp"
+#include "g2t/model/body_poses.hpp"
 
 namespace g2t::runtime::detail {
 
@@ -17,33 +18,56 @@ constexpr double kSampleSpacing_m = 1.0;
 // Past the start's settling, the search goes on until F exceeds the start's distance by this much, so that
 // the states a forward search expands near the optimal plan read settled values (runtime/README.md).
 constexpr double kStopFactor = 1.2, kStopExtra_m = 10.0;
-// Above this many nodes (16 headings x 1000 x 1000 lattice points; ~80 MB) the bound stays off.
-constexpr std::size_t kMaxNodes = 16'000'000;
+// Above this many x-y-heading-alpha nodes (48 classes x 290 x 290 lattice points; 64 MB with both
+// directions) the bound stays off.
+constexpr std::size_t kMaxNodes = 8'000'000;
 // Round-off margin on returned values (the search's double sums, float storage rounds down already).
 double margin(double v) { return 1e-5 * (1.0 + v); }
 }  // namespace
 
-HeadingObstacleBound::HeadingObstacleBound(const PrimitiveSet& set, const model::BodyRect& trailer, double rho,
-                                           double scale)
-    : headings_(set.headingCount()), res_(set.lattice().resolution_m), scale_(scale) {
-  usable_ = rho > 0.0 && trailer.x_min + rho <= trailer.x_max - rho;
-  if (!usable_) return;
-  // Disk centres on the trailer's centre line, spaced <= 2 rho apart, from x_min + rho to x_max - rho: each
-  // closed disk of radius rho <= width / 2 lies inside the rectangle.
-  const double lo = trailer.x_min + rho, hi = trailer.x_max - rho;
+namespace {
+// Disk centres on a body's centre line (body frame, m ahead of its origin), spaced <= 2 rho apart, from
+// x_min + rho to x_max - rho: each closed disk of radius rho <= width / 2 about one lies inside the rectangle.
+std::vector<double> diskCentres(const model::BodyRect& r, double rho) {
+  const double lo = r.x_min + rho, hi = r.x_max - rho;
   const int along = std::max(2, static_cast<int>(std::ceil((hi - lo) / (2 * rho))) + 1);
   std::vector<double> ts(along);
   for (int j = 0; j < along; ++j) ts[j] = lo + (hi - lo) * j / (along - 1);
+  return ts;
+}
+}  // namespace
 
+HeadingObstacleBound::HeadingObstacleBound(const PrimitiveSet& set, const model::BodyRect& trailer, double rho,
+                                           double scale)
+    : headings_(set.headingCount()), alphas_(set.alphaCount()), res_(set.lattice().resolution_m), scale_(scale) {
+  usable_ = rho > 0.0 && trailer.x_min + rho <= trailer.x_max - rho;
+  if (!usable_) return;
+  // Disk centres on the trailer's centre line (rho <= width / 2, -x_min, x_max: the eroded map's radius).
+  const std::vector<double> ts = diskCentres(trailer, rho);
   const schema::Library& lib = set.library();
+  // The truck's rectangle too, where a disk of radius rho fits in it (the paper rig's truck is as wide as
+  // its trailer); the dolly's 2 m square does not take a 1.3 m disk.
+  const model::BodyRect& truck = lib.vehicle.footprint.truck;
+  const bool truck_disks = truck.width / 2 >= rho && truck.x_min + rho <= truck.x_max - rho;
+  const std::vector<double> tt = truck_disks ? diskCentres(truck, rho) : std::vector<double>{};
+  const model::Geometry& geo = lib.vehicle.geometry;
   const std::vector<Motion>& motions = set.motions();
   struct Raw {
-    int16_t to_heading, from_heading, dx, dy;
+    int16_t to_class, from_class, dx, dy;  // class = heading * alphas + alpha
+    int8_t dir;  // 0 forward, 1 backward
     Member m;
   };
+  switch_cost_ = floatDown(std::max(0.0, lib.cost.direction_switch_cost));
+  std::vector<int> from_class(motions.size());
+  for (int h = 0; h < headings_; ++h) {
+    for (int a = 0; a < alphas_; ++a) {
+      for (uint32_t m = set.motionsBegin(h, a); m < set.motionsEnd(h, a); ++m) from_class[m] = h * alphas_ + a;
+    }
+  }
   std::vector<Raw> raw;
   raw.reserve(motions.size());
-  for (const Motion& m : motions) {
+  for (uint32_t mi = 0; mi < motions.size(); ++mi) {
+    const Motion& m = motions[mi];
     const schema::Primitive& p = lib.primitives.at(m.primitive);
     Member mem{floatDown(m.cost), static_cast<uint32_t>(points_.size() / 2), 0};
     double since = kInf, px = 0.0, py = 0.0;
@@ -54,39 +78,50 @@ HeadingObstacleBound::HeadingObstacleBound(const PrimitiveSet& set, const model:
       py = y;
       if (since < kSampleSpacing_m && i + 1 != p.samples()) continue;
       since = 0.0;
-      for (double t : ts) {
-        const double cx = x + t * std::cos(th), cy = y + t * std::sin(th);
-        points_.push_back(cx);
-        points_.push_back(cy);
-        extent_ = std::max({extent_, std::abs(cx), std::abs(cy)});
+      auto add = [&](double ox, double oy, double heading, const std::vector<double>& along) {
+        for (double t : along) {
+          const double cx = ox + t * std::cos(heading), cy = oy + t * std::sin(heading);
+          points_.push_back(cx);
+          points_.push_back(cy);
+          extent_ = std::max({extent_, std::abs(cx), std::abs(cy)});
+        }
+      };
+      add(x, y, th, ts);
+      if (truck_disks) {
+        const model::BodyPoses<double> b =
+            model::bodyPoses<double>(geo, x, y, th, p.state(i, model::kBeta3), p.state(i, model::kBeta2));
+        add(b.truck_rear_axle.x, b.truck_rear_axle.y, b.theta1, tt);
       }
     }
     mem.point_end = static_cast<uint32_t>(points_.size() / 2);
-    raw.push_back({m.end_heading, static_cast<int16_t>(p.start_heading), m.dx, m.dy, mem});
+    raw.push_back({static_cast<int16_t>(m.end_heading * alphas_ + m.end_alpha), static_cast<int16_t>(from_class[mi]),
+                   m.dx, m.dy, static_cast<int8_t>(m.direction > 0 ? 0 : 1), mem});
   }
-  // Edges: the motions grouped by (end heading, start heading, displacement), members by cost.
+  // Edges: the motions grouped by (end class, direction, start class, displacement), members by cost.
   std::sort(raw.begin(), raw.end(), [](const Raw& a, const Raw& b) {
-    if (a.to_heading != b.to_heading) return a.to_heading < b.to_heading;
-    if (a.from_heading != b.from_heading) return a.from_heading < b.from_heading;
+    if (a.to_class != b.to_class) return a.to_class < b.to_class;
+    if (a.dir != b.dir) return a.dir < b.dir;
+    if (a.from_class != b.from_class) return a.from_class < b.from_class;
     if (a.dx != b.dx) return a.dx < b.dx;
     if (a.dy != b.dy) return a.dy < b.dy;
     return a.m.cost < b.m.cost;
   });
-  edge_offsets_.assign(headings_ + 1, 0);
+  const int classes = headings_ * alphas_;
+  edge_offsets_.assign(2 * classes + 1, 0);
   for (std::size_t i = 0; i < raw.size();) {
     std::size_t j = i;
-    Edge e{raw[i].dx, raw[i].dy, raw[i].from_heading, raw[i].m.cost, static_cast<uint32_t>(members_.size()), 0};
-    for (; j < raw.size() && raw[j].to_heading == raw[i].to_heading && raw[j].from_heading == raw[i].from_heading &&
-           raw[j].dx == raw[i].dx && raw[j].dy == raw[i].dy;
+    Edge e{raw[i].dx, raw[i].dy, raw[i].from_class, raw[i].m.cost, static_cast<uint32_t>(members_.size()), 0};
+    for (; j < raw.size() && raw[j].to_class == raw[i].to_class && raw[j].dir == raw[i].dir &&
+           raw[j].from_class == raw[i].from_class && raw[j].dx == raw[i].dx && raw[j].dy == raw[i].dy;
          ++j) {
       members_.push_back(raw[j].m);
     }
     e.member_end = static_cast<uint32_t>(members_.size());
     edges_.push_back(e);
-    ++edge_offsets_.at(raw[i].to_heading + 1);
+    ++edge_offsets_.at(2 * raw[i].to_class + raw[i].dir + 1);
     i = j;
   }
-  for (int h = 0; h < headings_; ++h) edge_offsets_[h + 1] += edge_offsets_[h];
+  for (int k = 0; k < 2 * classes; ++k) edge_offsets_[k + 1] += edge_offsets_[k];
   buildDirectional(set);
 }
 
@@ -203,12 +238,8 @@ bool HeadingObstacleBound::compute(const OccupancyGrid& eroded, const LatticeSta
   settled_ = 0;
   if (!usable_) return false;
   map_ = &eroded;
-  x0_ = static_cast<int32_t>(std::ceil(eroded.originX() / res_));
-  y0_ = static_cast<int32_t>(std::ceil(eroded.originY() / res_));
-  nx_ = static_cast<int32_t>(std::floor((eroded.originX() + eroded.width() * eroded.resolution()) / res_)) - x0_ + 1;
-  ny_ = static_cast<int32_t>(std::floor((eroded.originY() + eroded.height() * eroded.resolution()) / res_)) - y0_ + 1;
-  if (nx_ <= 0 || ny_ <= 0) return false;
-  const std::size_t n = static_cast<std::size_t>(nx_) * ny_ * headings_;
+  if (!freeBox(eroded)) return false;
+  const std::size_t n = static_cast<std::size_t>(nx_) * ny_ * classes();
   if (n > kMaxNodes) return false;
   auto inside = [&](int32_t x, int32_t y) { return x >= x0_ && y >= y0_ && x < x0_ + nx_ && y < y0_ + ny_; };
   if (!inside(goal.x, goal.y)) return false;
@@ -216,10 +247,10 @@ bool HeadingObstacleBound::compute(const OccupancyGrid& eroded, const LatticeSta
   prepareOffsets(eroded);
   // g_ holds the distance, its sign bit marks settled nodes (-0.0 for the goal), so that a relaxation reads
   // one value: ng < g_[u] is false for a settled u. The arrays are random-access bound (~40 ns per edge).
-  g_.assign(n, std::numeric_limits<float>::infinity());
+  g_.assign(2 * n, std::numeric_limits<float>::infinity());
   const double hscale = scale_ * res_;
   // The guide: max(straight line, directional potential), both consistent lower bounds on the relaxed
-  // distance from the start.
+  // distance from the start (the switch costs only add to the edges they are consistent on).
   auto hs = [&](int32_t x, int32_t y, int h) {
     return std::max(hscale * std::hypot(double(x - start.x), double(y - start.y)), fromStart(x, y, h));
   };
@@ -230,12 +261,17 @@ bool HeadingObstacleBound::compute(const OccupancyGrid& eroded, const LatticeSta
     bool operator>(const Item& o) const { return f > o.f; }
   };
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  const std::size_t gi = index(goal.x, goal.y, goal.heading);
-  g_[gi] = 0.0f;
-  open.push({hs(goal.x, goal.y, goal.heading), 0.0, static_cast<uint32_t>(gi)});
+  // The goal is reached with either direction; both nodes are at 0.
+  for (int d = 0; d < 2; ++d) {
+    const std::size_t gi = index(goal.x, goal.y, goal.heading * alphas_ + goal.alpha, d);
+    g_[gi] = 0.0f;
+    open.push({hs(goal.x, goal.y, goal.heading), 0.0, static_cast<uint32_t>(gi)});
+  }
   const bool start_inside = inside(start.x, start.y);
-  const std::size_t si = start_inside ? index(start.x, start.y, start.heading) : n;
+  const std::size_t si = start_inside ? index(start.x, start.y, start.heading * alphas_ + start.alpha, 0) : 2 * n;
   double stop_at = kInf;
+  const double sw = switch_cost_;
+  const std::size_t max_settled = max_nodes * static_cast<std::size_t>(alphas_) * 2;
   auto settled = [&](std::size_t i) { return std::signbit(g_[i]); };
   while (!open.empty()) {
     const Item top = open.top();
@@ -243,27 +279,39 @@ bool HeadingObstacleBound::compute(const OccupancyGrid& eroded, const LatticeSta
       open.pop();
       continue;
     }
-    if (top.f >= stop_at || settled_ >= max_nodes) break;
+    if (top.f >= stop_at || settled_ >= max_settled) break;
     if ((settled_ & 255u) == 0 && std::chrono::steady_clock::now() > deadline) break;
     open.pop();
     g_[top.node] = -g_[top.node];
     ++settled_;
-    if (top.node == si) stop_at = top.f * kStopFactor + kStopExtra_m;
-    const int h = static_cast<int>(top.node % headings_);
-    const std::size_t cell = top.node / headings_;
+    if ((top.node & ~std::size_t{1}) == si) stop_at = top.f * kStopFactor + kStopExtra_m;  // either direction
+    const int d = static_cast<int>(top.node & 1u);
+    const std::size_t xyc = top.node >> 1;
+    const int c = static_cast<int>(xyc % classes());
+    const std::size_t cell = xyc / classes();
     const int32_t x = x0_ + static_cast<int32_t>(cell % nx_), y = y0_ + static_cast<int32_t>(cell / nx_);
-    for (uint32_t k = edge_offsets_[h]; k < edge_offsets_[h + 1]; ++k) {
+    // Predecessors: (x, y, c, d) is reached by a motion of direction d into class c, from a node whose
+    // last direction is d (no switch) or the other one (+ sw).
+    for (uint32_t k = edge_offsets_[2 * c + d]; k < edge_offsets_[2 * c + d + 1]; ++k) {
       const Edge& e = edges_[k];
       const int32_t ux = x - e.dx, uy = y - e.dy;
-      if (!inside(ux, uy)) continue;  // the axle would stand off the map: never collision-free
-      const std::size_t u = index(ux, uy, e.from_heading);
-      if (!(top.g + e.cost < g_[u])) continue;  // also skips settled nodes (negative)
+      if (!inside(ux, uy)) continue;  // the axle would stand outside the free cells: never collision-free
+      const std::size_t same = index(ux, uy, e.from_class, d), other = same ^ 1u;
+      if (!(top.g + e.cost < g_[same]) && !(top.g + e.cost + sw < g_[other])) continue;  // settled: negative
       for (uint32_t j = e.member_begin; j < e.member_end; ++j) {  // the cheapest free member, if it improves
         const double ng = top.g + members_[j].cost;
-        if (!(ng < g_[u])) break;
+        const bool better_same = ng < g_[same], better_other = ng + sw < g_[other];
+        if (!better_same && !better_other) break;
         if (!memberFree(members_[j], ux, uy)) continue;
-        g_[u] = floatDown(ng);
-        open.push({ng + hs(ux, uy, e.from_heading), ng, static_cast<uint32_t>(u)});
+        const double hu = hs(ux, uy, e.from_class / alphas_);
+        if (better_same) {
+          g_[same] = floatDown(ng);
+          open.push({ng + hu, ng, static_cast<uint32_t>(same)});
+        }
+        if (better_other) {
+          g_[other] = floatDown(ng + sw);
+          open.push({ng + sw + hu, ng + sw, static_cast<uint32_t>(other)});
+        }
         break;
       }
     }
@@ -274,9 +322,29 @@ bool HeadingObstacleBound::compute(const OccupancyGrid& eroded, const LatticeSta
   return true;
 }
 
-double HeadingObstacleBound::lowerBound(const LatticeState& s) const {
-  if (!valid_ || s.x < x0_ || s.y < y0_ || s.x >= x0_ + nx_ || s.y >= y0_ + ny_) return 0.0;
-  const std::size_t i = index(s.x, s.y, s.heading);
+bool HeadingObstacleBound::freeBox(const OccupancyGrid& eroded) {
+  // The lattice points in free eroded cells span this box; any other point is no collision-free axle
+  // position, so a node there is never on a relaxed path and never asked for.
+  const int32_t ax = static_cast<int32_t>(std::ceil(eroded.originX() / res_));
+  const int32_t ay = static_cast<int32_t>(std::ceil(eroded.originY() / res_));
+  const int32_t bx = static_cast<int32_t>(std::floor((eroded.originX() + eroded.width() * eroded.resolution()) / res_));
+  const int32_t by = static_cast<int32_t>(std::floor((eroded.originY() + eroded.height() * eroded.resolution()) / res_));
+  int32_t lx = bx + 1, ly = by + 1, hx = ax - 1, hy = ay - 1;
+  for (int32_t y = ay; y <= by; ++y) {
+    for (int32_t x = ax; x <= bx; ++x) {
+      if (eroded.occupiedAt(x * res_, y * res_)) continue;
+      lx = std::min(lx, x), hx = std::max(hx, x), ly = std::min(ly, y), hy = std::max(hy, y);
+    }
+  }
+  if (hx < lx || hy < ly) return false;
+  x0_ = lx;
+  y0_ = ly;
+  nx_ = hx - lx + 1;
+  ny_ = hy - ly + 1;
+  return true;
+}
+
+double HeadingObstacleBound::nodeValue(std::size_t i, const LatticeState& s) const {
   if (std::signbit(g_[i])) {
     const double g = -static_cast<double>(g_[i]);
     return std::max(0.0, g - margin(g));
@@ -285,6 +353,16 @@ double HeadingObstacleBound::lowerBound(const LatticeState& s) const {
   const double h = std::max(scale_ * res_ * std::hypot(double(s.x - start_.x), double(s.y - start_.y)),
                             fromStart(s.x, s.y, s.heading));
   return std::max(0.0, frontier_ - h - margin(frontier_));
+}
+
+double HeadingObstacleBound::lowerBound(const LatticeState& s, int last) const {
+  if (!valid_ || s.x < x0_ || s.y < y0_ || s.x >= x0_ + nx_ || s.y >= y0_ + ny_) return 0.0;
+  const std::size_t i = index(s.x, s.y, s.heading * alphas_ + s.alpha, 0);
+  // No last direction (the start): its first motion pays no switch, so it costs at least the cheaper of
+  // the two nodes (each charges at most a switch more than the start itself).
+  if (last == 1) return nodeValue(i, s);
+  if (last == 2) return nodeValue(i + 1, s);
+  return std::min(nodeValue(i, s), nodeValue(i + 1, s));
 }
 
 }  // namespace g2t::runtime::detail

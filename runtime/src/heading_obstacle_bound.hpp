@@ -5,16 +5,17 @@
 /// against the map with disks inside the trailer body (issue 15; theory in runtime/README.md, "Heading-aware
 /// obstacle bound").
 ///
-/// Relaxation. A node is a lattice point with a trailer heading (the equilibrium alpha is dropped); its
-/// edges are all motions of the library from that heading (any alpha), at their costs. A motion is
+/// Relaxation. A node is a lattice point with a trailer heading and the direction of the motion that
+/// reached it (the equilibrium alpha is dropped); its edges are all motions of the library from that
+/// heading (any alpha), at their costs plus the switch cost where the direction changes. A motion is
 /// dropped only if at one of its stored samples a disk of radius rho (the eroded map's radius,
-/// axle_clearance.hpp) centred on the trailer's centre line inside the trailer rectangle has its centre in
-/// an occupied cell of the eroded map - then the trailer rectangle meets an occupied cell and the
-/// collision checker rejects the motion at any alpha. Every collision-free lattice plan therefore maps to
-/// a path of this graph with the same cost (switch costs >= 0 dropped), so its distances are lower bounds.
+/// axle_clearance.hpp) centred on the centre line of the trailer (or of the truck, where such a disk fits
+/// in it) has its centre in an occupied cell of the eroded map - then that body's rectangle meets an
+/// occupied cell and the collision checker rejects the motion. Every collision-free lattice plan therefore
+/// maps to a path of this graph with the same cost, so its distances are lower bounds.
 ///
-/// Computation: a backward A* from the goal node, guided by scale x the straight-line distance to the
-/// start (consistent), stopped when the start node is settled and the open list's minimum F exceeds its
+/// Computation: a backward A* from the goal's nodes, guided by a consistent lower bound on the distance
+/// from the start, stopped when the start node is settled and the open list's minimum F exceeds its
 /// value by a margin, or after a node budget. Settled nodes keep their exact relaxed distance; any other
 /// node v gets max(0, F - scale |start - v|) (a shortest path from v to the goal leaves the settled set
 /// through an open node u: d(v) >= g(u) + h(u) - h(v) >= F - h(v)); +infinity when the open list ran
@@ -43,9 +44,10 @@ class HeadingObstacleBound {
   HeadingObstacleBound(const PrimitiveSet& set, const model::BodyRect& trailer, double rho, double scale);
 
   /// The backward search for `goal` on `eroded` (the map eroded by rho), guided towards `start`, settling
-  /// at most `max_nodes` nodes and stopping at `deadline` (the bound stays admissible wherever it stops).
-  /// Returns false (bound empty: lowerBound gives 0) if the goal is off the map, the map has more than
-  /// 16 M x-y-heading nodes, or the bound is unusable.
+  /// at most `max_nodes` x-y-heading nodes' worth (each x-y-heading node has alphas x 2 directions of
+  /// search nodes, so max_nodes x alphas x 2 of those) and stopping at `deadline` (the bound stays admissible wherever it stops).
+  /// Returns false (bound empty: lowerBound gives 0) if the goal is off the map, the bounding box of the
+  /// eroded map's free cells holds more than 8 M x-y-heading nodes, or the bound is unusable.
   bool compute(const OccupancyGrid& eroded, const LatticeState& start, const LatticeState& goal,
                std::size_t max_nodes,
                std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
@@ -57,9 +59,10 @@ class HeadingObstacleBound {
   static std::size_t freeNodes(const OccupancyGrid& eroded, double res, int headings);
 
   bool valid() const { return valid_; }
-  /// Lower bound (m) on the cost of any collision-free lattice plan from `s` to the goal (0 off the map
-  /// or without a bound; +infinity if no plan exists).
-  double lowerBound(const LatticeState& s) const;
+  /// Lower bound (m) on the cost of any collision-free lattice plan from `s`, reached by a motion of
+  /// direction `last` (0 none, 1 forward, 2 backward), to the goal (0 off the map or without a bound;
+  /// +infinity if no plan exists).
+  double lowerBound(const LatticeState& s, int last = 0) const;
   /// Whether compute() proved that the start cannot reach the goal.
   bool startUnreachable() const { return valid_ && lowerBound(start_) == std::numeric_limits<double>::infinity(); }
 
@@ -76,31 +79,38 @@ class HeadingObstacleBound {
     float cost;                       // m, rounded down
     uint32_t point_begin, point_end;  // its disk centres: indices into points_ / 2 (and offsets_)
   };
-  struct Edge {  // the motions with one (start heading, displacement, end heading), reversed
+  struct Edge {  // the motions with one (start heading, displacement, end heading, direction), reversed
     int16_t dx, dy;  // lattice cells, start to end
-    int16_t from_heading;
+    int16_t from_class;  // start heading * alphas + start alpha
     float cost;                         // the cheapest member's
     uint32_t member_begin, member_end;  // into members_, by increasing cost
   };
   bool memberFree(const Member& m, int32_t sx, int32_t sy) const;
   void prepareOffsets(const OccupancyGrid& eroded);
-  std::size_t index(int32_t x, int32_t y, int h) const {
-    return (static_cast<std::size_t>(y - y0_) * nx_ + (x - x0_)) * headings_ + h;
+  /// Sets x0_, y0_, nx_, ny_ to the free eroded cells' lattice-point bounding box; false if there is none.
+  bool freeBox(const OccupancyGrid& eroded);
+  /// Node (x, y, class c = heading * alphas + alpha, direction d of the motion that reached it: 0 forward,
+  /// 1 backward).
+  std::size_t index(int32_t x, int32_t y, int c, int d) const {
+    return ((static_cast<std::size_t>(y - y0_) * nx_ + (x - x0_)) * classes() + c) * 2 + d;
   }
+  int classes() const { return headings_ * alphas_; }
+  double nodeValue(std::size_t i, const LatticeState& s) const;
 
   /// Lower bound on the relaxed distance from the start to (x, y, h): the directional potential bound of
   /// informed_heuristic.hpp item 3 over the heading graph (no alpha, no switch costs) - consistent.
   double fromStart(int32_t x, int32_t y, int h) const;
   void buildDirectional(const PrimitiveSet& set);
 
-  int headings_ = 0;
+  int headings_ = 0, alphas_ = 0;
   double res_ = 0.0, scale_ = 0.0;
   static constexpr int kDirections = 16;
   double ux_[kDirections], uy_[kDirections];  // scale * res * unit direction k
   std::vector<double> dir_;                    // [start heading][heading][k]: cheapest sum of c - scale d.u, m
   bool usable_ = false;
-  std::vector<Edge> edges_;            // grouped by end heading
-  std::vector<uint32_t> edge_offsets_; // size headings_ + 1
+  float switch_cost_ = 0.0f;           // m, rounded down
+  std::vector<Edge> edges_;            // grouped by (end heading, direction: 0 forward, 1 backward)
+  std::vector<uint32_t> edge_offsets_; // size 2 classes + 1, by (end class, direction)
   std::vector<Member> members_;
   std::vector<double> points_;         // (x, y) pairs, m from the motion's start lattice point
   double extent_ = 0.0;                // largest |coordinate| in points_, m
@@ -118,7 +128,7 @@ class HeadingObstacleBound {
   // Per compute().
   const OccupancyGrid* map_ = nullptr;  // the eroded map of the last compute()
   bool valid_ = false;
-  int32_t x0_ = 0, y0_ = 0, nx_ = 0, ny_ = 0;
+  int32_t x0_ = 0, y0_ = 0, nx_ = 0, ny_ = 0;  // the lattice points of the eroded map's free cells' bounding box
   LatticeState start_{};
   std::vector<float> g_;  // relaxed distance to the goal (m, rounded down), +inf unseen; negated when settled
   double frontier_ = 0.0;        // F: the open list's minimum f at the stop (+inf when it ran empty)

@@ -329,7 +329,7 @@ double InformedHeuristic::estimateAfter(const LatticeState& from, int last, cons
   if (field_for_goal_ && goal.x == field_goal_.x && goal.y == field_goal_.y) {
     e = std::max(e, field_.lowerBound(from.x, from.y));
   }
-  if (heading_for_goal_ && goal == heading_goal_) e = std::max(e, heading_->lowerBound(from));
+  if (heading_for_goal_ && goal == heading_goal_) e = std::max(e, heading_->lowerBound(from, last));
   return e;
 }
 

@@ -1,7 +1,7 @@
 // The heading-aware obstacle bound (runtime/src/heading_obstacle_bound.hpp, issue 15) against the
 // exhaustive Dijkstra (reference.cpp) on small yard maps: for every pair of a Dijkstra source s and a goal
 // g, the bound built for g (guided towards one start, with a full and a tiny node budget) never exceeds
-// the Dijkstra cost from s to g, and is +infinity only where Dijkstra finds no way. The planner with the
+// the Dijkstra cost from s to g (also for s reached by a forward / backward motion), and is +infinity only where Dijkstra finds no way. The planner with the
 // bound forced on from the first expansion (heading_obstacle_after = 1) is covered by test_yard_bounds.
 #include <gtest/gtest.h>
 
@@ -99,14 +99,18 @@ void check(const OccupancyGrid& grid, unsigned seed, Region from, Region to, Tal
   std::mt19937 rng(seed);
   std::vector<LatticeState> sources;
   std::vector<std::map<synth::Key, double>> dist;
+  const auto free = [&](const LatticeState& s, uint32_t m) { return checker.motionFree(s, m); };
   for (int i = 0; i < 3; ++i) {
     sources.push_back(freeState(rng, checker, from.x0, from.x1, from.y0, from.y1));
-    dist.push_back(synth::dijkstraAll(set, sources.back(),
-                                      [&](const LatticeState& s, uint32_t m) { return checker.motionFree(s, m); }, 100000));
+    dist.push_back(synth::dijkstraAll(set, sources.back(), free, 100000));
   }
+  // Source 1 reached by a forward / a backward motion (the bound's nodes carry the last direction: a
+  // first motion the other way pays the switch).
+  std::vector<std::map<synth::Key, double>> dist_after;
+  for (int last = 1; last <= 2; ++last) dist_after.push_back(synth::dijkstraAll(set, sources[1], free, 100000, 1e300, last));
   for (int gi = 0; gi < 6; ++gi) {
     const LatticeState goal = freeState(rng, checker, to.x0, to.x1, to.y0, to.y1);
-    for (const std::size_t budget : {std::size_t{1'000'000}, std::size_t{40}}) {
+    for (const std::size_t budget : {std::size_t{1'000'000}, std::size_t{4}}) {
       ASSERT_TRUE(bound.compute(eroded, sources[0], goal, budget));
       for (std::size_t si = 0; si < sources.size(); ++si) {
         const auto it = dist[si].find({goal.x, goal.y, goal.heading, goal.alpha});
@@ -114,7 +118,7 @@ void check(const OccupancyGrid& grid, unsigned seed, Region from, Region to, Tal
         if (it == dist[si].end()) {
           if (std::isinf(b)) {
             ++t.infinite;
-            if (budget > 40) ++t.infinite_full;
+            if (budget > 4) ++t.infinite_full;
           }
           continue;
         }
@@ -122,6 +126,13 @@ void check(const OccupancyGrid& grid, unsigned seed, Region from, Region to, Tal
         EXPECT_LE(b, it->second + 1e-9) << "seed " << seed << " goal " << gi << " source " << si << " budget "
                                         << budget;
         if (b >= 0.8 * it->second) ++t.tight;
+      }
+      for (int last = 1; last <= 2; ++last) {
+        const auto it = dist_after[last - 1].find({goal.x, goal.y, goal.heading, goal.alpha});
+        if (it == dist_after[last - 1].end()) continue;
+        ++t.finite;
+        EXPECT_LE(bound.lowerBound(sources[1], last), it->second + 1e-9)
+            << "seed " << seed << " goal " << gi << " after direction " << last << " budget " << budget;
       }
       // Sources 1 and 2 are not the start the search was guided to: they read the frontier part of the
       // bound (F - h) unless settled. The goal itself is 0.
@@ -143,9 +154,10 @@ TEST(YardHeadingBound, ProvesTightCornerUnreachable) {
   Tally t;
   check(cornerRooms(), 5, {2, 26, 2, 38}, {46, 58, 30, 38}, t);
   EXPECT_EQ(t.finite, 0) << "the goal room should be out of reach for the rig";
-  // With the full budget the backward search runs dry: every goal proved unreachable. 40 nodes cannot.
+  // With the full budget the backward search runs dry: every goal proved unreachable. (A tiny budget may
+  // prove it too: the goal room leaves the relaxed lattice few motions.)
   EXPECT_EQ(t.infinite_full, 18) << "the bound should prove every goal in the far room unreachable";
-  EXPECT_EQ(t.infinite, 18);
+  EXPECT_GE(t.infinite, t.infinite_full);
   // The planner's staged search builds it after heading_obstacle_after expansions and stops there; without
   // it A* would exhaust the start room (~50 k states).
   PlannerOptions o;

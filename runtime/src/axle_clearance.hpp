@@ -30,6 +30,9 @@ class AxleClearanceMap {
  public:
   /// rho from the trailer rectangle; 0 (no erosion) when the axle is not inside it.
   explicit AxleClearanceMap(const model::BodyRect& trailer);
+  /// The map eroded by a given radius (m, >= 0): the cells where the centre of a closed disk of that radius
+  /// clear of every occupied cell can lie (same argument as above, for any disk).
+  explicit AxleClearanceMap(double radius) : rho_(radius > 0.0 ? radius : 0.0) {}
   double radius() const { return rho_; }
   /// The eroded map for `checker`'s grid (same size, resolution and origin); the grid itself when rho is
   /// 0. Cached by the grid's content hash.

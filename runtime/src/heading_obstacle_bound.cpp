@@ -38,7 +38,7 @@ std::vector<double> diskCentres(const model::BodyRect& r, double rho) {
 }  // namespace
 
 HeadingObstacleBound::HeadingObstacleBound(const PrimitiveSet& set, const model::BodyRect& trailer, double rho,
-                                           double scale)
+                                           double scale, double corner_rho)
     : headings_(set.headingCount()), alphas_(set.alphaCount()), res_(set.lattice().resolution_m), scale_(scale) {
   usable_ = rho > 0.0 && trailer.x_min + rho <= trailer.x_max - rho;
   if (!usable_) return;
@@ -51,6 +51,18 @@ HeadingObstacleBound::HeadingObstacleBound(const PrimitiveSet& set, const model:
   const bool truck_disks = truck.width / 2 >= rho && truck.x_min + rho <= truck.x_max - rho;
   const std::vector<double> tt = truck_disks ? diskCentres(truck, rho) : std::vector<double>{};
   const model::Geometry& geo = lib.vehicle.geometry;
+  // Corner disks: radius corner_rho, inset by it from two sides at each corner of every body it fits in.
+  const model::Footprint& fp = lib.vehicle.footprint;
+  auto corner_points = [&](const model::BodyRect& r) {
+    std::vector<std::pair<double, double>> c;
+    if (!(corner_rho > 0.0) || r.width / 2 < corner_rho || r.x_max - r.x_min < 2 * corner_rho) return c;
+    for (double bx : {r.x_min + corner_rho, r.x_max - corner_rho}) {
+      for (double by : {r.width / 2 - corner_rho, corner_rho - r.width / 2}) c.push_back({bx, by});
+    }
+    return c;
+  };
+  const auto ct = corner_points(fp.trailer), cd = corner_points(fp.dolly), ck = corner_points(fp.truck);
+  if (!ct.empty() || !cd.empty() || !ck.empty()) corner_rho_ = corner_rho;
   const std::vector<Motion>& motions = set.motions();
   struct Raw {
     int16_t to_class, from_class, dx, dy;  // class = heading * alphas + alpha
@@ -69,7 +81,8 @@ HeadingObstacleBound::HeadingObstacleBound(const PrimitiveSet& set, const model:
   for (uint32_t mi = 0; mi < motions.size(); ++mi) {
     const Motion& m = motions[mi];
     const schema::Primitive& p = lib.primitives.at(m.primitive);
-    Member mem{floatDown(m.cost), static_cast<uint32_t>(points_.size() / 2), 0};
+    Member mem{floatDown(m.cost), static_cast<uint32_t>(points_.size() / 2), 0, 0, 0};
+    std::vector<double> corner_xy;  // appended after the motion's disk centres
     double since = kInf, px = 0.0, py = 0.0;
     for (std::size_t i = 0; i < p.samples(); ++i) {
       const double x = p.state(i, 0), y = p.state(i, 1), th = p.state(i, 2);
@@ -87,13 +100,28 @@ HeadingObstacleBound::HeadingObstacleBound(const PrimitiveSet& set, const model:
         }
       };
       add(x, y, th, ts);
-      if (truck_disks) {
-        const model::BodyPoses<double> b =
-            model::bodyPoses<double>(geo, x, y, th, p.state(i, model::kBeta3), p.state(i, model::kBeta2));
-        add(b.truck_rear_axle.x, b.truck_rear_axle.y, b.theta1, tt);
-      }
+      const model::BodyPoses<double> b =
+          model::bodyPoses<double>(geo, x, y, th, p.state(i, model::kBeta3), p.state(i, model::kBeta2));
+      if (truck_disks) add(b.truck_rear_axle.x, b.truck_rear_axle.y, b.theta1, tt);
+      auto corners = [&](const std::vector<std::pair<double, double>>& body, const model::Point<double>& o,
+                         double heading) {
+        const double c = std::cos(heading), sn = std::sin(heading);
+        for (const auto& [bx, by] : body) {
+          corner_xy.push_back(o.x + c * bx - sn * by);
+          corner_xy.push_back(o.y + sn * bx + c * by);
+        }
+      };
+      corners(ct, b.trailer_axle, b.theta3);
+      corners(cd, b.dolly_axle, b.theta2);
+      corners(ck, b.truck_rear_axle, b.theta1);
     }
     mem.point_end = static_cast<uint32_t>(points_.size() / 2);
+    mem.corner_begin = mem.point_end;
+    for (std::size_t q = 0; q < corner_xy.size(); ++q) {
+      points_.push_back(corner_xy[q]);
+      extent_ = std::max(extent_, std::abs(corner_xy[q]));
+    }
+    mem.corner_end = static_cast<uint32_t>(points_.size() / 2);
     raw.push_back({static_cast<int16_t>(m.end_heading * alphas_ + m.end_alpha), static_cast<int16_t>(from_class[mi]),
                    m.dx, m.dy, static_cast<int8_t>(m.direction > 0 ? 0 : 1), mem});
   }
@@ -173,24 +201,29 @@ double HeadingObstacleBound::fromStart(int32_t x, int32_t y, int h) const {
   return b;
 }
 
-void HeadingObstacleBound::prepareOffsets(const OccupancyGrid& eroded) {
+void HeadingObstacleBound::prepareOffsets(const OccupancyGrid& eroded, const OccupancyGrid* corners) {
   const double ratio = res_ / eroded.resolution();
   const int k = static_cast<int>(std::lround(ratio));
   fast_ = k >= 1 && std::abs(ratio - k) <= 1e-9 * ratio;
   if (!fast_) return;
-  const uint64_t key = eroded.contentHash();
-  if (have_offsets_ && key == offsets_key_) return;
+  const uint64_t key = eroded.contentHash(), ckey = corners ? corners->contentHash() : 0;
+  if (have_offsets_ && key == offsets_key_ && ckey == corners_key_) return;
   k_ = k;
   const double mres = eroded.resolution();
   pad_ = static_cast<int>(std::ceil(extent_ / mres)) + 2;
   pw_ = eroded.width() + 2 * pad_;
   const int ph = eroded.height() + 2 * pad_;
-  padded_.assign(static_cast<std::size_t>(pw_) * ph, 1);
-  for (int iy = 0; iy < eroded.height(); ++iy) {
-    const uint8_t* row = eroded.cells().data() + static_cast<std::size_t>(iy) * eroded.width();
-    uint8_t* out = padded_.data() + static_cast<std::size_t>(iy + pad_) * pw_ + pad_;
-    for (int ix = 0; ix < eroded.width(); ++ix) out[ix] = row[ix] != 0 ? 1 : 0;
-  }
+  auto pad = [&](const OccupancyGrid& m, std::vector<uint8_t>& out) {
+    out.assign(static_cast<std::size_t>(pw_) * ph, 1);
+    for (int iy = 0; iy < m.height(); ++iy) {
+      const uint8_t* row = m.cells().data() + static_cast<std::size_t>(iy) * m.width();
+      uint8_t* o = out.data() + static_cast<std::size_t>(iy + pad_) * pw_ + pad_;
+      for (int ix = 0; ix < m.width(); ++ix) o[ix] = row[ix] != 0 ? 1 : 0;
+    }
+  };
+  pad(eroded, padded_);
+  if (corners) pad(*corners, padded_corners_);
+  else padded_corners_.clear();
   // A point at world p + lattice point (x, y) lies in map cell floor((x r - ox + p) / mres) = x k + floor((p -
   // ox) / mres), exactly because x r / mres = x k is an integer (up to the round-off of r / mres, below).
   phase_x_ = pad_;
@@ -202,6 +235,7 @@ void HeadingObstacleBound::prepareOffsets(const OccupancyGrid& eroded) {
     offsets_[i] = static_cast<int32_t>(cy * pw_ + cx);
   }
   offsets_key_ = key;
+  corners_key_ = ckey;
   have_offsets_ = true;
 }
 
@@ -223,28 +257,45 @@ bool HeadingObstacleBound::memberFree(const Member& m, int32_t sx, int32_t sy) c
     for (uint32_t i = m.point_begin; i < m.point_end; ++i) {
       if (padded_[static_cast<std::size_t>(base + offsets_[i])]) return false;
     }
+    if (!padded_corners_.empty()) {
+      for (uint32_t i = m.corner_begin; i < m.corner_end; ++i) {
+        if (padded_corners_[static_cast<std::size_t>(base + offsets_[i])]) return false;
+      }
+    }
     return true;
   }
   const double wx = sx * res_, wy = sy * res_;
   for (uint32_t i = m.point_begin; i < m.point_end; ++i) {
     if (map_->occupiedAt(wx + points_[2 * i], wy + points_[2 * i + 1])) return false;
   }
+  if (corners_) {
+    for (uint32_t i = m.corner_begin; i < m.corner_end; ++i) {
+      if (corners_->occupiedAt(wx + points_[2 * i], wy + points_[2 * i + 1])) return false;
+    }
+  }
   return true;
 }
 
 bool HeadingObstacleBound::compute(const OccupancyGrid& eroded, const LatticeState& start, const LatticeState& goal,
-                                   std::size_t max_nodes, std::chrono::steady_clock::time_point deadline) {
+                                   std::size_t max_nodes, std::chrono::steady_clock::time_point deadline,
+                                   const OccupancyGrid* corners) {
   valid_ = false;
   settled_ = 0;
   if (!usable_) return false;
+  if (corners && (corner_rho_ <= 0.0 || corners->width() != eroded.width() || corners->height() != eroded.height() ||
+                  corners->resolution() != eroded.resolution() || corners->originX() != eroded.originX() ||
+                  corners->originY() != eroded.originY())) {
+    corners = nullptr;  // no corner disks, or a map of another geometry: check the centre disks only
+  }
   map_ = &eroded;
+  corners_ = corners;
   if (!freeBox(eroded)) return false;
   const std::size_t n = static_cast<std::size_t>(nx_) * ny_ * classes();
   if (n > kMaxNodes) return false;
   auto inside = [&](int32_t x, int32_t y) { return x >= x0_ && y >= y0_ && x < x0_ + nx_ && y < y0_ + ny_; };
   if (!inside(goal.x, goal.y)) return false;
   start_ = start;
-  prepareOffsets(eroded);
+  prepareOffsets(eroded, corners);
   // g_ holds the distance, its sign bit marks settled nodes (-0.0 for the goal), so that a relaxation reads
   // one value: ng < g_[u] is false for a settled u. The arrays are random-access bound (~40 ns per edge).
   g_.assign(2 * n, std::numeric_limits<float>::infinity());

@@ -36,21 +36,31 @@
 
 namespace g2t::runtime::detail {
 
+/// Radius of the corner disks the planner's heading-aware bound checks (m): two 0.25 m checker cells; the
+/// disk then leaves (sqrt 2 - 1) x 0.5 = 0.21 m of each body corner unchecked.
+constexpr double kCornerDiskRadius_m = 0.5;
+
 class HeadingObstacleBound {
  public:
   /// Over the motions of `set`; `trailer` the trailer rectangle (body frame, origin at the rear axle), `rho`
   /// the disk radius the eroded map was made for (0: the bound is unusable, compute() returns false);
-  /// `scale` = min(1, backward_factor).
-  HeadingObstacleBound(const PrimitiveSet& set, const model::BodyRect& trailer, double rho, double scale);
+  /// `scale` = min(1, backward_factor). `corner_rho` > 0 adds disks of that radius in the corners of the
+  /// three body rectangles (where they fit), checked on a second map eroded by corner_rho (compute()).
+  HeadingObstacleBound(const PrimitiveSet& set, const model::BodyRect& trailer, double rho, double scale,
+                       double corner_rho = 0.0);
 
   /// The backward search for `goal` on `eroded` (the map eroded by rho), guided towards `start`, settling
   /// at most `max_nodes` x-y-heading nodes' worth (each x-y-heading node has alphas x 2 directions of
   /// search nodes, so max_nodes x alphas x 2 of those) and stopping at `deadline` (the bound stays admissible wherever it stops).
   /// Returns false (bound empty: lowerBound gives 0) if the goal is off the map, the bounding box of the
   /// eroded map's free cells holds more than 8 M x-y-heading nodes, or the bound is unusable.
+  /// `corners`: the map eroded by corner_rho (same geometry as `eroded`), or null to skip the corner disks.
   bool compute(const OccupancyGrid& eroded, const LatticeState& start, const LatticeState& goal,
                std::size_t max_nodes,
-               std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max());
+               std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max(),
+               const OccupancyGrid* corners = nullptr);
+  /// The corner disks' radius (0: none).
+  double cornerRadius() const { return corner_rho_; }
 
   /// Nodes of the relaxed lattice on `eroded` that a search can reach at most: lattice points (resolution
   /// `res`) in free eroded cells x `headings`; one pass over the lattice points. The planner builds the
@@ -71,13 +81,14 @@ class HeadingObstacleBound {
   std::size_t memoryBytes() const {
     return g_.capacity() * sizeof(float) + points_.capacity() * sizeof(double) +
            edges_.capacity() * sizeof(Edge) + members_.capacity() * sizeof(Member) + padded_.capacity() +
-           offsets_.capacity() * sizeof(int32_t);
+           offsets_.capacity() * sizeof(int32_t) + padded_corners_.capacity();
   }
 
  private:
   struct Member {  // one motion of an edge
     float cost;                       // m, rounded down
     uint32_t point_begin, point_end;  // its disk centres: indices into points_ / 2 (and offsets_)
+    uint32_t corner_begin, corner_end;  // its corner disk centres, likewise
   };
   struct Edge {  // the motions with one (start heading, displacement, end heading, direction), reversed
     int16_t dx, dy;  // lattice cells, start to end
@@ -86,7 +97,7 @@ class HeadingObstacleBound {
     uint32_t member_begin, member_end;  // into members_, by increasing cost
   };
   bool memberFree(const Member& m, int32_t sx, int32_t sy) const;
-  void prepareOffsets(const OccupancyGrid& eroded);
+  void prepareOffsets(const OccupancyGrid& eroded, const OccupancyGrid* corners);
   /// Sets x0_, y0_, nx_, ny_ to the free eroded cells' lattice-point bounding box; false if there is none.
   bool freeBox(const OccupancyGrid& eroded);
   /// Node (x, y, class c = heading * alphas + alpha, direction d of the motion that reached it: 0 forward,
@@ -120,13 +131,15 @@ class HeadingObstacleBound {
   bool fast_ = false;
   int k_ = 0, pad_ = 0, pw_ = 0;
   int64_t phase_x_ = 0, phase_y_ = 0;  // cell of lattice point 0 in the padded map
-  std::vector<uint8_t> padded_;
+  std::vector<uint8_t> padded_, padded_corners_;  // the eroded maps, padded; the second empty without corners
   std::vector<int32_t> offsets_;
-  uint64_t offsets_key_ = 0;
+  uint64_t offsets_key_ = 0, corners_key_ = 0;
   bool have_offsets_ = false;
 
   // Per compute().
-  const OccupancyGrid* map_ = nullptr;  // the eroded map of the last compute()
+  const OccupancyGrid* map_ = nullptr;      // the eroded map of the last compute()
+  const OccupancyGrid* corners_ = nullptr;  // its corner map, or null
+  double corner_rho_ = 0.0;
   bool valid_ = false;
   int32_t x0_ = 0, y0_ = 0, nx_ = 0, ny_ = 0;  // the lattice points of the eroded map's free cells' bounding box
   LatticeState start_{};

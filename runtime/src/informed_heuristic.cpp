@@ -105,7 +105,10 @@ InformedHeuristic::InformedHeuristic(const InformedBounds& bounds) : bounds_(&bo
 InformedHeuristic::~InformedHeuristic() = default;
 
 void InformedHeuristic::initClearance() {
-  if (bounds_->options().axle_clearance) clearance_ = std::make_unique<detail::AxleClearanceMap>(bounds_->trailer());
+  if (bounds_->options().axle_clearance) {
+    clearance_ = std::make_unique<detail::AxleClearanceMap>(bounds_->trailer());
+    corner_clearance_ = std::make_unique<detail::AxleClearanceMap>(detail::kCornerDiskRadius_m);
+  }
 }
 
 DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int threads) : k_(directions) {
@@ -277,9 +280,11 @@ bool InformedHeuristic::prepareHeadingBound(const CollisionChecker& checker, con
   const OccupancyGrid& eroded = clearance_->prepare(checker);
   if (!heading_) {  // per library; built here, at first use, not with the planner
     heading_ = std::make_unique<detail::HeadingObstacleBound>(*bounds_->primitiveSet(), bounds_->trailer(),
-                                                              clearance_->radius(), bounds_->scale());
+                                                              clearance_->radius(), bounds_->scale(),
+                                                              corner_clearance_->radius());
   }
-  heading_for_goal_ = heading_->compute(eroded, start, goal, o.heading_obstacle_nodes, deadline);
+  const OccupancyGrid* corners = heading_->cornerRadius() > 0.0 ? &corner_clearance_->prepare(checker) : nullptr;
+  heading_for_goal_ = heading_->compute(eroded, start, goal, o.heading_obstacle_nodes, deadline, corners);
   heading_goal_ = goal;
   return heading_for_goal_;
 }

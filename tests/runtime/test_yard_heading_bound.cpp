@@ -5,6 +5,7 @@
 // bound forced on from the first expansion (heading_obstacle_after = 1) is covered by test_yard_bounds.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -95,7 +96,12 @@ void check(const OccupancyGrid& grid, unsigned seed, Region from, Region to, Tal
   ASSERT_GT(clearance.radius(), 0.0);
   const OccupancyGrid& eroded = clearance.prepare(checker);
   const double scale = std::min(1.0, lib.cost.backward_factor);
-  detail::HeadingObstacleBound bound(set, lib.vehicle.footprint.trailer, clearance.radius(), scale);
+  // With the corner disks on a second eroded map, as the planner builds it.
+  detail::AxleClearanceMap corner_map(detail::kCornerDiskRadius_m);
+  const OccupancyGrid& corners = corner_map.prepare(checker);
+  detail::HeadingObstacleBound bound(set, lib.vehicle.footprint.trailer, clearance.radius(), scale,
+                                     detail::kCornerDiskRadius_m);
+  ASSERT_GT(bound.cornerRadius(), 0.0) << "the corner disks should fit the synthetic rig's bodies";
   std::mt19937 rng(seed);
   std::vector<LatticeState> sources;
   std::vector<std::map<synth::Key, double>> dist;
@@ -111,7 +117,7 @@ void check(const OccupancyGrid& grid, unsigned seed, Region from, Region to, Tal
   for (int gi = 0; gi < 6; ++gi) {
     const LatticeState goal = freeState(rng, checker, to.x0, to.x1, to.y0, to.y1);
     for (const std::size_t budget : {std::size_t{1'000'000}, std::size_t{4}}) {
-      ASSERT_TRUE(bound.compute(eroded, sources[0], goal, budget));
+      ASSERT_TRUE(bound.compute(eroded, sources[0], goal, budget, std::chrono::steady_clock::time_point::max(), &corners));
       for (std::size_t si = 0; si < sources.size(); ++si) {
         const auto it = dist[si].find({goal.x, goal.y, goal.heading, goal.alpha});
         const double b = bound.lowerBound(sources[si]);

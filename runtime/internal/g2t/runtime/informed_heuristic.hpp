@@ -178,6 +178,7 @@ class InformedHeuristic final : public Heuristic {
   ObstacleDistanceField field_;
   // Per library: the axle's clearance radius; per map: the eroded map (axle_clearance.hpp).
   std::unique_ptr<detail::AxleClearanceMap> clearance_;
+  std::unique_ptr<detail::AxleClearanceMap> corner_clearance_;  // for the heading-aware bound's corner disks
   /// The map the obstacle field works on: the eroded one when available, else `grid`.
   const OccupancyGrid& fieldGrid(const OccupancyGrid& grid, const CollisionChecker* checker);
   void initClearance();

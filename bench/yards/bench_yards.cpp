@@ -18,7 +18,9 @@
 // Usage: bench_yards [--library F] [--seeds F] [--classes a,b] [--count N] [--check-every K]
 //        [--check-limit-s S] [--paper-every K] [--paper-limit-s S] [--files DIR] [--generate-only]
 //        [--weight W] [--our-limit-s S] [--paper-max-exp N] [--check-max-exp N] [--md F] [--csv F]
-//        [--instances-csv F] [--heading-after N] [--heading-nodes N]
+//        [--instances-csv F] [--heading-after N] [--heading-nodes N] [--our-max-exp N]
+// --our-max-exp N stops ours after N expansions (default: no expansion limit, only --our-limit-s): an
+// expansion limit stops the same searches on a loaded and an idle machine, a wall limit does not.
 // --heading-after / --heading-nodes set ours' InformedHeuristicOptions::heading_obstacle_after / _nodes
 // (the heading-aware obstacle bound; --heading-nodes 0 turns it off, for side-by-side runs).
 // Times: wall (the search's own clock: search + per-goal preparation) and the thread CPU time of the whole
@@ -75,6 +77,7 @@ struct Args {
   double heading_after = static_cast<double>(g2t::runtime::InformedHeuristicOptions{}.heading_obstacle_after);
   double heading_nodes = static_cast<double>(g2t::runtime::InformedHeuristicOptions{}.heading_obstacle_nodes);
   double our_limit_s = 5.0;
+  double our_max_exp = 0;  // 0: the planner's default (no practical expansion limit)
   // Expansion limits of the paper's method and the reference: unlike wall-time limits, they stop the same
   // searches on a loaded and an idle machine.
   double paper_max_exp = 30000, check_max_exp = 150000;  // ours: SearchLimits::max_time_s (the Planner's default)
@@ -86,7 +89,7 @@ struct Args {
             << "usage: bench_yards [--library F] [--seeds F] [--classes a,b] [--count N] [--check-every K]\n"
                "       [--check-limit-s S] [--paper-every K] [--paper-limit-s S] [--files DIR] [--generate-only]\n"
                "       [--weight W] [--our-limit-s S] [--paper-max-exp N] [--check-max-exp N] [--md F] [--csv F]\n"
-               "       [--instances-csv F] [--heading-after N] [--heading-nodes N]\n";
+               "       [--instances-csv F] [--heading-after N] [--heading-nodes N] [--our-max-exp N]\n";
   std::exit(2);
 }
 
@@ -121,6 +124,7 @@ Args parse(int argc, char** argv) {
     else if (f == "--heading-after") a.heading_after = number(f, val(), 1);
     else if (f == "--heading-nodes") a.heading_nodes = number(f, val(), 0);
     else if (f == "--our-limit-s") a.our_limit_s = number(f, val(), 1e-3);
+    else if (f == "--our-max-exp") a.our_max_exp = number(f, val(), 1);
     else if (f == "--paper-max-exp") a.paper_max_exp = number(f, val(), 1);
     else if (f == "--check-max-exp") a.check_max_exp = number(f, val(), 1);
     else if (f == "--md") a.md = val();
@@ -273,6 +277,7 @@ int main(int argc, char** argv) {
   ours_opt.informed.heading_obstacle_after = static_cast<std::size_t>(args.heading_after);
   ours_opt.informed.heading_obstacle_nodes = static_cast<std::size_t>(args.heading_nodes);
   ours_opt.limits.max_time_s = args.our_limit_s;
+  if (args.our_max_exp > 0) ours_opt.limits.max_expansions = static_cast<std::size_t>(args.our_max_exp);
   Planner ours(lib, ours_opt);
   const double construct_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_con).count();
   Planner paper(lib, paperOptions(args.paper_limit_s, args.paper_max_exp));
@@ -424,7 +429,8 @@ int main(int argc, char** argv) {
         "eroded map are apart (median per map, wall: "
      << fmt(quantile([&] { std::vector<double> v; for (const Row& r : rows) v.push_back(r.map_s * 1e3); return v; }(), 0.5), 1)
      << " ms). Planner construction " << fmt(construct_s * 1e3, 0) << " ms. Ours limit " << args.our_limit_s
-     << " s. Paper's method limits " << args.paper_max_exp << " expansions / " << args.paper_limit_s
+     << " s" << (args.our_max_exp > 0 ? ", " + fmt(args.our_max_exp, 0) + " expansions" : std::string())
+     << ". Paper's method limits " << args.paper_max_exp << " expansions / " << args.paper_limit_s
      << " s, reference limits " << args.check_max_exp << " expansions / " << args.check_limit_s << " s. Ours with suboptimality bound " << args.weight
      << ", heading-aware bound after " << args.heading_after << " expansions, " << args.heading_nodes << " nodes"
      << ". Disagreements with the reference: " << disagreements

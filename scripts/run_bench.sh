@@ -13,7 +13,8 @@
 #   6. bench/runtime bench_context and startup_memory.sh: first plan on a fresh map vs a repeated plan at
 #      0.05-0.25 m with origin offsets, plans per second on 1 and 2 threads sharing one PlanningContext
 #      beside the compute-loop ceiling, lattice-plan's process start to first plan and peak memory;
-#   7. bench/yards bench_yards (issue 15): generated cluttered yards (bench/yards/seeds.txt, 7 classes x 100),
+#   7. bench/yards bench_yards (issue 15): generated cluttered yards (bench/yards/seeds.txt, 7 classes x 20 by
+#      default, G2T_YARDS_COUNT=100 for the issue's full run),
 #      ours beside the paper's method, outcomes checked on a subset; written to results/yards.md, .csv and
 #      yards_instances.csv (a table of its own, not folded into benchmark.md);
 # and folds everything (bench/report/make_report.py) into results/benchmark.md and results/benchmark.csv
@@ -53,13 +54,15 @@
 #   G2T_FACTORY_REPEATS  [1] build pairs (1 worker, all workers); one pair of the paper library already
 #                        takes minutes; 3 gives medians robust to one disturbed build
 #   Cluttered yards (bench/yards; limits in expansions, so that load changes times, not outcomes):
-#   G2T_YARDS_COUNT        [seeds file: 100] instances per class; 3 for a quick try
-#   G2T_YARDS_PAPER_EVERY  [10] the paper's method on every k-th instance (0: never); it needs seconds per
-#                          plan where ours needs milliseconds, so 10 per class keep the step near 15 min
+#   G2T_YARDS_COUNT        [20] instances per class (~10-15 min of one core); 100 (the seeds file's) for the
+#                          issue's full run (~1.5 h of one core), 3 for a quick try
+#   G2T_YARDS_OUR_EXP      [200000] expansions per plan of ours: the same outcomes on a loaded and an idle machine
+#   G2T_YARDS_PAPER_EVERY  [1] the paper's method on every k-th instance (0: never): the ratio ours / paper
+#                          is taken over the instances both ran; it needs ~1-2 s per plan (its limit)
 #   G2T_YARDS_PAPER_EXP    [30000] expansions per paper-method plan (~2-3 s of one core)
-#   G2T_YARDS_CHECK_EVERY  [50] the reference check (paper's method, large limit) on every k-th instance
+#   G2T_YARDS_CHECK_EVERY  [10] the reference check (paper's method, large limit) on every k-th instance
 #   G2T_YARDS_CHECK_EXP    [150000] expansions per reference plan (~10 s of one core)
-#   G2T_YARDS_OUR_LIMIT    [30] s per plan of ours (wall; the planner's default is 5 s)
+#   G2T_YARDS_OUR_LIMIT    [120] s per plan of ours (wall; only stops a runaway, G2T_YARDS_OUR_EXP decides)
 # Needs: cmake, a C++17 compiler, the project's dependencies, libbenchmark-dev, libompl-dev and python3
 # (scripts/setup.sh installs them).
 set -euo pipefail
@@ -152,10 +155,10 @@ bash bench/runtime/startup_memory.sh "$build" "$library" 5 >"$raw/startup.md"
 
 # ---- 7. cluttered yards ----
 echo "run_bench: bench_yards (bench/yards/seeds.txt)"
-yards_args=(--library "$library" --paper-every "${G2T_YARDS_PAPER_EVERY:-10}"
-            --paper-max-exp "${G2T_YARDS_PAPER_EXP:-30000}" --check-every "${G2T_YARDS_CHECK_EVERY:-50}"
-            --check-max-exp "${G2T_YARDS_CHECK_EXP:-150000}" --our-limit-s "${G2T_YARDS_OUR_LIMIT:-30}")
-if [ -n "${G2T_YARDS_COUNT:-}" ]; then yards_args+=(--count "$G2T_YARDS_COUNT"); fi
+yards_args=(--library "$library" --paper-every "${G2T_YARDS_PAPER_EVERY:-1}"
+            --paper-max-exp "${G2T_YARDS_PAPER_EXP:-30000}" --check-every "${G2T_YARDS_CHECK_EVERY:-10}"
+            --check-max-exp "${G2T_YARDS_CHECK_EXP:-150000}" --our-limit-s "${G2T_YARDS_OUR_LIMIT:-120}"
+            --our-max-exp "${G2T_YARDS_OUR_EXP:-200000}" --count "${G2T_YARDS_COUNT:-20}")
 mkdir -p "$results"
 "$build/bench/yards/bench_yards" "${yards_args[@]}" --md "$results/yards.md" --csv "$results/yards.csv" \
   --instances-csv "$results/yards_instances.csv" 2>"$raw/yards.log" >/dev/null ||

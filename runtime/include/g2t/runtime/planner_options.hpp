@@ -102,12 +102,13 @@ struct InformedHeuristicOptions {
   /// them unreachable. Applied when the map is checked as it is (checker-aligned); ~3 ms per 800 x 800-cell map.
   bool axle_clearance = true;
   /// Heading-aware obstacle bound (runtime/README.md, "Heading-aware obstacle bound"; needs axle_clearance):
-  /// a backward search over (x, y, trailer heading) with the library's motions; 0 turns it off. Built only
-  /// on maps whose free x-y-heading nodes (lattice points in free eroded cells x headings) are at most
-  /// heading_obstacle_nodes - so that it can search them whole: exact values or a no_path proof - and only
-  /// once the search has expanded heading_obstacle_after states without finishing (it then restarts with
-  /// the bound). Trade-off: ~10-35 us per settled node (more than a forward expansion), 4 B per node of
-  /// the map's x-y-heading grid; 400 k nodes take a 16-20 m x 200 m corridor, not an open 200 m yard.
+  /// a backward search over (x, y, heading, alpha, last direction) with the library's motions; 0 turns it
+  /// off. Built only on maps whose free x-y-heading nodes (lattice points in free eroded cells x headings)
+  /// are at most heading_obstacle_nodes - so that it can search them whole: exact values or a no_path
+  /// proof - and only once the search has expanded heading_obstacle_after states without finishing (it
+  /// then restarts with the bound). Trade-off: a corridor's build costs ~0.1-0.4 s of CPU, 4 B per search
+  /// node of the free cells' bounding box; 400 k take a 16-20 m x 200 m corridor, not an open 200 m yard
+  /// (there it does not finish within seconds; bench/README.md).
   std::size_t heading_obstacle_nodes = 400'000;
   std::size_t heading_obstacle_after = 4'000;
 };

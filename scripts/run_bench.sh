@@ -54,8 +54,8 @@
 #   G2T_FACTORY_REPEATS  [1] build pairs (1 worker, all workers); one pair of the paper library already
 #                        takes minutes; 3 gives medians robust to one disturbed build
 #   Cluttered yards (bench/yards; limits in expansions, so that load changes times, not outcomes):
-#   G2T_YARDS_COUNT        [20] instances per class (~10-15 min of one core); 100 (the seeds file's) for the
-#                          issue's full run (~1.5 h of one core), 3 for a quick try
+#   G2T_YARDS_COUNT        [20] instances per class (estimated ~15 min of one core); 100 (the seeds file's) for the
+#                          issue's full run (estimated ~1.5 h of one core: not run through this script), 3 for a quick try
 #   G2T_YARDS_OUR_EXP      [200000] expansions per plan of ours: the same outcomes on a loaded and an idle machine
 #   G2T_YARDS_PAPER_EVERY  [1] the paper's method on every k-th instance (0: never): the ratio ours / paper
 #                          is taken over the instances both ran; it needs ~1-2 s per plan (its limit)

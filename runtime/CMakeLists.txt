@@ -18,6 +18,7 @@ add_library(g2t_runtime
   src/staged_search.cpp
   src/informed_heuristic.cpp
   src/lateral_bound.cpp
+  src/stored_bounds.cpp
   src/lookup_heuristic.cpp
   src/astar.cpp
   src/path.cpp

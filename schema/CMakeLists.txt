@@ -7,6 +7,8 @@ add_library(g2t_schema
   src/h5_reader.cpp
   src/layout.cpp
   src/footprint_table.cpp
+  src/bound_table.cpp
+  src/trajectory_file.cpp
   src/validate_library.cpp
   src/write_library.cpp
   src/read_library.cpp)

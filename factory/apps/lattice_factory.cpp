@@ -84,10 +84,10 @@ int build(const std::string& config_path, const std::string& out, int jobs) {
   g2t::schema::writeLibrary(lib, out);
   std::printf("wrote %s: %d primitives (%d after reduction) from %d OCPs (solved %d, infeasible %d, failed %d, timeout %d, "
               "crashed %d, rejected %d) in %.2f s with %d workers (solve %.2f s, reduction %.2f s, heuristic table %.2f s, "
-              "%.1f MB, footprint table %.2f s)\n",
+              "%.1f MB, footprint table %.2f s, bound tables %.2f s)\n",
               out.c_str(), report.primitives, report.primitives_kept, report.ocps, report.solved, report.infeasible, report.failed,
               report.timeouts, report.crashed, report.rejected, report.wall_time_s, opts.workers, report.solve_wall_s,
-              report.reduction_s, report.heuristic_s, report.heuristic_bytes / 1e6, report.footprints_s);
+              report.reduction_s, report.heuristic_s, report.heuristic_bytes / 1e6, report.footprints_s, report.bounds_s);
   std::printf("%s\n", report.reduction_summary.c_str());
   // A crashed worker is a fault, not an answer about the OCP: the library is complete only without them.
   if (report.crashed > 0 || report.primitives == 0) {

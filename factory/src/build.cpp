@@ -225,6 +225,13 @@ schema::Library buildLibrary(const FactoryConfig& config, const BuildOptions& op
     lib.footprints = runtime::storedFootprintTable(lib, ctx);
   }
   r.footprints_s = std::chrono::duration<double>(Clock::now() - t_fp).count();
+  const auto t_b = Clock::now();
+  if (!lib.primitives.empty()) {
+    runtime::ContextOptions ctx;
+    ctx.informed.construction_threads = options.workers;
+    lib.bounds = runtime::storedBoundTable(lib, ctx);
+  }
+  r.bounds_s = std::chrono::duration<double>(Clock::now() - t_b).count();
   r.ocps = n;
   for (const Solved& s : solved) {
     r.solve_times_s.push_back(s.record.solve_time_s);

@@ -12,6 +12,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <set>
 #include <sstream>
@@ -378,6 +379,34 @@ void checkFootprints(const schema::Library& lib, LibraryCheckReport& rep, Record
   }
 }
 
+/// The stored heuristic bound tables (/bounds) against the runtime's own computation from this library's
+/// primitives and samples (the heading rate too, which the key does not cover): every value equal.
+void checkBounds(const schema::Library& lib, LibraryCheckReport& rep, Recorder& rec) {
+  if (!lib.bounds) return;
+  const schema::BoundTable& s = *lib.bounds;
+  runtime::ContextOptions ctx;
+  ctx.informed.directions = s.directions;
+  ctx.informed.lateral_offset_cells = s.lateral_offset_cells;
+  schema::BoundTable t;
+  try {
+    t = runtime::storedBoundTable(lib, ctx);
+  } catch (const std::exception& e) {
+    rec.fail("bounds", std::string("cannot recompute the tables: ") + e.what());
+    return;
+  }
+  rep.bound_values_checked = t.directional.size() + t.lateral.size() + 1;
+  auto bits = [](const std::vector<float>& a, const std::vector<float>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
+  };
+  const std::pair<const char*, bool> parts[] = {
+      {"version", s.version == t.version}, {"key (inputs the tables were computed from)", s.key == t.key},
+      {"heading_rate", s.heading_rate == t.heading_rate}, {"lateral_tables", s.lateral_tables == t.lateral_tables},
+      {"directional", bits(s.directional, t.directional)}, {"lateral", bits(s.lateral, t.lateral)}};
+  for (const auto& [what, ok] : parts) {
+    if (!ok) rec.fail("bounds", std::string("/bounds: ") + what + " differs from the runtime's recomputation");
+  }
+}
+
 void checkReduction(const schema::Library& lib, LibraryCheckReport& rep, Recorder& rec) {
   const double sw = lib.cost.direction_switch_cost;
   for (std::size_t i = 0; i < lib.primitives.size(); ++i) {
@@ -454,6 +483,7 @@ LibraryCheckReport checkLibrary(const schema::Library& lib, const LibraryCheckOp
   checkSymmetry(lib, rec);
   checkHeuristic(lib, rep, rec);
   checkFootprints(lib, rep, rec);
+  checkBounds(lib, rep, rec);
   checkReduction(lib, rep, rec);
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;
@@ -489,6 +519,7 @@ std::string toText(const LibraryCheckReport& r) {
   os << "  worst length mismatch (relative): " << r.worst_length_rel << "\n";
   os << "  heuristic entries checked against known paths: " << r.heuristic_entries_checked << "\n";
   os << "  stored footprints checked against the runtime's rebuild: " << r.footprints_checked << "\n";
+  os << "  stored bound values checked against the runtime's recomputation: " << r.bound_values_checked << "\n";
   os << "  reduction chains checked: " << r.reduced_checked << ", worst cost ratio " << r.worst_reduction_ratio << " (m = "
      << r.reduction_m << ")\n";
   if (!r.ok()) {

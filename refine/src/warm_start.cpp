@@ -107,7 +107,7 @@ std::vector<LatticeSegment> latticeSegments(const schema::Library& lib, const st
     if (pm.primitive < 0 || static_cast<std::size_t>(pm.primitive) >= lib.primitives.size()) {
       throw std::invalid_argument("refine: primitive index " + std::to_string(pm.primitive) + " out of range");
     }
-    const schema::Primitive& p = lib.primitives[pm.primitive];
+    const schema::Primitive& p = schema::withSamples(lib, static_cast<std::size_t>(pm.primitive));
     const int dir = static_cast<int>(p.direction);
     if (segs.empty() || segs.back().direction != dir) {
       segs.push_back({});

@@ -111,7 +111,10 @@ int main(int argc, char** argv) {
     const g2t::io::Scenario sc = g2t::io::loadScenario(scenario_path);
     const g2t::runtime::OccupancyGrid grid = g2t::io::loadMap(sc.map_path);
     const auto t_load = Clock::now();
-    const g2t::schema::Library lib = g2t::runtime::loadLibrary(library);
+    // Samples on demand: the plan reads only its own primitives' trajectories (runtime/README.md).
+    g2t::runtime::LoadOptions load;
+    load.samples_on_demand = true;
+    const g2t::schema::Library lib = g2t::runtime::loadLibrary(library, {}, load);
     const double load_ms = msSince(t_load);
 
     g2t::runtime::PlannerOptions opts;
@@ -187,11 +190,11 @@ int main(int argc, char** argv) {
     // With --json - (or --svg -) standard output carries the document: the summary goes to stderr.
     std::FILE* summary = json_path == "-" || svg_path == "-" ? stderr : stdout;
     std::fprintf(summary, "%s: status %s, cost %.2f, planning %.2f ms, expanded %zu, edges %zu, primitives %zu, switches %d, "
-                 "path %.1f m, lattice clearance %.2f m (library load %.0f ms, context %.0f ms with %s footprints, map "
+                 "path %.1f m, lattice clearance %.2f m (library load %.0f ms, context %.0f ms with %s tables, map "
                  "preparation %.0f ms)\n",
                  sc.name.c_str(), rep.status.c_str(), found ? rep.cost : 0.0, plan_ms, r.stats.expanded, r.stats.evaluated_edges,
                  r.motions.size(), switches, path_m, found ? r.clearance_m : 0.0, load_ms, context_ms,
-                 planner.context().footprintsStored() ? "stored" : "built", footprint_ms);
+                 planner.context().footprintsStored() && planner.context().boundsStored() ? "stored" : "built", footprint_ms);
     if (!p.reason.empty()) std::fprintf(summary, "  reason: %s\n", p.reason.c_str());
     if (rep.refinement) {
       const g2t::io::PlanRefinement& f = *rep.refinement;

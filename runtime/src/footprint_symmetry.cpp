@@ -73,7 +73,7 @@ std::vector<MotionSource> findSymmetricSources(const PrimitiveSet& set, double t
     if (done[m]) continue;
     done[m] = 1;  // rasterised
     const Motion& mo = motions[m];
-    const schema::Primitive& p = lib.primitives[mo.primitive];
+    const schema::Primitive& p = schema::withSamples(lib, static_cast<std::size_t>(mo.primitive));
     for (int si = 1; si < 8; ++si) {
       const model::GridSymmetry& s = syms[si];
       const bool refl = s.reflects();
@@ -85,7 +85,7 @@ std::vector<MotionSource> findSymmetricSources(const PrimitiveSet& set, double t
       const auto it = byKey.find(key);
       if (it == byKey.end()) continue;
       for (uint32_t c : it->second) {
-        if (done[c] || !samplesMatch(p, lib.primitives[motions[c].primitive], s, tol)) continue;
+        if (done[c] || !samplesMatch(p, schema::withSamples(lib, static_cast<std::size_t>(motions[c].primitive)), s, tol)) continue;
         done[c] = 1;
         out[c] = {static_cast<int32_t>(m), static_cast<int8_t>(si)};
         break;

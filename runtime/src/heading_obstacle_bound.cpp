@@ -43,8 +43,9 @@ HeadingObstacleBound::HeadingObstacleBound(const PrimitiveSet& set, const model:
   };
   std::vector<Raw> raw;
   raw.reserve(motions.size());
+  schema::holdAllSamples(lib);  // every motion's samples are read below
   for (const Motion& m : motions) {
-    const schema::Primitive& p = lib.primitives.at(m.primitive);
+    const schema::Primitive& p = schema::withSamples(lib, static_cast<std::size_t>(m.primitive));
     Member mem{floatDown(m.cost), static_cast<uint32_t>(points_.size() / 2), 0};
     double since = kInf, px = 0.0, py = 0.0;
     for (std::size_t i = 0; i < p.samples(); ++i) {

@@ -28,9 +28,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 double maxHeadingRate(const schema::Library& lib) {
+  schema::holdAllSamples(lib);  // every kept primitive's samples are read below
   double kappa = 0.0;
-  for (const schema::Primitive& p : lib.primitives) {
-    if (p.reduced_away || p.samples() < 2) continue;
+  for (std::size_t k = 0; k < lib.primitives.size(); ++k) {
+    if (lib.primitives[k].reduced_away || schema::sampleCount(lib, k) < 2) continue;
+    const schema::Primitive& p = schema::withSamples(lib, k);
     double turn = 0.0;
     for (std::size_t i = 1; i < p.samples(); ++i) {
       turn += std::remainder(p.state(i, 2) - p.state(i - 1, 2), 2 * M_PI);  // theta3 is state column 2
@@ -48,9 +50,13 @@ double maxHeadingRate(const schema::Library& lib) {
 
 InformedBounds::InformedBounds(const schema::Library& lib, const Heuristic& base,
                                const InformedHeuristicOptions& options)
+    : InformedBounds(lib, base, options, maxHeadingRate(lib)) {}
+
+InformedBounds::InformedBounds(const schema::Library& lib, const Heuristic& base,
+                               const InformedHeuristicOptions& options, double kappa)
     : base_(&base), options_(options), scale_(std::min(1.0, lib.cost.backward_factor)),
       resolution_(lib.lattice.resolution_m), heading_angles_(lib.lattice.heading_angles) {
-  kappa_ = maxHeadingRate(lib);
+  kappa_ = kappa;
   heading_factor_ = (std::isfinite(kappa_) && kappa_ > 0.0) ? scale_ / kappa_ * (1.0 - 1e-9) : 0.0;
   headings_ = static_cast<int>(heading_angles_.size());
   if (options_.heading_bound && heading_factor_ > 0.0) {
@@ -70,15 +76,18 @@ InformedBounds::InformedBounds(const schema::Library& lib, const Heuristic& base
 }
 
 InformedBounds::InformedBounds(const PrimitiveSet& set, const Heuristic& base,
-                               const InformedHeuristicOptions& options)
-    : InformedBounds(set.library(), base, options) {
+                               const InformedHeuristicOptions& options, const schema::BoundTable* stored)
+    : InformedBounds(set.library(), base, options, stored ? stored->heading_rate : maxHeadingRate(set.library())) {
   if (options.directions > 0) {
-    directional_ = std::make_unique<DirectionalBound>(set, options.directions, options.construction_threads);
+    directional_ = std::make_unique<DirectionalBound>(set, options.directions, options.construction_threads,
+                                                      stored ? &stored->directional : nullptr);
   }
   if (options.lateral_offset_cells > 0) {
-    lateral_ = std::make_unique<LateralBound>(set, options.lateral_offset_cells, options.construction_threads);
+    lateral_ = std::make_unique<LateralBound>(set, options.lateral_offset_cells, options.construction_threads,
+                                              stored ? &stored->lateral : nullptr);
   }
   set_ = &set;
+  stored_ = stored != nullptr;
 }
 
 std::size_t InformedBounds::memoryBytes() const {
@@ -108,7 +117,8 @@ void InformedHeuristic::initClearance() {
   if (bounds_->options().axle_clearance) clearance_ = std::make_unique<detail::AxleClearanceMap>(bounds_->trailer());
 }
 
-DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int threads) : k_(directions) {
+DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int threads, const std::vector<float>* stored)
+    : k_(directions) {
   threads = model::resolveThreadCount(threads);
   if (directions < 1 || directions > 1024) {
     throw std::invalid_argument("directional bound: directions = " + std::to_string(directions) +
@@ -137,6 +147,14 @@ DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int 
     uy_[k] = std::sin(ang);
     sux_[k] = scale_res_ * ux_[k];
     suy_[k] = scale_res_ * uy_[k];
+  }
+  if (stored) {
+    if (stored->size() != d_.size()) {
+      throw std::invalid_argument("directional bound: stored table of " + std::to_string(stored->size()) +
+                                  " values, expected " + std::to_string(d_.size()));
+    }
+    d_ = *stored;
+    return;
   }
   // One job per direction (each writes only its own k in d_).
   detail::parallelFor(static_cast<std::size_t>(k_), threads, [&] {

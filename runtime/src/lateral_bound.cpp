@@ -34,7 +34,7 @@ model::GridSymmetry rotation(int k) { return model::gridSymmetries()[static_cast
 
 }  // namespace
 
-LateralBound::LateralBound(const PrimitiveSet& set, int max_offset_cells, int threads)
+LateralBound::LateralBound(const PrimitiveSet& set, int max_offset_cells, int threads, const std::vector<float>* stored)
     : p_(max_offset_cells),
       threads_(model::resolveThreadCount(threads)) {
   if (max_offset_cells < 1 || max_offset_cells > 4096) {
@@ -90,7 +90,25 @@ LateralBound::LateralBound(const PrimitiveSet& set, int max_offset_cells, int th
     }
   }
   const int tables = closed ? 1 : (unrotate_[1].empty() ? 1 : 4);
+  if (stored) {
+    const std::size_t per = static_cast<std::size_t>(classes_) * 3 * classes_ * (2 * static_cast<std::size_t>(p_) + 1);
+    if (stored->size() != per * tables) {
+      throw std::invalid_argument("lateral bound: stored tables of " + std::to_string(stored->size()) + " values, expected " +
+                                  std::to_string(tables) + " x " + std::to_string(per));
+    }
+    for (int k = 0; k < tables; ++k) {
+      tables_.emplace_back(stored->begin() + static_cast<std::ptrdiff_t>(per * k),
+                           stored->begin() + static_cast<std::ptrdiff_t>(per * (k + 1)));
+    }
+    return;
+  }
   for (int k = 0; k < tables; ++k) tables_.push_back(build(set, k));
+}
+
+std::vector<float> LateralBound::tables() const {
+  std::vector<float> all;
+  for (const auto& t : tables_) all.insert(all.end(), t.begin(), t.end());
+  return all;
 }
 
 std::vector<float> LateralBound::build(const PrimitiveSet& set, int k) const {

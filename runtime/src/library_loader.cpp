@@ -6,8 +6,10 @@
 
 namespace g2t::runtime {
 
-schema::Library loadLibrary(const std::string& path, const ValidationTolerances& tol) {
-  schema::Library lib = schema::readLibrary(path);
+schema::Library loadLibrary(const std::string& path, const ValidationTolerances& tol, const LoadOptions& options) {
+  schema::ReadOptions read;
+  if (options.samples_on_demand) read.samples_on_demand = schema::PlanningTolerances{tol.position_m, tol.angle_rad, tol.cost_rel};
+  schema::Library lib = schema::readLibrary(path, read);
   try {
     validateLibrary(lib, tol);
   } catch (const std::invalid_argument& e) {

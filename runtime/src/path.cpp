@@ -20,7 +20,7 @@ std::vector<PathSample> samplePath(const schema::Library& lib, const std::vector
     if (pm.primitive < 0 || static_cast<std::size_t>(pm.primitive) >= lib.primitives.size()) {
       throw std::invalid_argument("samplePath: primitive index " + std::to_string(pm.primitive) + " out of range");
     }
-    const schema::Primitive& p = lib.primitives[pm.primitive];
+    const schema::Primitive& p = schema::withSamples(lib, static_cast<std::size_t>(pm.primitive));
     const double ox = pm.from.x * r, oy = pm.from.y * r;
     const int8_t dir = static_cast<int8_t>(p.direction);
     auto at = [&](std::size_t i) {

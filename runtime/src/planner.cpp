@@ -112,7 +112,9 @@ PlanningContext::PlanningContext(const schema::Library& lib, const ContextOption
   checker_resolution_m_ = resolveCheckerResolution(lib, options.checker_resolution_m);
   set_ = std::make_unique<PrimitiveSet>(lib, options.validation);
   base_heuristic_ = makeHeuristic(lib, options.use_lookup_table);
-  bounds_ = std::make_unique<InformedBounds>(*set_, *base_heuristic_, options.informed);
+  // The library's stored bound tables when they are the ones these options give, else computed now.
+  bounds_ = std::make_unique<InformedBounds>(*set_, *base_heuristic_, options.informed,
+                                             storedBoundsFor(*set_, options.informed));
   // The table for the checker grid: resolution c, a cell corner on the lattice (and world) origin.
   // The library's stored table when it is the one these options give, else built now.
   footprints_ = footprintTableFor(*set_, checker_resolution_m_, options.footprint);
@@ -126,6 +128,8 @@ PlanningContext::PlanningContext(std::shared_ptr<const schema::Library> lib, con
 PlanningContext::~PlanningContext() = default;
 
 bool PlanningContext::footprintsStored() const { return footprints_->stored(); }
+
+bool PlanningContext::boundsStored() const { return bounds_->stored(); }
 
 schema::FootprintTable storedFootprintTable(const schema::Library& lib, const ContextOptions& options) {
   const double c = resolveCheckerResolution(lib, options.checker_resolution_m);

@@ -83,6 +83,7 @@ SweptFootprints::SweptFootprints(const PrimitiveSet& set, const OccupancyGrid& g
 
 void SweptFootprints::build(const SweptFootprintOptions& options) {
   const schema::Library& lib = set_->library();
+  schema::holdAllSamples(lib);  // every motion's samples are rasterised
   const auto& motions = set_->motions();
   // The safety margin: every body rectangle grown by margin_m on every side, standing and moving.
   model::VehicleParams vehicle = lib.vehicle;
@@ -122,7 +123,7 @@ void SweptFootprints::build(const SweptFootprintOptions& options) {
   detail::parallelFor(rasterised.size(), threads, [&] {
     return [&, raster = rasterizer(), rows = detail::RowSpans()](std::size_t i) mutable {
       const uint32_t m = rasterised[i];
-      raster.motion(lib.primitives[motions[m].primitive], rows, shapes[m].runs);
+      raster.motion(schema::withSamples(lib, static_cast<std::size_t>(motions[m].primitive)), rows, shapes[m].runs);
     };
   });
   const auto syms = model::gridSymmetries();
@@ -325,10 +326,15 @@ uint64_t footprintTableKey(const PrimitiveSet& set, double map_resolution_m, con
     h.add((u64(m.end_heading) << 16) ^ u64(m.end_alpha));
     const schema::Primitive& p = lib.primitives[static_cast<std::size_t>(m.primitive)];
     h.add((u64(p.start_heading) << 16) ^ u64(p.start_alpha));
-    h.addInt(static_cast<int64_t>(p.samples()));
-    for (std::size_t i = 0; i < p.samples(); ++i) {
-      for (int c = 0; c < 5; ++c) h.add(p.state(i, c));  // x3, y3, theta3, beta3, beta2
-    }
+    // The record of the trajectory, not its samples (which a planner reading them on demand does not
+    // hold): the stored footprints are taken when the records match. Sample edits that keep every
+    // record are not noticed here; `lattice-factory verify` rebuilds the table from the samples.
+    h.addInt(static_cast<int64_t>(schema::sampleCount(lib, static_cast<std::size_t>(m.primitive))));
+    h.add(p.T);
+    h.add(p.length_m);
+    h.add(p.cost);
+    h.add(p.verify_pos_err_m);
+    h.add(p.verify_ang_err_rad);
   }
   return h.h;
 }

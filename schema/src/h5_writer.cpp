@@ -9,7 +9,9 @@
 namespace g2t::schema::h5 {
 namespace {
 
-constexpr hsize_t kChunkElements = hsize_t{1} << 16;  // 512 KiB of float64 per chunk
+// 32 KiB of float64 per chunk: one primitive read on demand (Library::samples_on_demand) inflates a few
+// chunks, not 512 KiB ones; whole-dataset reads pay ~1 us more per chunk.
+constexpr hsize_t kChunkElements = hsize_t{1} << 12;
 
 std::string child(const Node& parent, const std::string& name) {
   return parent.path == "/" ? "/" + name : parent.path + "/" + name;

@@ -8,9 +8,11 @@
 
 #include "g2t/schema/library_io.hpp"
 #include "g2t/schema/validate.hpp"
+#include "bound_table.hpp"
 #include "footprint_table.hpp"
 #include "h5_reader.hpp"
 #include "layout.hpp"
+#include "trajectory_file.hpp"
 
 namespace g2t::schema {
 namespace {
@@ -118,7 +120,10 @@ void readTrajectories(const Reader& r, const Data& td, const Data& sd, const Dat
   }
 }
 
-void readPrimitives(const Reader& r, const Node& root, std::vector<Primitive>& out, bool load_traj) {
+/// The records, and the trajectories when `load_traj`; with `rows` the trajectory datasets stay open there
+/// instead (samples on demand).
+void readPrimitives(const Reader& r, const Node& root, std::vector<Primitive>& out, bool load_traj,
+                    detail::TrajectoryRows* rows = nullptr) {
   h5::Group g = r.group(root, "primitives");
   const Node n{g.get(), "/primitives"};
   Data sh = r.open<int32_t>(n, "start_heading", 1);
@@ -206,7 +211,14 @@ void readPrimitives(const Reader& r, const Node& root, std::vector<Primitive>& o
                            rb.begin() + static_cast<std::ptrdiff_t>(rb_offset[i + 1]));
     }
   }
-  if (load_traj) readTrajectories(r, td, sd, ud, offset, out);
+  if (rows) {
+    rows->t = std::move(td);
+    rows->states = std::move(sd);
+    rows->u = std::move(ud);
+    rows->offset = offset;
+  } else if (load_traj) {
+    readTrajectories(r, td, sd, ud, offset, out);
+  }
 }
 
 /// Returns the number of OCP records; fills `out` only if `load`.
@@ -294,7 +306,8 @@ std::optional<HeuristicTable> readHeuristic(const Reader& r, const Node& root, c
   return h;
 }
 
-Library readOpen(const std::string& path, hid_t file, const ReadOptions& opt) {
+/// `owner` holds `file`; with opt.samples_on_demand it passes to Library::samples_on_demand.
+Library readOpen(const std::string& path, hid_t file, const ReadOptions& opt, h5::File* owner) {
   hsize_t size = 0;
   if (H5Fget_filesize(file, &size) < 0) Reader(path, 0).fail("/", "cannot get the file size");
   const Reader r(path, size);
@@ -316,12 +329,17 @@ Library readOpen(const std::string& path, hid_t file, const ReadOptions& opt) {
   readVehicle(r, root, lib.vehicle);
   readLattice(r, root, lib.lattice);
   readCost(r, root, lib.cost);
-  readPrimitives(r, root, lib.primitives, opt.load_trajectories);
+  const bool on_demand = opt.load_trajectories && opt.samples_on_demand && owner;
+  detail::TrajectoryRows rows;
+  readPrimitives(r, root, lib.primitives, opt.load_trajectories, on_demand ? &rows : nullptr);
   const std::size_t ocp_count = readOcps(r, root, lib.ocps, opt.load_ocps);
   readProvenance(r, root, lib.provenance);
   lib.heuristic = readHeuristic(r, root, lib.lattice, opt.load_heuristic);
   lib.footprints = detail::readFootprints(r, root, opt.load_footprints);
+  lib.bounds = detail::readBounds(r, root, lib.lattice, opt.load_bounds);
   validateLibrary(lib, path, ocp_count);
+  // Last: from here on the Library owns the file (its destruction takes the HDF5 lock this call holds).
+  if (on_demand) lib.samples_on_demand = detail::fileTrajectories(r, std::move(*owner), std::move(rows), *opt.samples_on_demand);
   return lib;
 }
 
@@ -329,10 +347,10 @@ Library readOpen(const std::string& path, hid_t file, const ReadOptions& opt) {
 
 namespace {
 
-Library readOpened(const std::string& name, h5::File f, const ReadOptions& options) {
+Library readOpened(const std::string& name, h5::File f, const ReadOptions& options, bool may_keep_open) {
   if (!f.valid()) Reader(name, 0).fail("/", "cannot open as HDF5: corrupt or truncated");
   try {
-    return readOpen(name, f.get(), options);
+    return readOpen(name, f.get(), options, may_keep_open ? &f : nullptr);
   } catch (const std::bad_alloc&) {
     throw FormatError(name, "/", "out of memory while reading (implausible sizes?)");
   } catch (const std::length_error&) {
@@ -364,7 +382,7 @@ Library readLibrary(const std::string& path, const ReadOptions& options) {
     throw FormatError(path, "/", "not an HDF5 file (no HDF5 signature)" + (detail.empty() ? "" : " (HDF5: " + detail + ")"));
   }
   h5::Plist fapl = accessPlist(path);
-  return readOpened(path, h5::File(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get())), options);
+  return readOpened(path, h5::File(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get())), options, true);
 }
 
 Library readLibraryImage(const void* bytes, std::size_t size, const std::string& name, const ReadOptions& options) {
@@ -381,7 +399,7 @@ Library readLibraryImage(const void* bytes, std::size_t size, const std::string&
   }
   static std::atomic<unsigned> counter{0};
   const std::string image_name = "g2t-read-image-" + std::to_string(counter++);
-  return readOpened(name, h5::File(H5Fopen(image_name.c_str(), H5F_ACC_RDONLY, fapl.get())), options);
+  return readOpened(name, h5::File(H5Fopen(image_name.c_str(), H5F_ACC_RDONLY, fapl.get())), options, false);
 }
 
 }  // namespace g2t::schema

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bound_table.hpp"
 #include "footprint_table.hpp"
 #include "g2t/model/vehicle.hpp"
 
@@ -108,13 +109,11 @@ void checkClose(const Checker& c, const std::string& obj, const char* what, doub
   }
 }
 
-/// The first and last samples are the start and end lattice states; length and cost agree.
-void checkEnds(const Checker& c, const Library& lib, const Primitive& p, std::size_t i, std::size_t base,
-               const PlanningTolerances& tol) {
+void checkEndSamples(const Checker& c, const Library& lib, const Primitive& p, std::size_t i, std::size_t base,
+                     const PlanningTolerances& tol) {
   const LatticeInfo& l = lib.lattice;
   const std::size_t n = p.t.size();
   const std::string prim = " (primitive " + std::to_string(i) + ")";
-  if (n < 2) c.fail("/primitives/traj_offset" + prim, std::to_string(n) + " samples: a trajectory needs at least 2");
   const std::string first = "/primitives/traj_states[" + std::to_string(base) + "]" + prim;
   const std::string last = "/primitives/traj_states[" + std::to_string(base + n - 1) + "]" + prim;
   const auto sa = static_cast<std::size_t>(p.start_alpha), ea = static_cast<std::size_t>(p.end_alpha);
@@ -128,6 +127,10 @@ void checkEnds(const Checker& c, const Library& lib, const Primitive& p, std::si
   checkClose(c, last, "beta3", p.state(n - 1, 3), l.beta3e[ea], false, tol.angle_rad);
   checkClose(c, last, "beta2", p.state(n - 1, 4), l.beta2e[ea], false, tol.angle_rad);
   checkClose(c, last, "alpha", p.state(n - 1, 5), l.alpha_e[ea], false, tol.angle_rad);
+}
+
+void checkRecord(const Checker& c, const Library& lib, const Primitive& p, std::size_t i, const PlanningTolerances& tol) {
+  const double r = lib.lattice.resolution_m;
   if (p.dx == 0 && p.dy == 0 && p.start_heading == p.end_heading && p.start_alpha == p.end_alpha) {
     c.fail(Checker::at("/primitives/dx", i), "the primitive starts and ends in the same lattice state");
   }
@@ -140,6 +143,16 @@ void checkEnds(const Checker& c, const Library& lib, const Primitive& p, std::si
   if (!(p.cost > 0.0) || std::abs(p.cost - want) > tol.cost_rel * std::max(1.0, want)) {
     c.fail(Checker::at("/primitives/cost", i), "value " + Checker::num(p.cost) + " is not length_m x factor = " + Checker::num(want));
   }
+}
+
+/// The first and last samples are the start and end lattice states (`n` samples, held in `p` when
+/// `samples`); length and cost agree.
+void checkEnds(const Checker& c, const Library& lib, const Primitive& p, std::size_t i, std::size_t base,
+               const PlanningTolerances& tol, std::size_t n, bool samples) {
+  const std::string prim = " (primitive " + std::to_string(i) + ")";
+  if (n < 2) c.fail("/primitives/traj_offset" + prim, std::to_string(n) + " samples: a trajectory needs at least 2");
+  if (samples) checkEndSamples(c, lib, p, i, base, tol);
+  checkRecord(c, lib, p, i, tol);
 }
 
 void checkTrajectory(const Checker& c, const Library& lib, const Primitive& p, std::size_t i, std::size_t base) {
@@ -313,6 +326,7 @@ void validateLibrary(const Library& lib, const std::string& file, std::optional<
   }
   if (lib.heuristic) checkHeuristic(c, lib, *lib.heuristic);
   if (lib.footprints) detail::checkFootprints(lib, *lib.footprints, file);
+  if (lib.bounds) detail::checkBounds(lib, *lib.bounds, file);
 }
 
 void validateForPlanning(const Library& lib, const std::string& file, const PlanningTolerances& tol) {
@@ -347,10 +361,24 @@ void validateForPlanning(const Library& lib, const std::string& file, const Plan
                            std::to_string(kMaxIndex));
     }
     c.finiteNonNegative(at("length_m"), p.length_m);
-    checkTrajectory(c, lib, p, i, base);
-    checkEnds(c, lib, p, i, base, tol);
-    base += p.t.size();
+    // Samples read on demand are checked when they are read (validatePrimitiveSamples).
+    const bool held = !lib.samples_on_demand;
+    const std::size_t n = held ? p.t.size() : lib.samples_on_demand->samples(i);
+    if (held) checkTrajectory(c, lib, p, i, base);
+    checkEnds(c, lib, p, i, base, tol, n, held);
+    base += n;
   }
+}
+
+void validatePrimitiveSamples(const Library& lib, const Primitive& p, std::size_t i, std::size_t base,
+                              const std::string& file, const PlanningTolerances& tol) {
+  const Checker c(file);
+  checkTrajectory(c, lib, p, i, base);
+  if (p.t.size() < 2) {
+    c.fail("/primitives/traj_offset (primitive " + std::to_string(i) + ")",
+           std::to_string(p.t.size()) + " samples: a trajectory needs at least 2");
+  }
+  checkEndSamples(c, lib, p, i, base, tol);
 }
 
 }  // namespace g2t::schema

@@ -5,6 +5,7 @@
 #include "g2t/common/files.hpp"
 #include "g2t/schema/library_io.hpp"
 #include "g2t/schema/validate.hpp"
+#include "bound_table.hpp"
 #include "footprint_table.hpp"
 #include "h5_writer.hpp"
 #include "layout.hpp"
@@ -223,6 +224,7 @@ void writeContents(const h5::Writer& w, hid_t file, const Library& lib) {
   writeProvenance(w, root, lib.provenance, lib.ocps);
   if (lib.heuristic) writeHeuristic(w, root, *lib.heuristic, lib.lattice);
   if (lib.footprints) detail::writeFootprints(w, root, *lib.footprints);
+  if (lib.bounds) detail::writeBounds(w, root, *lib.bounds);
 }
 
 /// The whole file as bytes: HDF5's core driver builds it in memory, so nothing touches the disk until the
@@ -253,6 +255,10 @@ void writeLibrary(const Library& lib, const std::string& path, const WriteOption
   if (path.empty()) throw FormatError(path, "/", "the output path is empty");
   if (options.deflate_level < 0 || options.deflate_level > 9) {
     throw FormatError(path, "/", "deflate_level " + std::to_string(options.deflate_level) + " is not in 0..9");
+  }
+  if (lib.samples_on_demand) {
+    throw FormatError(path, "/primitives", "the library's trajectories are read on demand (ReadOptions::samples_on_demand); "
+                                           "read it with its samples to write it");
   }
   validateLibrary(lib, path);
   std::string bytes;

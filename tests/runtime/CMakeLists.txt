@@ -9,6 +9,7 @@ g2t_add_test(test_runtime_core
   LIBS g2t_runtime g2t_runtime_testing)
 g2t_add_test(test_runtime_footprint
   SOURCES test_footprint_runs.cpp test_footprint_raster.cpp test_checker_grid.cpp test_stored_footprints.cpp
+    test_stored_bounds.cpp test_samples_on_demand.cpp
   LIBS g2t_runtime g2t_runtime_testing)
 # The footprint build's internal pieces (runtime/src/footprint_*.hpp, rasterize.hpp) are tested directly.
 target_include_directories(test_runtime_footprint PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src

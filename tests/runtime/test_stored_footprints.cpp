@@ -90,10 +90,19 @@ TEST(StoredFootprints, IgnoredForOtherOptionsOrInputs) {
   fine.checker_resolution_m = lib.lattice.resolution_m / 4;
   EXPECT_FALSE(PlanningContext(lib, fine).footprintsStored());
   EXPECT_TRUE(PlanningContext(lib).footprintsStored());
-  // A changed sample of a kept primitive changes the key: the table is rebuilt, not trusted.
+  // A changed sample of a kept primitive keeps the key (the key covers the trajectory's record, not its
+  // samples - a planner reading samples on demand has none; `lattice-factory verify` rebuilds the table)...
   for (schema::Primitive& p : lib.primitives) {
     if (!p.reduced_away && p.samples() > 2) {
       p.states[7 * 1 + 1] += 1e-6;  // y3 of sample 1
+      break;
+    }
+  }
+  EXPECT_TRUE(PlanningContext(lib).footprintsStored());
+  // ... a changed record of its trajectory does not: the table is rebuilt, not trusted.
+  for (schema::Primitive& p : lib.primitives) {
+    if (!p.reduced_away) {
+      p.T += 1e-6;
       break;
     }
   }

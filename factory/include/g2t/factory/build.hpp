@@ -46,6 +46,7 @@ struct BuildReport {
   double reduction_s = 0.0;        ///< primitive reduction
   double heuristic_s = 0.0;        ///< heuristic table
   double footprints_s = 0.0;       ///< the runtime's swept-footprint table (/footprints)
+  double bounds_s = 0.0;           ///< the runtime's heuristic bound tables (/bounds)
   std::size_t heuristic_bytes = 0;
   std::string reduction_summary;   ///< |P|, |P'|, per-start ranges
   double wall_time_s = 0.0;

@@ -48,6 +48,7 @@ struct LibraryCheckReport {
   std::string file;
   std::size_t primitives = 0, kept = 0, resimulated = 0, reduced_checked = 0, heuristic_entries_checked = 0;
   std::size_t footprints_checked = 0;  ///< stored swept footprints equal to the runtime's rebuild (0: none stored)
+  std::size_t bound_values_checked = 0;  ///< stored bound-table values equal to the runtime's recomputation (0: none stored)
   double worst_end_position_m = 0.0, worst_end_angle_rad = 0.0, worst_sample_dev = 0.0, worst_bound_excess = -1e300;
   std::string worst_bound;
   double worst_length_rel = 0.0, worst_reduction_ratio = 0.0, reduction_m = 0.0;

@@ -11,7 +11,18 @@
 
 namespace g2t::runtime {
 
+struct LoadOptions {
+  /// Read each primitive's trajectory samples from the file when first needed (the plan's path, the
+  /// clearance, refinement's warm start; schema::withSamples) instead of all of them now: the paper
+  /// library's samples are 32.7 MB of the process's memory and most of its load time. The file is kept
+  /// open (read-only) for the Library's lifetime; a sample read that fails later (damaged rows, a sample
+  /// check of validateLibrary) throws schema::FormatError from the call that needed it. Without the stored
+  /// tables (/footprints, /bounds) or with other options, a PlanningContext reads every primitive's
+  /// samples at construction (and keeps them).
+  bool samples_on_demand = false;
+};
+
 /// Throws what readLibrary throws for an unreadable file, std::invalid_argument for an inconsistent one.
-schema::Library loadLibrary(const std::string& path, const ValidationTolerances& tol = {});
+schema::Library loadLibrary(const std::string& path, const ValidationTolerances& tol = {}, const LoadOptions& options = {});
 
 }  // namespace g2t::runtime

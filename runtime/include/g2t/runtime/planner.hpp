@@ -82,6 +82,9 @@ class PlanningContext {
   /// Whether the swept-footprint table is the library's stored one (/footprints) rather than built at
   /// construction (a library without it, or one stored for other options).
   bool footprintsStored() const;
+  /// Whether the heuristic's bound tables (heading rate, directional and lateral bounds) are the library's
+  /// stored ones (/bounds) rather than computed at construction.
+  bool boundsStored() const;
   /// Heap memory of the context's own tables (motion set, bounds, footprints), bytes; the Library not included.
   std::size_t memoryBytes() const;
 

@@ -42,8 +42,9 @@ class DirectionalBound {
  public:
   /// Over the motions of `set`. `directions`: K >= 1 equally spaced unit vectors u_k (angle 2 pi k / K).
   /// `threads`: workers over the directions (0: one per hardware thread); the bound is the same for any
-  /// count.
-  DirectionalBound(const PrimitiveSet& set, int directions, int threads = 1);
+  /// count. `stored`: the table D_u as table() returns it for this set and count (the library's /bounds),
+  /// taken instead of computed (std::invalid_argument if its size does not fit).
+  DirectionalBound(const PrimitiveSet& set, int directions, int threads = 1, const std::vector<float>* stored = nullptr);
   /// Lower bound on the cost from `from` to `goal`, m (+infinity if the goal's (heading, alpha) cannot
   /// be reached from `from`'s at all). `arrival`: 0 any last motion, 1 only forward, 2 only backward
   /// (the minimum D_u over paths whose last motion has that direction). `last`: the direction of the
@@ -51,6 +52,7 @@ class DirectionalBound {
   /// switch cost, which D_u then includes.
   double estimate(const LatticeState& from, const LatticeState& goal, int arrival = 0, int last = 0) const;
   int directions() const { return k_; }
+  const std::vector<float>& table() const { return d_; }
   std::size_t memoryBytes() const { return d_.capacity() * sizeof(float); }
 
  private:
@@ -71,7 +73,10 @@ class InformedBounds {
  public:
   InformedBounds(const schema::Library& lib, const Heuristic& base, const InformedHeuristicOptions& options = {});
   /// With the directional and lateral bounds and the goal-arrival check (they need the motion set).
-  InformedBounds(const PrimitiveSet& set, const Heuristic& base, const InformedHeuristicOptions& options = {});
+  /// `stored`: the library's precomputed tables for this set and options (stored_bounds.hpp decides),
+  /// taken instead of computed; null: computed here.
+  InformedBounds(const PrimitiveSet& set, const Heuristic& base, const InformedHeuristicOptions& options = {},
+                 const schema::BoundTable* stored = nullptr);
 
   /// max(base, heading, directional, lateral) from `from` (reached by a motion of direction `last`) to
   /// `goal` under arrival restriction `arrival` (0 any, 1 forward, 2 backward; 3 none free is the
@@ -93,8 +98,13 @@ class InformedBounds {
   std::size_t memoryBytes() const;
   /// The motion set (null with the Library-only constructor).
   const PrimitiveSet* primitiveSet() const { return set_; }
+  const DirectionalBound* directional() const { return directional_.get(); }
+  const LateralBound* lateral() const { return lateral_.get(); }
+  /// Whether the tables came from the library (the constructor's `stored`).
+  bool stored() const { return stored_; }
 
  private:
+  InformedBounds(const schema::Library& lib, const Heuristic& base, const InformedHeuristicOptions& options, double kappa);
   const Heuristic* base_;
   const LookupTableHeuristic* table_ = nullptr;  // base_ when it is the look-up table
   double exact_below_ = 0.0;  // table values below this are exact free-space optima (cap, shrunk)
@@ -111,6 +121,7 @@ class InformedBounds {
   std::unique_ptr<DirectionalBound> directional_;
   std::unique_ptr<LateralBound> lateral_;
   const PrimitiveSet* set_ = nullptr;  // for the arrival check; null with the Library-only constructor
+  bool stored_ = false;
 };
 
 /// max(base estimate, heading bound, directional bound, lateral bound, obstacle distance) - the planner's

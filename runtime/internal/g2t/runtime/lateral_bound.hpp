@@ -22,8 +22,9 @@ class LateralBound {
   /// time grow linearly with P (classes^2 x 3 x (2P + 1) floats per table); offsets beyond P get the
   /// bound of offset P, which is weaker but still valid.
   /// `threads`: workers for the construction's searches (0: one per hardware thread); the table is
-  /// identical for any count.
-  LateralBound(const PrimitiveSet& set, int max_offset_cells, int threads = 0);
+  /// identical for any count. `stored`: the tables as tables() concatenates them for this set and P (the
+  /// library's /bounds), taken instead of searched (std::invalid_argument if the size does not fit).
+  LateralBound(const PrimitiveSet& set, int max_offset_cells, int threads = 0, const std::vector<float>* stored = nullptr);
 
   /// Lower bound on the cost from `from` (reached by a motion of direction `last`: 0 none, 1 forward,
   /// 2 backward) to `goal`, m; +infinity if the goal's class cannot be reached at all.
@@ -32,6 +33,9 @@ class LateralBound {
   int maxOffset() const { return p_; }
   /// True when one table serves all four directions (rotation-symmetric primitive set).
   bool symmetric() const { return tables_.size() == 1; }
+  /// The tables one after the other ([table][start][last][goal][offset + P]).
+  std::vector<float> tables() const;
+  int tableCount() const { return static_cast<int>(tables_.size()); }
   std::size_t bytes() const;
 
  private:

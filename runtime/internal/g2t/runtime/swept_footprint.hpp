@@ -35,11 +35,15 @@ using CellBox = schema::CellBox;
 
 /// Layout version of the table as stored in a library (schema::FootprintTable::version); bump when what
 /// the table holds or how it is built changes, so that stored tables of older builds are not used.
-constexpr int32_t kFootprintTableVersion = 1;
+/// 2: the key covers the trajectories' records, no longer their samples (samples read on demand).
+constexpr int32_t kFootprintTableVersion = 2;
 
 /// Hash of every input of the table for `set` at map resolution `map_resolution_m` with a lattice point on
-/// a cell corner: the layout version, the options, the vehicle, the lattice, and per motion its record and
-/// the stored samples (x3, y3, theta3, beta3, beta2) it is rasterised from. O(samples).
+/// a cell corner: the layout version, the options, the vehicle, the lattice, and per motion its record
+/// with its trajectory's record (sample count, T, length_m, cost, verify errors) - not the samples it is
+/// rasterised from, so that a planner reading samples on demand needs none of them (a file whose samples
+/// were edited while every record was kept is not noticed here; `lattice-factory verify` rebuilds the
+/// table from the samples). O(motions).
 uint64_t footprintTableKey(const PrimitiveSet& set, double map_resolution_m, const SweptFootprintOptions& options);
 
 class SweptFootprints;

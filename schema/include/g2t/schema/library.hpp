@@ -9,7 +9,9 @@
 /// frame of its start lattice state translated to the origin, i.e. x3(0) = y3(0) = 0 and theta3(0) is the
 /// start heading's angle (the world frame's orientation is kept, only the translation is removed).
 
+#include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -190,6 +192,42 @@ struct FootprintTable {
   std::size_t footprints() const { return box.size(); }
 };
 
+/// The heuristic's per-library bound tables a runtime::PlanningContext would otherwise compute at start-up
+/// (runtime/README.md, "Why the heuristic is admissible", items 1, 3 and 5), precomputed by the factory;
+/// optional. Used when `version` and `key` are those the runtime computes for its primitive set and
+/// options, else rebuilt. S = headings x alphas start classes, K directions, P the lateral offset cap.
+struct BoundTable {
+  int32_t version = 0;             ///< the runtime's bound-table layout version it was written with
+  uint64_t key = 0;                ///< hash of every input of the tables (runtime::boundTableKey)
+  double heading_rate = 0.0;       ///< kappa_max, rad per m of trailer path (runtime::maxHeadingRate)
+  int32_t directions = 0;          ///< K (0: no directional table)
+  int32_t lateral_offset_cells = 0;  ///< P (0: no lateral table)
+  int32_t lateral_tables = 0;      ///< 1 (rotation-symmetric primitive set) or 4; 0 without a lateral table
+  std::vector<float> directional;  ///< [S][3 last][S][3 arrival][K], m
+  std::vector<float> lateral;      ///< [table][S][3 last][S][2P + 1], m
+};
+
+struct Library;
+
+/// Trajectory samples read from the library's file when first needed (a Library read with
+/// ReadOptions::samples_on_demand), so that a planner does not hold the samples of every primitive.
+/// Thread-safe: any number of threads may ask at once (reads are serialised, HDF5 is not thread-safe).
+class TrajectorySource {
+ public:
+  virtual ~TrajectorySource() = default;
+  /// Primitive `i` of `lib` (the Library this source belongs to) with its trajectory: read, checked as
+  /// validateForPlanning checks it, and kept on first use; the reference stays valid while the source
+  /// lives. Throws FormatError (file gone, damaged rows, failed check) and std::out_of_range.
+  virtual const Primitive& primitive(const Library& lib, std::size_t i) const = 0;
+  /// Reads (in file order, in batches) and keeps the samples of every primitive not held yet: for a
+  /// caller about to visit all of them (a footprint table or bound built at start-up). Same errors.
+  virtual void holdAll(const Library& lib) const = 0;
+  /// Samples of primitive `i` (from /primitives/traj_offset, no read).
+  virtual std::size_t samples(std::size_t i) const = 0;
+  /// Primitives whose samples are held now.
+  virtual std::size_t held() const = 0;
+};
+
 /// One complete primitive library.
 struct Library {
   int32_t schema_version = kSchemaVersion;
@@ -201,6 +239,20 @@ struct Library {
   Provenance provenance;
   std::optional<HeuristicTable> heuristic;
   std::optional<FootprintTable> footprints;  ///< optional precomputed runtime table (/footprints)
+  std::optional<BoundTable> bounds;          ///< optional precomputed heuristic bounds (/bounds)
+  /// Set when the primitives' t / states / u were not loaded but are read on demand (then empty in
+  /// `primitives`; use withSamples()). Shared by copies of the Library.
+  std::shared_ptr<const TrajectorySource> samples_on_demand;
 };
+
+/// Primitive `i` with its trajectory: lib.primitives[i] when the samples are in memory, else
+/// lib.samples_on_demand's copy (read on first use; see TrajectorySource). Throws std::out_of_range for a
+/// bad index, FormatError when an on-demand read fails.
+const Primitive& withSamples(const Library& lib, std::size_t i);
+/// For code about to read the samples of every primitive: TrajectorySource::holdAll when they are read on
+/// demand, else nothing.
+void holdAllSamples(const Library& lib);
+/// Samples of primitive `i`, without reading them.
+std::size_t sampleCount(const Library& lib, std::size_t i);
 
 }  // namespace g2t::schema

@@ -7,10 +7,12 @@
 /// Units are those of library.hpp (metres, radians, "time" = metres of truck travel).
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "g2t/schema/format_error.hpp"
 #include "g2t/schema/library.hpp"
+#include "g2t/schema/validate.hpp"
 
 namespace g2t::schema {
 
@@ -21,6 +23,12 @@ struct ReadOptions {
   bool load_ocps = true;          ///< Library::ocps (with their solve times from /provenance)
   bool load_heuristic = true;     ///< Library::heuristic, when the file has one
   bool load_footprints = true;    ///< Library::footprints, when the file has one
+  bool load_bounds = true;        ///< Library::bounds, when the file has one
+  /// With load_trajectories: do not read the samples now but set Library::samples_on_demand, which reads
+  /// a primitive's samples from the still open file when first asked (withSamples) and checks them then
+  /// with these tolerances (validateForPlanning's per-primitive rules; the sample counts are checked up
+  /// front). readLibraryImage ignores it (reads everything).
+  std::optional<PlanningTolerances> samples_on_demand = std::nullopt;
 
   /// Everything a planner needs: no OCP records.
   static ReadOptions runtime() {

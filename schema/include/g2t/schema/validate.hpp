@@ -47,6 +47,12 @@ struct PlanningTolerances {
 /// with at least 2 samples, sample 0 the start lattice state (beta3e, beta2e, alpha_e) and the last sample
 /// the end lattice state (dx r, dy r, end heading, its equilibrium), start != end state, length_m >= the
 /// straight displacement, cost > 0 and = length_m (x backward_factor when backward). Needs the trajectories.
+/// With Library::samples_on_demand the trajectory rules are left to validatePrimitiveSamples, which the
+/// source applies to each primitive when it reads it; the sample counts are checked here.
 void validateForPlanning(const Library& lib, const std::string& file = "", const PlanningTolerances& tol = {});
+/// validateForPlanning's trajectory rules for primitive `i` of `lib`, whose samples `p` holds (`base`: its
+/// first row in /primitives/traj_*).
+void validatePrimitiveSamples(const Library& lib, const Primitive& p, std::size_t i, std::size_t base,
+                              const std::string& file, const PlanningTolerances& tol);
 
 }  // namespace g2t::schema

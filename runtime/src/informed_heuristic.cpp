@@ -135,7 +135,7 @@ DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int 
   uy_.resize(k_);
   sux_.resize(k_);
   suy_.resize(k_);
-  d_.assign(static_cast<std::size_t>(k_) * starts_ * 3 * starts_ * 3, std::numeric_limits<float>::infinity());
+  const std::size_t values = static_cast<std::size_t>(k_) * starts_ * 3 * starts_ * 3;
   // Nodes: (start index, last direction 1 forward / 2 backward) = 2 * starts_, plus the source (none).
   const int nodes = 2 * starts_;
   std::vector<int> end_start(motions.size());
@@ -148,14 +148,16 @@ DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int 
     sux_[k] = scale_res_ * ux_[k];
     suy_[k] = scale_res_ * uy_[k];
   }
-  if (stored) {
-    if (stored->size() != d_.size()) {
+  if (stored) {  // read in place: the library's table outlives the bound (set.library() must outlive it)
+    if (stored->size() != values) {
       throw std::invalid_argument("directional bound: stored table of " + std::to_string(stored->size()) +
-                                  " values, expected " + std::to_string(d_.size()));
+                                  " values, expected " + std::to_string(values));
     }
-    d_ = *stored;
+    table_ = stored->data();
     return;
   }
+  d_.assign(values, std::numeric_limits<float>::infinity());
+  table_ = d_.data();
   // One job per direction (each writes only its own k in d_).
   detail::parallelFor(static_cast<std::size_t>(k_), threads, [&] {
     auto scratch = std::make_shared<std::pair<std::vector<double>, std::vector<double>>>(
@@ -223,7 +225,7 @@ double DirectionalBound::estimate(const LatticeState& from, const LatticeState& 
   if (from == goal) return 0.0;
   const int s = from.heading * alphas_ + from.alpha, g = goal.heading * alphas_ + goal.alpha;
   const double dx = static_cast<double>(goal.x) - from.x, dy = static_cast<double>(goal.y) - from.y;
-  const float* d = d_.data() + (((static_cast<std::size_t>(s) * 3 + last) * starts_ + g) * 3 + arrival) * k_;
+  const float* d = table_ + (((static_cast<std::size_t>(s) * 3 + last) * starts_ + g) * 3 + arrival) * k_;
   // Four independent maxima (instruction-level parallelism; ~2x faster than one chain at K = 16).
   double b[4] = {0.0, 0.0, 0.0, 0.0};
   int k = 0;

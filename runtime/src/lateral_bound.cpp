@@ -96,18 +96,17 @@ LateralBound::LateralBound(const PrimitiveSet& set, int max_offset_cells, int th
       throw std::invalid_argument("lateral bound: stored tables of " + std::to_string(stored->size()) + " values, expected " +
                                   std::to_string(tables) + " x " + std::to_string(per));
     }
-    for (int k = 0; k < tables; ++k) {
-      tables_.emplace_back(stored->begin() + static_cast<std::ptrdiff_t>(per * k),
-                           stored->begin() + static_cast<std::ptrdiff_t>(per * (k + 1)));
-    }
+    for (int k = 0; k < tables; ++k) table_.push_back(stored->data() + per * static_cast<std::size_t>(k));  // in place
     return;
   }
   for (int k = 0; k < tables; ++k) tables_.push_back(build(set, k));
+  for (const auto& t : tables_) table_.push_back(t.data());
 }
 
 std::vector<float> LateralBound::tables() const {
   std::vector<float> all;
-  for (const auto& t : tables_) all.insert(all.end(), t.begin(), t.end());
+  const std::size_t per = static_cast<std::size_t>(classes_) * 3 * classes_ * (2 * static_cast<std::size_t>(p_) + 1);
+  for (const float* t : table_) all.insert(all.end(), t, t + per);
   return all;
 }
 
@@ -257,7 +256,7 @@ double LateralBound::estimate(const LatticeState& from, int last, const LatticeS
     const int ux = d_rot.x, vy = d_rot.y;
     const int sc = unrotate_[k][from.heading] * alphas_ + from.alpha;
     const int gc = unrotate_[k][goal.heading] * alphas_ + goal.alpha;
-    const std::vector<float>& t = tables_[tables_.size() == 1 ? 0 : static_cast<std::size_t>(k)];
+    const float* t = table_[table_.size() == 1 ? 0 : static_cast<std::size_t>(k)];
     const float d = t[((static_cast<std::size_t>(sc) * 3 + last) * C + gc) * W + (std::clamp(vy, -P, P) + P)];
     best = std::max(best, scale_res_ * ux + static_cast<double>(d));
   }

@@ -362,7 +362,10 @@ Library readOpened(const std::string& name, h5::File f, const ReadOptions& optio
 /// corrupt object headers), so no identifier outlives the call.
 h5::Plist accessPlist(const std::string& name) {
   h5::Plist fapl(H5Pcreate(H5P_FILE_ACCESS));
-  if (!fapl.valid() || H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG) < 0) {
+  // A small chunk cache (default 1 MiB per open dataset): datasets are read whole once, or - samples on
+  // demand - a few 32 KiB chunks per primitive, so the cache only costs memory.
+  if (!fapl.valid() || H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_STRONG) < 0 ||
+      H5Pset_cache(fapl.get(), 0, 101, 128 * 1024, 0.75) < 0) {
     Reader(name, 0).fail("/", "cannot create a file access property list");
   }
   return fapl;
@@ -382,7 +385,9 @@ Library readLibrary(const std::string& path, const ReadOptions& options) {
     throw FormatError(path, "/", "not an HDF5 file (no HDF5 signature)" + (detail.empty() ? "" : " (HDF5: " + detail + ")"));
   }
   h5::Plist fapl = accessPlist(path);
-  return readOpened(path, h5::File(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get())), options, true);
+  Library lib = readOpened(path, h5::File(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get())), options, true);
+  H5garbage_collect();  // HDF5's free lists of the read (a few MB) back to the heap
+  return lib;
 }
 
 Library readLibraryImage(const void* bytes, std::size_t size, const std::string& name, const ReadOptions& options) {

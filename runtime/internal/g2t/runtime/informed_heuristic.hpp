@@ -43,7 +43,8 @@ class DirectionalBound {
   /// Over the motions of `set`. `directions`: K >= 1 equally spaced unit vectors u_k (angle 2 pi k / K).
   /// `threads`: workers over the directions (0: one per hardware thread); the bound is the same for any
   /// count. `stored`: the table D_u as table() returns it for this set and count (the library's /bounds),
-  /// taken instead of computed (std::invalid_argument if its size does not fit).
+  /// read in place instead of computed (it must outlive the bound; std::invalid_argument if its size
+  /// does not fit).
   DirectionalBound(const PrimitiveSet& set, int directions, int threads = 1, const std::vector<float>* stored = nullptr);
   /// Lower bound on the cost from `from` to `goal`, m (+infinity if the goal's (heading, alpha) cannot
   /// be reached from `from`'s at all). `arrival`: 0 any last motion, 1 only forward, 2 only backward
@@ -52,7 +53,11 @@ class DirectionalBound {
   /// switch cost, which D_u then includes.
   double estimate(const LatticeState& from, const LatticeState& goal, int arrival = 0, int last = 0) const;
   int directions() const { return k_; }
-  const std::vector<float>& table() const { return d_; }
+  /// D_u, [start][last][goal][arrival][k].
+  std::vector<float> table() const {
+    return std::vector<float>(table_, table_ + static_cast<std::size_t>(k_) * starts_ * 3 * starts_ * 3);
+  }
+  /// Heap memory of the bound's own table (0 when it reads a stored one), bytes.
   std::size_t memoryBytes() const { return d_.capacity() * sizeof(float); }
 
  private:
@@ -63,6 +68,7 @@ class DirectionalBound {
   // [start][last 0 none / 1 forward / 2 backward][goal][arrival 0 any / 1 forward / 2 backward][k],
   // rounded down to float (half the memory of double; an estimate reads K contiguous values).
   std::vector<float> d_;
+  const float* table_ = nullptr;  // d_ or the stored table
 };
 
 /// The per-library part of InformedHeuristic: the base estimate (look-up table or Euclidean), the heading,

@@ -23,7 +23,8 @@ class LateralBound {
   /// bound of offset P, which is weaker but still valid.
   /// `threads`: workers for the construction's searches (0: one per hardware thread); the table is
   /// identical for any count. `stored`: the tables as tables() concatenates them for this set and P (the
-  /// library's /bounds), taken instead of searched (std::invalid_argument if the size does not fit).
+  /// library's /bounds), read in place instead of searched (it must outlive the bound;
+  /// std::invalid_argument if the size does not fit).
   LateralBound(const PrimitiveSet& set, int max_offset_cells, int threads = 0, const std::vector<float>* stored = nullptr);
 
   /// Lower bound on the cost from `from` (reached by a motion of direction `last`: 0 none, 1 forward,
@@ -32,10 +33,11 @@ class LateralBound {
 
   int maxOffset() const { return p_; }
   /// True when one table serves all four directions (rotation-symmetric primitive set).
-  bool symmetric() const { return tables_.size() == 1; }
+  bool symmetric() const { return table_.size() == 1; }
   /// The tables one after the other ([table][start][last][goal][offset + P]).
   std::vector<float> tables() const;
-  int tableCount() const { return static_cast<int>(tables_.size()); }
+  int tableCount() const { return static_cast<int>(table_.size()); }
+  /// Heap memory of the bound's own tables (0 when it reads stored ones), bytes.
   std::size_t bytes() const;
 
  private:
@@ -46,7 +48,8 @@ class LateralBound {
   std::array<std::vector<int>, 4> unrotate_;
   std::array<model::GridSymmetry, 4> unrotation_;  // [k]: rotation by -k * 90 degrees
   std::vector<int> hflip_;  // heading under the reflection y -> -y; empty if the set is not closed
-  std::vector<std::vector<float>> tables_;  // [table][start][last][goal][p + P]
+  std::vector<std::vector<float>> tables_;  // [table][start][last][goal][p + P]; empty when stored
+  std::vector<const float*> table_;         // per table: tables_[k] or the stored table's part
   std::vector<float> build(const PrimitiveSet& set, int k) const;
 };
 

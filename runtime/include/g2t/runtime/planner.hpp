@@ -63,7 +63,8 @@ struct PlanResult {
 };
 
 /// The per-library, immutable part of planning. Construction validates the library and builds the motion
-/// set, the heuristic's bounds and the swept-footprint table (see ContextOptions).
+/// set, the heuristic's bounds and the swept-footprint table (see ContextOptions), or uses the library's
+/// stored bound and footprint tables when they are the ones its options give (runtime/README.md).
 class PlanningContext {
  public:
   /// `lib` must outlive the context. Throws std::invalid_argument naming the first inconsistency of the
@@ -120,7 +121,9 @@ class Planner {
   /// lattice is exhausted), kLimitReached (max_expansions, max_states or max_time_s hit - max_time_s
   /// counts the per-map and per-goal preparation too; what preparation finished is kept for the next call
   /// on the same map). Throws std::invalid_argument for a heading or alpha index outside the library, or a
-  /// map the checker grid cannot represent (more than 2^31 checker cells).
+  /// map the checker grid cannot represent (more than 2^31 checker cells); with a Library whose samples
+  /// are read on demand (LoadOptions::samples_on_demand), schema::FormatError when the samples of a
+  /// primitive of the plan cannot be read or fail their check.
   /// Per-map work (checker grid, collision checker, obstacle-field masks) is cached for the last map
   /// (same object, cell buffer and contents) and per-goal work (obstacle field, goal arrival) for the last
   /// (map, goal), so repeated plans pay only for the search.

@@ -42,8 +42,10 @@ struct ReadOptions {
 /// options always give the same bytes.
 struct WriteOptions {
   /// zlib level 1..9 (with the shuffle filter) for the trajectory and heuristic datasets; 0 = store them
-  /// contiguous and uncompressed.
-  int deflate_level = 4;
+  /// contiguous and uncompressed. Default 0: the paper library is 65 MB instead of 54 MB, but a planner's
+  /// start-up reads the heuristic table without inflating it (-20 % of lattice-plan's start-up CPU) and
+  /// reads a primitive's samples on demand with one plain read each (schema/README.md, Compression).
+  int deflate_level = 0;
 };
 
 /// Validates `lib` (see validate.hpp), builds the HDF5 file in memory and stores it with

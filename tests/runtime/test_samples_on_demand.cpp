@@ -15,6 +15,7 @@
 #include "g2t/schema/format_error.hpp"
 #include "g2t/schema/library_io.hpp"
 #include "synthetic_library.hpp"
+#include "reseal.hpp"
 #include "temp_dir.hpp"
 
 namespace g2t::runtime {
@@ -182,6 +183,8 @@ TEST(SamplesOnDemand, ADamagedTrajectoryIsRefusedWhenRead) {
     ASSERT_EQ(std::fwrite(bytes.data(), 1, bytes.size(), f), bytes.size());
     std::fclose(f);
   }
+  EXPECT_THROW(loadLibrary(bad), schema::FormatError);  // the seal's CRC refuses the edit at load
+  g2t::test::resealLibrary(bad);  // an edit with a valid seal (a crafted file) reaches the checks behind it
   EXPECT_THROW(loadLibrary(bad), std::invalid_argument);  // read whole: refused at load
   const schema::Library lazy = loadLibrary(bad, {}, onDemand());  // on demand: refused when read
   try {

@@ -16,10 +16,20 @@
 #include "g2t/schema/format_error.hpp"
 #include "g2t/schema/library_io.hpp"
 #include "synthetic_library.hpp"
+#include "reseal.hpp"
 #include "temp_dir.hpp"
 
 namespace g2t::runtime {
 namespace {
+
+/// Writes `bytes` to `path` and re-seals it (the seal's CRC would refuse the edit before the checks behind it).
+void writeResealed(const std::string& path, const std::string& bytes) {
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  ASSERT_EQ(std::fwrite(bytes.data(), 1, bytes.size(), f), bytes.size());
+  std::fclose(f);
+  g2t::test::resealLibrary(path);
+}
 
 OccupancyGrid wallWithGap(double res) {
   const int n = static_cast<int>(30.0 / res);
@@ -180,8 +190,10 @@ TEST(StoredFootprints, ADamagedValueFailsTheChecksum) {
   std::memcpy(&max_dx, bytes.data() + at + sizeof(int32_t), sizeof max_dx);
   ++max_dx;
   std::memcpy(bytes.data() + at + sizeof(int32_t), &max_dx, sizeof max_dx);
+  const std::string damaged = (dir / "damaged.h5").string();
+  writeResealed(damaged, bytes);
   try {
-    schema::readLibraryImage(bytes.data(), bytes.size(), "damaged.h5");
+    schema::readLibrary(damaged);
     ADD_FAILURE() << "a damaged footprint value was accepted";
   } catch (const schema::FormatError& e) {
     EXPECT_NE(std::string(e.what()).find("/footprints@checksum"), std::string::npos) << e.what();

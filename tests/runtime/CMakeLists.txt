@@ -21,6 +21,8 @@ g2t_add_test(test_runtime_search
 target_include_directories(test_runtime_search PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 # The threaded heuristic construction (runtime/src/parallel_for.hpp), for the ThreadSanitizer stage.
 g2t_threaded_tests(test_runtime_search "LateralBound.SameBoundsForAnyThreadCount")
+# Samples read on demand from several threads at once (the per-primitive cache and the HDF5 lock).
+g2t_threaded_tests(test_runtime_footprint "SamplesOnDemand.ConcurrentReadsGiveTheSameSamples")
 
 # Planners on several threads sharing one PlanningContext; label `threaded` (the CI's ThreadSanitizer
 # stage runs ctest -L threaded).

@@ -122,11 +122,11 @@ std::optional<FootprintTable> readFootprints(const h5::Reader& r, const Node& ro
   r.requireDims(ro, {F + 1}, "one per footprint + 1");
   r.requireDims(bo, {F + 1}, "one per footprint + 1");
   if (!load) return std::nullopt;
-  t.runs.resize(R);
+  h5::resizeLarge(t.runs, R);
   r.read(runs, H5T_NATIVE_INT16, t.runs.data());
   t.box.resize(F);
   r.read(box, H5T_NATIVE_INT32, t.box.data());
-  t.blocks.resize(B);
+  h5::resizeLarge(t.blocks, B);
   // One column at a time into the blocks (a column's copy is the only temporary).
   auto scatter = [&](const Data& d, auto member) {
     using T = std::remove_reference_t<decltype(t.blocks[0].*member)>;

@@ -1,6 +1,10 @@
 // Internal: see h5_reader.hpp.
 #include "h5_reader.hpp"
 
+#include <sys/mman.h>
+
+#include <cstdint>
+
 #include <algorithm>
 #include <functional>
 #include <sstream>
@@ -8,6 +12,19 @@
 #include "g2t/schema/format_error.hpp"
 
 namespace g2t::schema::h5 {
+
+void adviseHugePages(void* p, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(p) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(kHuge - 1);
+  if (end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
 namespace {
 
 // Deflate cannot expand data by more than ~1032x; 1100x bounds a valid compressed dataset's size.

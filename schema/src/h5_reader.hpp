@@ -14,6 +14,23 @@
 
 namespace g2t::schema::h5 {
 
+/// Asks the kernel to back [p, p + bytes) with transparent huge pages where it may (Linux madvise; a
+/// no-op elsewhere or when THP is off). Called on freshly reserved, untouched memory before it is filled:
+/// a 20 MB table then costs ~10 page faults instead of ~5000 (lattice-plan's start-up CPU 383 -> 233 ms
+/// with glibc's equivalent tunable). Advice only: failures are ignored.
+void adviseHugePages(void* p, std::size_t bytes);
+
+/// `v` resized to `n` value-initialised elements, its memory advised for huge pages first when large.
+template <typename T> void resizeLarge(std::vector<T>& v, std::size_t n) {
+  if (n * sizeof(T) >= (std::size_t{4} << 20) && v.capacity() < n) {
+    v.clear();
+    v.shrink_to_fit();
+    v.reserve(n);
+    adviseHugePages(v.data(), n * sizeof(T));
+  }
+  v.resize(n);
+}
+
 /// An open dataset with its path and extent.
 struct Data {
   Dataset ds;
@@ -67,7 +84,8 @@ class Reader {
   /// Rows [first, first + count) of a rank-1 or rank-2 dataset (all columns), row-major into `out`.
   void readRows(const Data& d, hsize_t first, hsize_t count, hid_t mem, void* out) const;
   template <typename T> std::vector<T> read(const Data& d) const {
-    std::vector<T> v(static_cast<std::size_t>(d.count));
+    std::vector<T> v;
+    resizeLarge(v, static_cast<std::size_t>(d.count));
     read(d, TypeOf<T>::mem(), v.data());
     return v;
   }

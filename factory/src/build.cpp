@@ -245,6 +245,13 @@ schema::Library buildLibrary(const FactoryConfig& config, const BuildOptions& op
   lib.heuristic = std::move(heuristic);
   lib.footprints = std::move(fp_table);
   r.footprints_s = fp_s;
+  const auto t_b = Clock::now();
+  if (!lib.primitives.empty()) {  // what the runtime would otherwise build at start-up (/bounds)
+    runtime::ContextOptions ctx;
+    ctx.informed.construction_threads = options.workers;
+    lib.bounds = runtime::storedBoundTable(lib, ctx);
+  }
+  r.bounds_s = std::chrono::duration<double>(Clock::now() - t_b).count();
   r.ocps = n;
   for (const Solved& s : solved) {
     r.solve_times_s.push_back(s.record.solve_time_s);

@@ -78,9 +78,10 @@ HeadingObstacleBound::HeadingObstacleBound(const PrimitiveSet& set, const model:
   }
   std::vector<Raw> raw;
   raw.reserve(motions.size());
+  schema::holdAllSamples(lib);  // every motion's samples are read below
   for (uint32_t mi = 0; mi < motions.size(); ++mi) {
     const Motion& m = motions[mi];
-    const schema::Primitive& p = lib.primitives.at(m.primitive);
+    const schema::Primitive& p = schema::withSamples(lib, static_cast<std::size_t>(m.primitive));
     Member mem{floatDown(m.cost), static_cast<uint32_t>(points_.size() / 2), 0, 0, 0};
     std::vector<double> corner_xy;  // appended after the motion's disk centres
     double since = kInf, px = 0.0, py = 0.0;

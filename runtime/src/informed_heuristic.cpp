@@ -28,9 +28,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 double maxHeadingRate(const schema::Library& lib) {
+  schema::holdAllSamples(lib);  // every kept primitive's samples are read below
   double kappa = 0.0;
-  for (const schema::Primitive& p : lib.primitives) {
-    if (p.reduced_away || p.samples() < 2) continue;
+  for (std::size_t k = 0; k < lib.primitives.size(); ++k) {
+    if (lib.primitives[k].reduced_away || schema::sampleCount(lib, k) < 2) continue;
+    const schema::Primitive& p = schema::withSamples(lib, k);
     double turn = 0.0;
     for (std::size_t i = 1; i < p.samples(); ++i) {
       turn += std::remainder(p.state(i, 2) - p.state(i - 1, 2), 2 * M_PI);  // theta3 is state column 2
@@ -48,9 +50,13 @@ double maxHeadingRate(const schema::Library& lib) {
 
 InformedBounds::InformedBounds(const schema::Library& lib, const Heuristic& base,
                                const InformedHeuristicOptions& options)
+    : InformedBounds(lib, base, options, maxHeadingRate(lib)) {}
+
+InformedBounds::InformedBounds(const schema::Library& lib, const Heuristic& base,
+                               const InformedHeuristicOptions& options, double kappa)
     : base_(&base), options_(options), scale_(std::min(1.0, lib.cost.backward_factor)),
       resolution_(lib.lattice.resolution_m), heading_angles_(lib.lattice.heading_angles) {
-  kappa_ = maxHeadingRate(lib);
+  kappa_ = kappa;
   heading_factor_ = (std::isfinite(kappa_) && kappa_ > 0.0) ? scale_ / kappa_ * (1.0 - 1e-9) : 0.0;
   headings_ = static_cast<int>(heading_angles_.size());
   if (options_.heading_bound && heading_factor_ > 0.0) {
@@ -70,15 +76,18 @@ InformedBounds::InformedBounds(const schema::Library& lib, const Heuristic& base
 }
 
 InformedBounds::InformedBounds(const PrimitiveSet& set, const Heuristic& base,
-                               const InformedHeuristicOptions& options)
-    : InformedBounds(set.library(), base, options) {
+                               const InformedHeuristicOptions& options, const schema::BoundTable* stored)
+    : InformedBounds(set.library(), base, options, stored ? stored->heading_rate : maxHeadingRate(set.library())) {
   if (options.directions > 0) {
-    directional_ = std::make_unique<DirectionalBound>(set, options.directions, options.construction_threads);
+    directional_ = std::make_unique<DirectionalBound>(set, options.directions, options.construction_threads,
+                                                      stored ? &stored->directional : nullptr);
   }
   if (options.lateral_offset_cells > 0) {
-    lateral_ = std::make_unique<LateralBound>(set, options.lateral_offset_cells, options.construction_threads);
+    lateral_ = std::make_unique<LateralBound>(set, options.lateral_offset_cells, options.construction_threads,
+                                              stored ? &stored->lateral : nullptr);
   }
   set_ = &set;
+  stored_ = stored != nullptr;
 }
 
 std::size_t InformedBounds::memoryBytes() const {
@@ -111,7 +120,8 @@ void InformedHeuristic::initClearance() {
   }
 }
 
-DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int threads) : k_(directions) {
+DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int threads, const std::vector<float>* stored)
+    : k_(directions) {
   threads = model::resolveThreadCount(threads);
   if (directions < 1 || directions > 1024) {
     throw std::invalid_argument("directional bound: directions = " + std::to_string(directions) +
@@ -128,7 +138,7 @@ DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int 
   uy_.resize(k_);
   sux_.resize(k_);
   suy_.resize(k_);
-  d_.assign(static_cast<std::size_t>(k_) * starts_ * 3 * starts_ * 3, std::numeric_limits<float>::infinity());
+  const std::size_t values = static_cast<std::size_t>(k_) * starts_ * 3 * starts_ * 3;
   // Nodes: (start index, last direction 1 forward / 2 backward) = 2 * starts_, plus the source (none).
   const int nodes = 2 * starts_;
   std::vector<int> end_start(motions.size());
@@ -141,6 +151,16 @@ DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int 
     sux_[k] = scale_res_ * ux_[k];
     suy_[k] = scale_res_ * uy_[k];
   }
+  if (stored) {  // read in place: the library's table outlives the bound (set.library() must outlive it)
+    if (stored->size() != values) {
+      throw std::invalid_argument("directional bound: stored table of " + std::to_string(stored->size()) +
+                                  " values, expected " + std::to_string(values));
+    }
+    table_ = stored->data();
+    return;
+  }
+  d_.assign(values, std::numeric_limits<float>::infinity());
+  table_ = d_.data();
   // One job per direction (each writes only its own k in d_).
   detail::parallelFor(static_cast<std::size_t>(k_), threads, [&] {
     auto scratch = std::make_shared<std::pair<std::vector<double>, std::vector<double>>>(
@@ -208,7 +228,7 @@ double DirectionalBound::estimate(const LatticeState& from, const LatticeState& 
   if (from == goal) return 0.0;
   const int s = from.heading * alphas_ + from.alpha, g = goal.heading * alphas_ + goal.alpha;
   const double dx = static_cast<double>(goal.x) - from.x, dy = static_cast<double>(goal.y) - from.y;
-  const float* d = d_.data() + (((static_cast<std::size_t>(s) * 3 + last) * starts_ + g) * 3 + arrival) * k_;
+  const float* d = table_ + (((static_cast<std::size_t>(s) * 3 + last) * starts_ + g) * 3 + arrival) * k_;
   // Four independent maxima (instruction-level parallelism; ~2x faster than one chain at K = 16).
   double b[4] = {0.0, 0.0, 0.0, 0.0};
   int k = 0;

@@ -34,7 +34,7 @@ model::GridSymmetry rotation(int k) { return model::gridSymmetries()[static_cast
 
 }  // namespace
 
-LateralBound::LateralBound(const PrimitiveSet& set, int max_offset_cells, int threads)
+LateralBound::LateralBound(const PrimitiveSet& set, int max_offset_cells, int threads, const std::vector<float>* stored)
     : p_(max_offset_cells),
       threads_(model::resolveThreadCount(threads)) {
   if (max_offset_cells < 1 || max_offset_cells > 4096) {
@@ -90,7 +90,24 @@ LateralBound::LateralBound(const PrimitiveSet& set, int max_offset_cells, int th
     }
   }
   const int tables = closed ? 1 : (unrotate_[1].empty() ? 1 : 4);
+  if (stored) {
+    const std::size_t per = static_cast<std::size_t>(classes_) * 3 * classes_ * (2 * static_cast<std::size_t>(p_) + 1);
+    if (stored->size() != per * tables) {
+      throw std::invalid_argument("lateral bound: stored tables of " + std::to_string(stored->size()) + " values, expected " +
+                                  std::to_string(tables) + " x " + std::to_string(per));
+    }
+    for (int k = 0; k < tables; ++k) table_.push_back(stored->data() + per * static_cast<std::size_t>(k));  // in place
+    return;
+  }
   for (int k = 0; k < tables; ++k) tables_.push_back(build(set, k));
+  for (const auto& t : tables_) table_.push_back(t.data());
+}
+
+std::vector<float> LateralBound::tables() const {
+  std::vector<float> all;
+  const std::size_t per = static_cast<std::size_t>(classes_) * 3 * classes_ * (2 * static_cast<std::size_t>(p_) + 1);
+  for (const float* t : table_) all.insert(all.end(), t, t + per);
+  return all;
 }
 
 std::vector<float> LateralBound::build(const PrimitiveSet& set, int k) const {
@@ -239,7 +256,7 @@ double LateralBound::estimate(const LatticeState& from, int last, const LatticeS
     const int ux = d_rot.x, vy = d_rot.y;
     const int sc = unrotate_[k][from.heading] * alphas_ + from.alpha;
     const int gc = unrotate_[k][goal.heading] * alphas_ + goal.alpha;
-    const std::vector<float>& t = tables_[tables_.size() == 1 ? 0 : static_cast<std::size_t>(k)];
+    const float* t = table_[table_.size() == 1 ? 0 : static_cast<std::size_t>(k)];
     const float d = t[((static_cast<std::size_t>(sc) * 3 + last) * C + gc) * W + (std::clamp(vy, -P, P) + P)];
     best = std::max(best, scale_res_ * ux + static_cast<double>(d));
   }

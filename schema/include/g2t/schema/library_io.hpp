@@ -7,10 +7,12 @@
 /// Units are those of library.hpp (metres, radians, "time" = metres of truck travel).
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "g2t/schema/format_error.hpp"
 #include "g2t/schema/library.hpp"
+#include "g2t/schema/validate.hpp"
 
 namespace g2t::schema {
 
@@ -21,6 +23,12 @@ struct ReadOptions {
   bool load_ocps = true;          ///< Library::ocps (with their solve times from /provenance)
   bool load_heuristic = true;     ///< Library::heuristic, when the file has one
   bool load_footprints = true;    ///< Library::footprints, when the file has one
+  bool load_bounds = true;        ///< Library::bounds, when the file has one
+  /// With load_trajectories: do not read the samples now but set Library::samples_on_demand, which reads
+  /// a primitive's samples from the still open file when first asked (withSamples) and checks them then
+  /// with these tolerances (validateForPlanning's per-primitive rules; the sample counts are checked up
+  /// front). readLibraryImage ignores it (reads everything).
+  std::optional<PlanningTolerances> samples_on_demand = std::nullopt;
 
   /// Everything a planner needs: no OCP records.
   static ReadOptions runtime() {
@@ -34,8 +42,10 @@ struct ReadOptions {
 /// options always give the same bytes.
 struct WriteOptions {
   /// zlib level 1..9 (with the shuffle filter) for the trajectory and heuristic datasets; 0 = store them
-  /// contiguous and uncompressed.
-  int deflate_level = 4;
+  /// contiguous and uncompressed. Default 0: the paper library is 65 MB instead of 54 MB, but a planner's
+  /// start-up reads the heuristic table without inflating it (-20 % of lattice-plan's start-up CPU) and
+  /// reads a primitive's samples on demand with one plain read each (schema/README.md, Compression).
+  int deflate_level = 0;
 };
 
 /// Validates `lib` (see validate.hpp), builds the HDF5 file in memory and stores it with

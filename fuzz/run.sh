@@ -9,6 +9,9 @@ secs=${1:-45}
 shift || true
 dir=build-fuzz
 targets=(library library_sealed pgm map_yaml scenario config)
+# Fuzzed for SECONDS each; fuzz_library_sealed only replays its regressions here: fuzzing it reaches a known
+# crash inside libhdf5 1.10.8 (fuzz/README.md), which would make this run fail at random. Long runs: README.
+fuzzed=(library pgm map_yaml scenario config)
 mkdir -p "$dir"
 if [ ! -f "$dir/CMakeCache.txt" ]; then
   CC=clang-14 CXX=clang++-14 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DG2T_FUZZ=ON \
@@ -33,6 +36,7 @@ for t in "${targets[@]}"; do
   if [ -d "$reg" ] && [ -n "$(ls -A "$reg" 2>/dev/null)" ]; then
     "$exe" -runs=0 "$reg"/* > "$dir/fuzz_$t.regressions.log" 2>&1 || { echo "fuzz_$t: a regression input fails"; status=1; }
   fi
+  case " ${fuzzed[*]} " in *" $t "*) ;; *) echo "fuzz_$t: regressions only"; continue ;; esac
   mkdir -p "$dir/corpus/$t" "$dir/artifacts/$t"
   if "$exe" -seed=1 -max_total_time="$secs" -timeout=30 -rss_limit_mb=2048 -max_len=131072 \
        -artifact_prefix="$dir/artifacts/$t/" "$@" "$dir/corpus/$t" "$dir/seeds/$t" > "$dir/fuzz_$t.log" 2>&1; then

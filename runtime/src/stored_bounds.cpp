@@ -3,32 +3,15 @@
 #include <cmath>
 #include <cstring>
 
+#include "key_hash.hpp"
 #include "g2t/runtime/informed_heuristic.hpp"
 #include "g2t/runtime/lateral_bound.hpp"
 #include "g2t/runtime/stored_tables.hpp"
 
 namespace g2t::runtime {
-namespace {
-
-struct KeyHash {
-  uint64_t h = 0xbb67ae8584caa73bull;
-  void add(uint64_t v) {
-    h ^= v;
-    h *= 0x100000001b3ull;
-    h ^= h >> 31;
-  }
-  void add(double d) {
-    uint64_t v = 0;
-    std::memcpy(&v, &d, sizeof v);
-    add(v);
-  }
-  void addInt(int64_t v) { add(static_cast<uint64_t>(v)); }
-};
-
-}  // namespace
 
 uint64_t boundTableKey(const PrimitiveSet& set, const InformedHeuristicOptions& options) {
-  KeyHash h;
+  detail::KeyHash h(0xbb67ae8584caa73bull);
   h.addInt(kBoundTableVersion);
   h.addInt(options.directions);
   h.addInt(options.lateral_offset_cells);

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "footprint_blocks.hpp"
+#include "key_hash.hpp"
 #include "parallel_for.hpp"
 #include "footprint_raster.hpp"
 #include "footprint_symmetry.hpp"
@@ -260,22 +261,6 @@ schema::FootprintTable SweptFootprints::toStored(uint64_t key) const {
 
 namespace {
 
-/// FNV-style 64-bit mixing of integers and the bit patterns of doubles (the key of a stored table).
-struct KeyHash {
-  uint64_t h = 0x6a09e667f3bcc909ull;
-  void add(uint64_t v) {
-    h ^= v;
-    h *= 0x100000001b3ull;
-    h ^= h >> 31;
-  }
-  void add(double d) {
-    uint64_t v = 0;
-    std::memcpy(&v, &d, sizeof v);
-    add(v);
-  }
-  void addInt(int64_t v) { add(static_cast<uint64_t>(v)); }
-};
-
 /// v's two's-complement bits (sign-extended), for shifting.
 uint64_t u64(int64_t v) { return static_cast<uint64_t>(v); }
 
@@ -292,7 +277,7 @@ std::unique_ptr<const SweptFootprints> footprintTableFor(const PrimitiveSet& set
 }
 
 uint64_t footprintTableKey(const PrimitiveSet& set, double map_resolution_m, const SweptFootprintOptions& options) {
-  KeyHash h;
+  detail::KeyHash h(0x6a09e667f3bcc909ull);
   h.addInt(kFootprintTableVersion);
   h.add(map_resolution_m);
   h.add(options.max_point_step_cells);

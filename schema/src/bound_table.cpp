@@ -5,34 +5,13 @@
 #include <cstring>
 
 #include "g2t/schema/format_error.hpp"
+#include "table_hash.hpp"
 
 namespace g2t::schema::detail {
 namespace {
 
 using h5::Data;
 using h5::Node;
-
-struct Hash {
-  uint64_t h = 0xcbf29ce484222325ull;
-  void add(uint64_t v) {
-    h ^= v;
-    h *= 0x100000001b3ull;
-    h ^= h >> 29;
-  }
-  void add(double x) {
-    uint64_t b = 0;
-    std::memcpy(&b, &x, sizeof b);
-    add(b);
-  }
-  void add(const std::vector<float>& v) {
-    add(static_cast<uint64_t>(v.size()));
-    for (float x : v) {
-      uint32_t b = 0;
-      std::memcpy(&b, &x, sizeof b);
-      add(static_cast<uint64_t>(b));
-    }
-  }
-};
 
 std::size_t classes(const LatticeInfo& l) {
   return static_cast<std::size_t>(l.headingCount()) * static_cast<std::size_t>(l.alphaCount());
@@ -41,7 +20,7 @@ std::size_t classes(const LatticeInfo& l) {
 }  // namespace
 
 uint64_t boundChecksum(const BoundTable& t) {
-  Hash h;
+  TableHash h;
   h.add(static_cast<uint64_t>(static_cast<uint32_t>(t.version)));
   h.add(t.key);
   h.add(t.heading_rate);

@@ -4,21 +4,13 @@
 #include <algorithm>
 
 #include "g2t/schema/format_error.hpp"
+#include "table_hash.hpp"
 
 namespace g2t::schema::detail {
 namespace {
 
 using h5::Data;
 using h5::Node;
-
-struct Hash {
-  uint64_t h = 0xcbf29ce484222325ull;
-  void add(uint64_t v) {
-    h ^= v;
-    h *= 0x100000001b3ull;
-    h ^= h >> 29;
-  }
-};
 
 template <typename T, typename F>
 std::vector<T> column(const std::vector<FootprintBlock>& b, F f) {
@@ -30,7 +22,7 @@ std::vector<T> column(const std::vector<FootprintBlock>& b, F f) {
 }  // namespace
 
 uint64_t footprintChecksum(const FootprintTable& t) {
-  Hash h;
+  TableHash h;
   h.add(static_cast<uint64_t>(t.version));
   h.add(t.key);
   uint64_t res = 0;
@@ -54,7 +46,7 @@ uint64_t footprintChecksum(const FootprintTable& t) {
   }
   for (const auto* v : {&t.run_offset, &t.block_offset}) {
     h.add(v->size());
-    for (uint32_t x : *v) h.add(x);
+    for (uint32_t x : *v) h.add(static_cast<uint64_t>(x));
   }
   h.add(t.box.size());
   for (const CellBox& b : t.box) {

@@ -35,6 +35,13 @@ std::string hex(std::uint32_t v) {
   return b;
 }
 
+/// The seal's field lines, exactly as written (and required on reading).
+std::string fieldsText(std::uint32_t crc, unsigned long long length) {
+  char b[96];
+  std::snprintf(b, sizeof b, "crc32 %s\nhdf5-bytes %llu\n", hex(crc).c_str(), length);
+  return b;
+}
+
 struct Seal {
   std::uint32_t crc = 0;
   std::uint64_t length = 0;
@@ -58,11 +65,7 @@ Seal parse(const char* h, const std::string& name) {
   }
   s.crc = crc;
   s.length = length;
-  const std::string canonical = [&] {
-    char b[96];
-    std::snprintf(b, sizeof b, "crc32 %s\nhdf5-bytes %llu\n", hex(s.crc).c_str(), length);
-    return std::string(b);
-  }();
+  const std::string canonical = fieldsText(s.crc, length);
   if (fields.compare(0, canonical.size(), canonical) != 0 ||
       fields.find_first_not_of('\0', canonical.size()) != std::string::npos) {
     throw FormatError(name, kObject, "damaged seal header (not in the form the writer gives)");
@@ -84,10 +87,7 @@ void compare(const Seal& s, std::uint64_t length, std::uint32_t crc, const std::
 }  // namespace
 
 std::string sealFor(std::string_view hdf5) {
-  char b[96];
-  std::snprintf(b, sizeof b, "crc32 %s\nhdf5-bytes %llu\n", hex(crcUpdate(0, hdf5.data(), hdf5.size())).c_str(),
-                static_cast<unsigned long long>(hdf5.size()));
-  std::string seal = std::string(kMagic) + b;
+  std::string seal = kMagic + fieldsText(crcUpdate(0, hdf5.data(), hdf5.size()), hdf5.size());
   seal.resize(kSealBytes, '\0');
   return seal;
 }

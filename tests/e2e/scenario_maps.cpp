@@ -72,7 +72,29 @@ std::vector<TestScenario> e2eScenarios() {
   // Turn round a median strip: from heading 0 below it to heading pi above it.
   v.push_back({"u_turn", 80.0, 50.0, 0.0, 0.0, {{0.0, 17.0, 62.0, 21.0}}, {6.0, 11.0, 0.0, 0.0},
                {30.0, 27.0, M_PI, 0.0}});
+  // A chicane: walls from the bottom and from the top, 50 m apart, leave 14 m gaps on alternate sides, so the
+  // rig swings up and down through them, turning left and right next to the walls' ends. Its plan passes
+  // close to the walls (E2ETight checks it), which is what makes the test catch a body drawn in the wrong
+  // place: the bodies pass near obstacles while the articulation angles are far from zero.
+  v.push_back({"chicane", 140.0, 30.0, 0.0, 0.0, {{30.0, 0.0, 32.0, 16.0}, {80.0, 14.0, 82.0, 30.0}},
+               {4.0, 15.0, 0.0, 0.0}, {110.0, 15.0, 0.0, 0.0}});
   return v;
+}
+
+test_support::CheckGrid dilate(const test_support::CheckGrid& g, int cells) {
+  test_support::CheckGrid out = g;
+  for (int iy = 0; iy < g.height; ++iy) {
+    for (int ix = 0; ix < g.width; ++ix) {
+      if (!g.blocked(ix, iy)) continue;
+      for (int dy = -cells; dy <= cells; ++dy) {
+        for (int dx = -cells; dx <= cells; ++dx) {
+          const int x = ix + dx, y = iy + dy;
+          if (x >= 0 && y >= 0 && x < g.width && y < g.height) out.occupied[static_cast<std::size_t>(y) * g.width + x] = 1;
+        }
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace g2t::e2e

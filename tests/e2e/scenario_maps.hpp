@@ -39,6 +39,10 @@ std::string writeScenarioFiles(const TestScenario& s, const runtime::OccupancyGr
 /// The scenarios of the end-to-end test: each needs its obstacles (planning without them is cheaper).
 std::vector<TestScenario> e2eScenarios();
 
+/// `g` with every occupied cell grown by `cells` cells in x and y (a square structuring element): a plan that
+/// stays in free space on it keeps at least cells x resolution from every obstacle.
+test_support::CheckGrid dilate(const test_support::CheckGrid& g, int cells);
+
 /// A fresh directory, removed with its contents on destruction; path() as a string.
 class TempDir : public g2t::testing::TempDir {
  public:

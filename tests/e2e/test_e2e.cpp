@@ -4,6 +4,7 @@
 // of eq. (4) and the exact body rectangles against the map.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -157,6 +158,25 @@ TEST_P(E2E, LatticePlanJsonIsDrivableAndMatchesTheApi) {
     EXPECT_EQ(p.path[i].x3, api.path[i].x3) << i;  // JSON keeps doubles exactly (17 digits)
     EXPECT_EQ(p.path[i].theta3, api.path[i].theta3) << i;
   }
+}
+
+TEST(E2ETight, ChicanePlanPassesCloseToTheWalls) {
+  // The premise of the chicane scenario: its plan passes within 0.5 m of a wall while turning, so a wrong body
+  // pose in the model (the runtime's footprints and the factory's come from it, the checker's does not) would
+  // let the planner drive a real body into a wall, and PlannerPlanIsDrivableAndCollisionFree/chicane fail. On
+  // the map with every obstacle grown by 0.5 m the same plan must fail the check, on its footprint.
+  const TestScenario s = e2eScenarios().back();
+  ASSERT_EQ(s.name, "chicane");
+  runtime::Planner planner(library(), options());
+  const runtime::OccupancyGrid grid = rasterize(s);
+  const runtime::PlanResult r = plan(planner, grid, s);
+  ASSERT_EQ(r.status, runtime::PlanStatus::kFound) << runtime::toString(r.status);
+  const PlanUnderTest p = fromResult(r);
+  ASSERT_TRUE(checkPlan(library(), toCheckGrid(grid), p).ok());
+  const int cells = static_cast<int>(std::lround(0.5 / grid.resolution()));
+  const auto report = checkPlan(library(), dilate(toCheckGrid(grid), cells), p);
+  ASSERT_FALSE(report.ok());
+  for (const auto& f : report.failures) EXPECT_EQ(f.rfind("footprint", 0), 0u) << f;
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, E2E, ::testing::ValuesIn(e2eScenarios()),

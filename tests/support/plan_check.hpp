@@ -12,8 +12,9 @@
 ///     the sum of the primitives' grid displacements), the last ends at the goal. The reported cost is the
 ///     sum of the primitives' costs plus direction_switch_cost per change of direction.
 ///  2. Re-simulation: eq. (1) is integrated along the plan, driven by each primitive's own steering
-///     profile alpha(t) (the C^1 cubic Hermite through its stored (alpha, omega) samples: omega is
-///     d alpha / dt) with its direction v = +-1, by classical RK4 with steps of at most
+///     profile alpha(t) (schema/README.md, "The steering profile between samples": u quadratic through
+///     each Hermite-Simpson interval's knot, midpoint and knot; alpha and omega the stored sample's plus
+///     the integrals of u) with its direction v = +-1, by classical RK4 with steps of at most
 ///     max_integration_step_m of truck travel, from the equilibrium configurations of eq. (3) at the
 ///     lattice joints (the library's beta3e, beta2e, which must make eq. (1)'s beta rates vanish). The
 ///     state is never reset inside a run of one direction: a forward run is integrated from its first

@@ -28,7 +28,8 @@ const schema::Library& library() {
 }
 
 constexpr double kRes = 0.25;       // map cell, m (the paper maps')
-constexpr int kHalf = 200;          // the lattice origin is at cell (kHalf, kHalf) of a 2 kHalf square grid
+constexpr int kHalf = 320;          // the lattice origin is at cell (kHalf, kHalf) of a 2 kHalf square grid (+-80 m:
+                                    // the e2e library's 90-degree turns reach 50 m with the truck's front)
 constexpr double kPointStep = 0.02; // m: no body point moves farther between two rasterised poses
 
 runtime::OccupancyGrid emptyGrid() {
@@ -58,6 +59,10 @@ std::set<Cell> realFootprint(const runtime::Motion& m, double grow, double* max_
     for (int b = 0; b < 3; ++b) {
       test_support::forEachTouchedCell(grid, {c[4 * b], c[4 * b + 1], c[4 * b + 2], c[4 * b + 3]},
                                        [&](long ix, long iy) {
+        if (ix < 0 || iy < 0 || ix >= 2 * kHalf || iy >= 2 * kHalf) {
+          ADD_FAILURE() << "primitive " << m.primitive << " leaves the test grid at cell (" << ix << ", " << iy << "): grow kHalf";
+          return;
+        }
         uint8_t& b = mask[static_cast<std::size_t>(iy) * 2 * kHalf + static_cast<std::size_t>(ix)];
         if (!b) {
           b = 1;

@@ -1,6 +1,6 @@
 # Google Benchmark programs. Speed targets are checked here, never in unit tests.
 find_package(benchmark REQUIRED)
-foreach(part model runtime refine factory ompl yards)
+foreach(part model schema runtime refine factory ompl yards)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     if(part STREQUAL "factory" AND NOT G2T_BUILD_FACTORY)
       continue()

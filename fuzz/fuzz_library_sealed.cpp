@@ -1,7 +1,8 @@
 // libFuzzer: what lies behind the library seal. The input is the HDF5 part of a library file; the target
 // seals it (as a deliberately crafted file would be) and reads it with schema::readLibraryImage: HDF5, the
-// layout checks, then the planner's rule set. Any outcome but a FormatError or a valid library is a bug;
-// crashes inside libhdf5 itself are kept in fuzz/open_crashes/library_sealed/ (fuzz/README.md).
+// layout checks, then the planner's rule set. Any outcome but a FormatError or a valid library is a bug.
+// The seeds are libraries in HDF5's checksummed format (schema/README.md), so most mutations of metadata
+// are refused by HDF5's checksums; old-format inputs are refused before HDF5 (fuzz/README.md).
 #include <cstddef>
 #include <cstdint>
 #include <string>

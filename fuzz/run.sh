@@ -22,7 +22,9 @@ cmake --build "$dir" -j "$(nproc)" --target "${targets[@]/#/fuzz_}" > "$dir/buil
 seed_lib=""
 if [ -x build/factory/lattice-factory ]; then
   seed_lib=$dir/seed_tiny.h5
-  [ -f "$seed_lib" ] || build/factory/lattice-factory build tests/data/tiny_factory.yaml -o "$seed_lib" -j 1 > /dev/null 2>&1
+  # Rebuilt when the factory is newer (a seed in an older file format would only test its refusal).
+  [ "$seed_lib" -nt build/factory/lattice-factory ] ||
+    build/factory/lattice-factory build tests/data/tiny_factory.yaml -o "$seed_lib" -j 1 > /dev/null 2>&1
 fi
 bash fuzz/seed.sh "$dir/seeds" "$seed_lib"
 # HDF5 itself mallocs whatever size a damaged header states (seen: 1 TB in H5C_protect) and handles the

@@ -379,13 +379,9 @@ Library readLibrary(const std::string& path, const ReadOptions& options) {
   if (::stat(path.c_str(), &st) != 0) throw FormatError(path, "/", std::string("cannot open: ") + std::strerror(errno));
   if (!S_ISREG(st.st_mode)) throw FormatError(path, "/", "not a regular file");
   if (st.st_size == 0) throw FormatError(path, "/", "empty file (0 bytes), not a primitive library");
-  detail::checkSealedFile(path, static_cast<std::uint64_t>(st.st_size));  // before HDF5 parses a byte
+  // Both before HDF5 parses a byte: the seal, then the checksummed format.
+  layout::requireChecksummedFormat(detail::checkSealedFile(path, static_cast<std::uint64_t>(st.st_size)), path);
   h5::Session session;
-  const htri_t is_hdf5 = H5Fis_hdf5(path.c_str());
-  if (is_hdf5 <= 0) {
-    const std::string detail = h5::lastError();
-    throw FormatError(path, "/", "not an HDF5 file (no HDF5 signature)" + (detail.empty() ? "" : " (HDF5: " + detail + ")"));
-  }
   h5::Plist fapl = accessPlist(path);
   Library lib = readOpened(path, h5::File(H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.get())), options, true);
   H5garbage_collect();  // HDF5's free lists of the read (a few MB) back to the heap
@@ -395,10 +391,7 @@ Library readLibrary(const std::string& path, const ReadOptions& options) {
 Library readLibraryImage(const void* bytes, std::size_t size, const std::string& name, const ReadOptions& options) {
   if (size == 0) throw FormatError(name, "/", "empty file (0 bytes), not a primitive library");
   const std::string_view hdf5 = detail::checkSealedImage(bytes, size, name);  // before HDF5 parses a byte
-  static const char kSignature[8] = {'\x89', 'H', 'D', 'F', '\r', '\n', '\x1a', '\n'};
-  if (hdf5.size() < sizeof kSignature || std::memcmp(hdf5.data(), kSignature, sizeof kSignature) != 0) {
-    throw FormatError(name, "/", "not an HDF5 file (no HDF5 signature after the 512-byte seal)");
-  }
+  layout::requireChecksummedFormat(hdf5, name);
   h5::Session session;
   h5::Plist fapl = accessPlist(name);
   // The core driver reads the caller's buffer (copied once by HDF5); nothing touches the disk.

@@ -1,13 +1,16 @@
 // The library seal: see seal.hpp.
 #include "seal.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
 #include <zlib.h>
+
+#include <algorithm>
 
 #include <cerrno>
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <vector>
 
 #include "g2t/schema/format_error.hpp"
@@ -17,6 +20,7 @@ namespace {
 
 constexpr const char* kObject = "/(seal)";
 constexpr const char* kMagic = "g2t-library-seal 1\n";
+constexpr std::size_t kHeadBytes = 16;
 
 std::uint32_t crcUpdate(std::uint32_t crc, const char* p, std::size_t n) {
   uLong c = crc;
@@ -84,32 +88,84 @@ void compare(const Seal& s, std::uint64_t length, std::uint32_t crc, const std::
   }
 }
 
-}  // namespace
-
-std::string sealFor(std::string_view hdf5) {
-  std::string seal = kMagic + fieldsText(crcUpdate(0, hdf5.data(), hdf5.size()), hdf5.size());
+/// The 512-byte seal for contents of `length` bytes with CRC-32 `crc`.
+std::string sealText(std::uint32_t crc, std::uint64_t length) {
+  std::string seal = kMagic + fieldsText(crc, length);
   seal.resize(kSealBytes, '\0');
   return seal;
 }
 
-void checkSealedFile(const std::string& path, std::uint64_t file_size) {
-  if (file_size < kSealBytes) throw FormatError(path, kObject, "shorter than the 512-byte seal: not a library");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FormatError(path, "/", std::string("cannot open: ") + std::strerror(errno));
-  std::vector<char> buf(1 << 20);
-  in.read(buf.data(), kSealBytes);
-  if (in.gcount() != static_cast<std::streamsize>(kSealBytes)) throw FormatError(path, kObject, "cannot read the seal");
-  const Seal s = parse(buf.data(), path);
+}  // namespace
+
+std::string sealFor(std::string_view hdf5) { return sealText(crcUpdate(0, hdf5.data(), hdf5.size()), hdf5.size()); }
+
+namespace {
+
+struct Summed {
   std::uint32_t crc = 0;
   std::uint64_t length = 0;
-  while (in) {
-    in.read(buf.data(), static_cast<std::streamsize>(buf.size()));
-    const auto got = static_cast<std::size_t>(in.gcount());
-    crc = crcUpdate(crc, buf.data(), got);
-    length += got;
+  std::string head;  // the first kHeadBytes bytes after the seal (fewer in a shorter file)
+};
+
+/// CRC-32 and length of every byte of `fd` from offset 512 to its end, read in 1 MiB blocks.
+Summed sumAfterSeal(int fd, const std::string& name) {
+  Summed s;
+  std::vector<char> buf(1 << 20);
+  for (off_t at = static_cast<off_t>(kSealBytes);;) {
+    const ssize_t got = ::pread(fd, buf.data(), buf.size(), at);
+    if (got < 0) {
+      if (errno == EINTR) continue;
+      throw FormatError(name, "/", std::string("read error while summing the contents for the seal: ") + std::strerror(errno));
+    }
+    if (got == 0) break;
+    const auto n = static_cast<std::size_t>(got);
+    if (s.head.size() < kHeadBytes) s.head.append(buf.data(), std::min(n, kHeadBytes - s.head.size()));
+    s.crc = crcUpdate(s.crc, buf.data(), n);
+    s.length += n;
+    at += got;
   }
-  if (in.bad()) throw FormatError(path, "/", "read error while checking the seal");
-  compare(s, length, crc, path);
+  return s;
+}
+
+/// An open file descriptor, closed on scope exit.
+struct Fd {
+  int fd;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+}  // namespace
+
+std::string checkSealedFile(const std::string& path, std::uint64_t file_size) {
+  if (file_size < kSealBytes) throw FormatError(path, kObject, "shorter than the 512-byte seal: not a library");
+  const Fd f{::open(path.c_str(), O_RDONLY | O_CLOEXEC)};
+  if (f.fd < 0) throw FormatError(path, "/", std::string("cannot open: ") + std::strerror(errno));
+  char header[kSealBytes];
+  if (::pread(f.fd, header, kSealBytes, 0) != static_cast<ssize_t>(kSealBytes)) {
+    throw FormatError(path, kObject, "cannot read the seal");
+  }
+  const Seal s = parse(header, path);
+  Summed sum = sumAfterSeal(f.fd, path);
+  compare(s, sum.length, sum.crc, path);
+  return std::move(sum.head);
+}
+
+void sealFile(const std::string& path, const std::string& name) {
+  const Fd f{::open(path.c_str(), O_RDWR | O_CLOEXEC)};
+  if (f.fd < 0) throw FormatError(name, kObject, "cannot open " + path + " to write the seal: " + std::strerror(errno));
+  const Summed sum = sumAfterSeal(f.fd, name);
+  const std::string seal = sealText(sum.crc, sum.length);
+  for (std::size_t done = 0; done < seal.size();) {
+    const ssize_t n = ::pwrite(f.fd, seal.data() + done, seal.size() - done, static_cast<off_t>(done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = errno;
+      throw FormatError(name, kObject, "cannot write the seal into " + path + ": " + std::strerror(err) +
+                                           (err == ENOSPC || err == EFBIG || err == EDQUOT ? " (disk full or file size limit)" : ""));
+    }
+    done += static_cast<std::size_t>(n);
+  }
 }
 
 std::string_view checkSealedImage(const void* bytes, std::size_t size, const std::string& name) {

@@ -1,5 +1,5 @@
-// writeLibrary(): validation, the HDF5 layout of schema/README.md built in memory, then the one atomic writer.
-#include <atomic>
+// writeLibrary(): validation, then the HDF5 layout of schema/README.md written by HDF5 into the one atomic
+// writer's temporary file, sealed, synced and renamed.
 #include <string>
 
 #include "g2t/common/files.hpp"
@@ -228,26 +228,24 @@ void writeContents(const h5::Writer& w, hid_t file, const Library& lib) {
   if (lib.bounds) detail::writeBounds(w, root, *lib.bounds);
 }
 
-/// The whole file as bytes: HDF5's core driver builds it in memory, so nothing touches the disk until the
-/// one atomic writer stores it (a full disk then fails in our write, never inside HDF5's own flush).
-std::string fileImage(const h5::Writer& w, const Library& lib) {
+/// Writes the HDF5 file `tmp` (created empty by the atomic writer) in the checksummed format with a
+/// 512-byte user block, and closes it; the seal is written into the user block afterwards. HDF5's core
+/// driver with a backing store holds the file in memory and writes it to `tmp` when closing it: a write
+/// failure (disk full) then fails that one flush, after which HDF5 still shuts down cleanly (with the
+/// sec2 driver a failed write left HDF5 to crash at process exit, issue 13 item 1).
+void writeFile(const h5::Writer& w, const std::string& tmp, const Library& lib) {
   h5::Plist fcpl = w.fileCreationPlist();
+  w.check(H5Pset_userblock(fcpl.get(), detail::kSealBytes), "/", "cannot reserve the 512-byte user block for the seal");
   h5::Plist fapl(w.check(H5Pcreate(H5P_FILE_ACCESS), "/", "cannot create a file access property list"));
   // SEMI: closing fails loudly if any object were still open (it never should be).
   w.check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_SEMI), "/", "cannot set the close degree");
-  w.check(H5Pset_fapl_core(fapl.get(), 1 << 20, /*backing_store=*/0), "/", "cannot select the in-memory driver");
-  static std::atomic<unsigned> counter{0};
-  const std::string name = "g2t-image-" + std::to_string(counter++);  // never created on disk
-  h5::File f(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()));
-  if (!f.valid()) w.fail("/", "cannot create the in-memory file");
+  w.check(H5Pset_libver_bounds(fapl.get(), layout::kLibverLow, layout::kLibverHigh), "/",
+          "cannot select the checksummed (1.8) file format");
+  w.check(H5Pset_fapl_core(fapl.get(), 1 << 20, /*backing_store=*/1), "/", "cannot select the core driver");
+  h5::File f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()));
+  if (!f.valid()) w.fail("/", "cannot create the HDF5 file");
   writeContents(w, f.get(), lib);
-  w.check(H5Fflush(f.get(), H5F_SCOPE_GLOBAL), "/", "cannot flush the in-memory file");
-  const ssize_t size = H5Fget_file_image(f.get(), nullptr, 0);
-  if (size <= 0) w.fail("/", "cannot size the file image");
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  if (H5Fget_file_image(f.get(), bytes.data(), bytes.size()) != size) w.fail("/", "cannot copy the file image");
-  w.check(f.close(), "/", "cannot close the in-memory file");
-  return bytes;
+  w.check(f.close(), "/", "cannot close the file (HDF5's last writes)");
 }
 
 }  // namespace
@@ -262,14 +260,14 @@ void writeLibrary(const Library& lib, const std::string& path, const WriteOption
                                            "read it with its samples to write it");
   }
   validateLibrary(lib, path);
-  std::string bytes;
-  {
-    h5::Session session;
-    bytes = fileImage(h5::Writer(path, options.deflate_level), lib);
-  }
-  bytes.insert(0, detail::sealFor(bytes));  // the seal (seal.hpp) as the file's 512-byte user block
   try {
-    common::writeFileAtomically(path, bytes);
+    common::writeFileAtomicallyWith(path, [&](const std::string& tmp) {
+      {
+        h5::Session session;
+        writeFile(h5::Writer(path, options.deflate_level), tmp, lib);
+      }
+      detail::sealFile(tmp, path);  // the seal (seal.hpp) into the 512-byte user block
+    });
   } catch (const common::FileError& e) {
     const std::string msg = e.what();  // "<path>: <problem>"
     throw FormatError(path, "/", msg.rfind(path + ": ", 0) == 0 ? msg.substr(path.size() + 2) : msg);

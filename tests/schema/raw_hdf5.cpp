@@ -121,8 +121,11 @@ void deleteAttr(const std::string& file, const std::string& obj, const std::stri
   H5Oclose(o);
 }
 
-void writeForeignHdf5(const std::string& file, const std::string& format_attr, bool seal) {
-  const hid_t f = ok(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "H5Fcreate");
+void writeForeignHdf5(const std::string& file, const std::string& format_attr, bool seal, bool old_format) {
+  const hid_t fapl = ok(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate");
+  if (!old_format) ok(H5Pset_libver_bounds(fapl, H5F_LIBVER_V18, H5F_LIBVER_V18), "H5Pset_libver_bounds");
+  const hid_t f = ok(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), "H5Fcreate");
+  H5Pclose(fapl);
   const hsize_t n = 10;
   const hid_t s = ok(H5Screate_simple(1, &n, nullptr), "H5Screate_simple");
   const hid_t d = ok(H5Dcreate2(f, "data", H5T_IEEE_F64LE, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "H5Dcreate2");

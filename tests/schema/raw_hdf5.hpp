@@ -32,7 +32,10 @@ void setDoubleAttr(const std::string& file, const std::string& obj, const std::s
 /// Deletes attribute `attr` of object `obj` (throws if it does not exist).
 void deleteAttr(const std::string& file, const std::string& obj, const std::string& attr);
 /// A valid HDF5 file that is not a library: one dataset /data, optionally a root string attribute format;
-/// with `seal`, behind a valid library seal (as a library's bytes would be).
-void writeForeignHdf5(const std::string& file, const std::string& format_attr = "", bool seal = false);
+/// with `seal`, behind a valid library seal (as a library's bytes would be). In HDF5's 1.8 format
+/// (superblock 2, checksummed metadata, as libraries are written), or with `old_format` in its earliest
+/// format (superblock 0, unchecksummed object headers: libraries written before 2026-12-22).
+void writeForeignHdf5(const std::string& file, const std::string& format_attr = "", bool seal = false,
+                      bool old_format = false);
 
 }  // namespace g2t::schema::test

@@ -1,5 +1,9 @@
 // writeLibrary() writes a temporary file and renames it: no file at `path` unless the write completed.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "g2t/schema/library_io.hpp"
 #include "synthetic_library.hpp"
@@ -14,6 +18,13 @@ std::string messageOf(const Library& lib, const std::string& path, const WriteOp
     return e.what();
   }
   return "";
+}
+
+/// Size of `lib` written without a limit.
+std::uintmax_t writeSize(const Library& lib) {
+  const std::string dir = scratchDir("atomic_midwrite_size");
+  writeLibrary(lib, dir + "/lib.h5");
+  return fileBytes(dir + "/lib.h5").size();
 }
 
 TEST(SchemaAtomicWrite, SuccessLeavesOnlyTheLibrary) {
@@ -38,12 +49,27 @@ TEST(SchemaAtomicWrite, FailureDuringHdf5WriteRemovesTempAndKeepsOldFile) {
   const std::string path = dir + "/lib.h5";
   writeLibrary(syntheticLibrary(1, 4, false), path);
   const auto before = fileBytes(path);
-  Library lib = syntheticLibrary();
-  lib.vehicle.name = std::string(100000, 'n');  // attributes are limited to 64 KiB: fails inside HDF5
-  const std::string msg = messageOf(lib, path);
-  EXPECT_NE(msg.find("/vehicle@name"), std::string::npos) << msg;
-  EXPECT_EQ(listDir(dir), std::vector<std::string>{"lib.h5"});
-  EXPECT_TRUE(fileBytes(path) == before);
+  const Library big = syntheticLibrary(8, 400, true);
+  const std::uintmax_t size = writeSize(big);
+  ASSERT_GT(size, std::uintmax_t{3} << 20);
+  // In a child with a file size limit (a full disk's stand-in), HDF5's own writes into the temporary file
+  // fail (EFBIG): with 16 KiB its first write (at H5Fcreate), with half the file its write at H5Fclose.
+  for (const std::uintmax_t limit : {std::uintmax_t{16384}, size / 2}) {
+    const pid_t child = ::fork();
+    if (child == 0) {
+      ::signal(SIGXFSZ, SIG_IGN);
+      const rlimit rl{static_cast<rlim_t>(limit), static_cast<rlim_t>(limit)};
+      ::setrlimit(RLIMIT_FSIZE, &rl);
+      const std::string msg = messageOf(big, path);
+      ::_exit(msg.find(path) != std::string::npos && msg.find("file size limit") != std::string::npos ? 0 : 3);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status)) << "limit " << limit << ": the child died of signal " << WTERMSIG(status);
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "limit " << limit << ": no clean error naming the file and the size limit";
+    EXPECT_EQ(listDir(dir), std::vector<std::string>{"lib.h5"});
+    EXPECT_TRUE(fileBytes(path) == before);
+  }
 }
 
 TEST(SchemaAtomicWrite, MissingDirectoryThrows) {

@@ -33,7 +33,7 @@ TEST(SchemaDeterminism, SameLibrarySameBytesAcrossTimeAndHeapState) {
 }
 
 // Equal-length provenance strings and different solve times: the files have the same size and every
-// differing byte is one of those string characters or belongs to a solve time.
+// differing byte is one of those string characters, belongs to a solve time or to a metadata checksum.
 TEST(SchemaDeterminism, ProvenanceOnlyChangeTouchesOnlyProvenanceBytes) {
   const std::string dir = scratchDir("determinism_provenance");
   Library a = syntheticLibrary();
@@ -56,7 +56,9 @@ TEST(SchemaDeterminism, ProvenanceOnlyChangeTouchesOnlyProvenanceBytes) {
     else ++other_diffs;
   }
   EXPECT_EQ(char_diffs, 4u + 1u + 2u);
-  EXPECT_LE(other_diffs, 8 * a.ocps.size());  // only the float64 solve times may differ otherwise
+  // Otherwise only the float64 solve times, and the 4-byte checksums of the (at most two) metadata blocks
+  // that hold the changed attributes (/provenance's dense attribute storage).
+  EXPECT_LE(other_diffs, 8 * a.ocps.size() + 2 * 4);
   EXPECT_GT(other_diffs, 0u);
 }
 

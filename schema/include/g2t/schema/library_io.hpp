@@ -48,19 +48,21 @@ struct WriteOptions {
   int deflate_level = 0;
 };
 
-/// Validates `lib` (see validate.hpp), builds the HDF5 file in memory and stores it with
-/// g2t::common::writeFileAtomically (g2t/common/files.hpp): a regular `path` is written under a temporary
-/// name and renamed once complete and synced (stale temporaries of killed writers are removed first); a
-/// device or FIFO is written directly; "-" is standard output; "" is refused. On failure (disk full, ...)
-/// `path` is untouched and no temporary file is left. Peak memory: about the file's size.
+/// Validates `lib` (see validate.hpp) and stores it with g2t::common::writeFileAtomicallyWith
+/// (g2t/common/files.hpp): HDF5 writes the file in its checksummed 1.8 format under a temporary name, the
+/// seal is written into its 512-byte user block, then it is synced and renamed onto a regular `path`
+/// (stale temporaries of killed writers are removed first); a device or FIFO gets the bytes of a private
+/// temporary; "-" is standard output; "" is refused. On failure (disk full, ...) `path` is untouched and no
+/// temporary file is left.
 void writeLibrary(const Library& lib, const std::string& path, const WriteOptions& options = {});
 
-/// Reads and fully validates a library held in memory (the bytes of an HDF5 file; used for untrusted
-/// input such as fuzzing). `name` is used in messages.
+/// Reads and fully validates a library held in memory (the bytes of a library file, seal included; used
+/// for untrusted input such as fuzzing). `name` is used in messages.
 Library readLibraryImage(const void* bytes, std::size_t size, const std::string& name, const ReadOptions& options = {});
 
-/// Reads and fully validates the library at `path`: format tag, schema version, presence, rank, shape and
-/// type of every object, every index, finiteness, the vehicle (model::validate).
+/// Reads and fully validates the library at `path`: the seal and the checksummed HDF5 format (an old-format
+/// file, superblock version 0, is refused: schema/README.md), format tag, schema version, presence, rank,
+/// shape and type of every object, every index, finiteness, the vehicle (model::validate).
 Library readLibrary(const std::string& path, const ReadOptions& options = {});
 
 }  // namespace g2t::schema

@@ -12,7 +12,6 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <limits>
 #include <vector>
 
 namespace g2t::common {
@@ -97,37 +96,22 @@ int removeStaleTemporaries(const std::string& path) {
   return removed;
 }
 
-namespace {
-
-bool fileLimitErrno(int err) { return err == ENOSPC || err == EFBIG || err == EDQUOT; }
-
-[[noreturn]] void failStep(const std::string& path, const char* step, const std::string& tmp, int err) {
-  throw FileError(path + ": " + step + " the temporary file " + tmp + " failed: " + errnoText(err) +
-                  (fileLimitErrno(err) ? " (disk full or file size limit)" : ""));
-}
-
-/// True for "-" and for an existing target that is not a regular file (written into, never replaced).
-bool writtenDirectly(const std::string& path) {
-  if (path == "-") return true;
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0 || S_ISREG(st.st_mode)) return false;
-  if (S_ISDIR(st.st_mode)) throw FileError(path + ": is a folder, not a file");
-  return true;
-}
-
-/// Writes `bytes` into standard output ("-") or an existing device, FIFO or socket.
-void writeIntoTarget(const std::string& path, std::string_view bytes) {
+void writeFileAtomically(const std::string& path, std::string_view bytes) {
+  if (path.empty()) throw FileError("output path is empty: give a file name (or - for standard output)");
   if (path == "-") {
     writeDirect("standard output", STDOUT_FILENO, bytes, false);
     return;
   }
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
-  if (fd < 0) throw FileError(path + ": cannot open for writing: " + errnoText(errno));
-  writeDirect(path, fd, bytes, true);
-}
-
-/// The file a regular (or new) `path` names: through a symbolic link, the file it points to.
-fs::path regularTarget(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    if (S_ISDIR(st.st_mode)) throw FileError(path + ": is a folder, not a file");
+    // A device, FIFO or socket (or a link to one): write into it, never replace it.
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) throw FileError(path + ": cannot open for writing: " + errnoText(errno));
+    writeDirect(path, fd, bytes, true);
+    return;
+  }
+  // A regular file or a new name. Through a symbolic link, replace the file it points to.
   std::error_code ec;
   fs::path target(path);
   if (fs::is_symlink(fs::symlink_status(target, ec))) {
@@ -137,33 +121,19 @@ fs::path regularTarget(const std::string& path) {
   if (target.filename().empty() || target.filename() == "." || target.filename() == "..") {
     throw FileError(path + ": not a file name");
   }
-  return target;
-}
-
-/// Creates the empty temporary `tmp` (O_EXCL: the name is this call's alone).
-void createTemporary(const std::string& path, const std::string& tmp) {
+  removeStaleTemporaries(target.string());
+  static std::atomic<unsigned> counter{0};
+  const std::string tmp =
+      target.string() + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++) + "." + hostTag();
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
   if (fd < 0) throw FileError(path + ": cannot create the temporary file " + tmp + ": " + errnoText(errno));
-  ::close(fd);
-}
-
-/// Runs `produce(tmp)` on the created temporary; removes it if produce throws.
-void produceInto(const std::string& tmp, const std::function<void(const std::string&)>& produce) {
-  try {
-    produce(tmp);
-  } catch (...) {
-    ::unlink(tmp.c_str());
-    throw;
+  int err = writeAll(fd, bytes);
+  const char* step = "writing";
+  if (err == 0 && ::fsync(fd) != 0) {
+    err = errno;
+    step = "syncing";
   }
-}
-
-/// fsync of the complete temporary, then the rename onto `target` and (best effort) the folder's fsync.
-void syncAndRename(const std::string& path, const std::string& tmp, const fs::path& target) {
-  int err = 0;
-  const char* step = "syncing";
-  const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0 || ::fsync(fd) != 0) err = errno;
-  if (fd >= 0 && ::close(fd) != 0 && err == 0) {
+  if (::close(fd) != 0 && err == 0) {
     err = errno;
     step = "closing";
   }
@@ -173,7 +143,8 @@ void syncAndRename(const std::string& path, const std::string& tmp, const fs::pa
   }
   if (err != 0) {
     ::unlink(tmp.c_str());
-    failStep(path, step, tmp, err);
+    throw FileError(path + ": " + step + " the temporary file " + tmp + " failed: " + errnoText(err) +
+                    (err == ENOSPC || err == EFBIG || err == EDQUOT ? " (disk full or file size limit)" : ""));
   }
   // The new directory entry survives a crash once the folder is synced (best effort).
   const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
@@ -182,64 +153,6 @@ void syncAndRename(const std::string& path, const std::string& tmp, const fs::pa
     (void)::fsync(dfd);
     ::close(dfd);
   }
-}
-
-std::atomic<unsigned>& temporaryCounter() {
-  static std::atomic<unsigned> counter{0};
-  return counter;
-}
-
-/// For a target that is written directly: `produce` writes a private temporary in the system's
-/// temporary folder, whose bytes are returned (and the file removed).
-std::string producePrivately(const std::string& path, const std::function<void(const std::string&)>& produce) {
-  std::error_code ec;
-  const fs::path dir = fs::temp_directory_path(ec);
-  const std::string tmp = (ec ? fs::path("/tmp") : dir).string() + "/g2t-output." + std::to_string(::getpid()) + "." +
-                          std::to_string(temporaryCounter()++) + ".tmp";
-  createTemporary(path, tmp);
-  produceInto(tmp, produce);
-  std::string bytes;
-  try {
-    bytes = readFileCapped(tmp, std::numeric_limits<std::size_t>::max(), "temporary file of " + path);
-  } catch (...) {
-    ::unlink(tmp.c_str());
-    throw;
-  }
-  ::unlink(tmp.c_str());
-  return bytes;
-}
-
-}  // namespace
-
-void writeFileAtomicallyWith(const std::string& path, const std::function<void(const std::string& tmp)>& produce) {
-  if (path.empty()) throw FileError("output path is empty: give a file name (or - for standard output)");
-  if (writtenDirectly(path)) {
-    writeIntoTarget(path, producePrivately(path, produce));
-    return;
-  }
-  const fs::path target = regularTarget(path);
-  removeStaleTemporaries(target.string());
-  const std::string tmp = target.string() + ".tmp." + std::to_string(::getpid()) + "." +
-                          std::to_string(temporaryCounter()++) + "." + hostTag();
-  createTemporary(path, tmp);
-  produceInto(tmp, produce);
-  syncAndRename(path, tmp, target);
-}
-
-void writeFileAtomically(const std::string& path, std::string_view bytes) {
-  if (path.empty()) throw FileError("output path is empty: give a file name (or - for standard output)");
-  if (writtenDirectly(path)) {
-    // A device, FIFO or socket (or a link to one), or standard output: write into it, never replace it.
-    writeIntoTarget(path, bytes);
-    return;
-  }
-  writeFileAtomicallyWith(path, [&](const std::string& tmp) {
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
-    if (fd < 0) failStep(path, "opening", tmp, errno);
-    int err = writeAll(fd, bytes);
-    if (::close(fd) != 0 && err == 0) err = errno;
-    if (err != 0) failStep(path, "writing", tmp, err);
-  });
 }
 
 std::string readFileCapped(const std::string& path, std::size_t max_bytes, const std::string& what) {

@@ -151,23 +151,6 @@ std::string checkSealedFile(const std::string& path, std::uint64_t file_size) {
   return std::move(sum.head);
 }
 
-void sealFile(const std::string& path, const std::string& name) {
-  const Fd f{::open(path.c_str(), O_RDWR | O_CLOEXEC)};
-  if (f.fd < 0) throw FormatError(name, kObject, "cannot open " + path + " to write the seal: " + std::strerror(errno));
-  const Summed sum = sumAfterSeal(f.fd, name);
-  const std::string seal = sealText(sum.crc, sum.length);
-  for (std::size_t done = 0; done < seal.size();) {
-    const ssize_t n = ::pwrite(f.fd, seal.data() + done, seal.size() - done, static_cast<off_t>(done));
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int err = errno;
-      throw FormatError(name, kObject, "cannot write the seal into " + path + ": " + std::strerror(err) +
-                                           (err == ENOSPC || err == EFBIG || err == EDQUOT ? " (disk full or file size limit)" : ""));
-    }
-    done += static_cast<std::size_t>(n);
-  }
-}
-
 std::string_view checkSealedImage(const void* bytes, std::size_t size, const std::string& name) {
   if (size < kSealBytes) throw FormatError(name, kObject, "shorter than the 512-byte seal: not a library");
   const char* p = static_cast<const char*>(bytes);

@@ -23,10 +23,6 @@ std::string sealFor(std::string_view hdf5);
 /// first 16 bytes after the seal (the start of the HDF5 superblock; fewer in a shorter file).
 std::string checkSealedFile(const std::string& path, std::uint64_t file_size);
 
-/// Writes the seal into the first 512 bytes of the complete file `path` (HDF5 left them as its user block),
-/// computed over the bytes after them. `name` is used in messages (the final path of a temporary file).
-void sealFile(const std::string& path, const std::string& name);
-
 /// Checks the seal of an in-memory file; returns a view of its HDF5 bytes (after the seal).
 std::string_view checkSealedImage(const void* bytes, std::size_t size, const std::string& name);
 

@@ -1,6 +1,11 @@
-// writeLibrary(): validation, then the HDF5 layout of schema/README.md written by HDF5 into the one atomic
-// writer's temporary file, sealed, synced and renamed.
+// writeLibrary(): validation, the HDF5 layout of schema/README.md built in memory and closed, the seal, then
+// the one atomic writer.
+#include <atomic>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <string>
+#include <string_view>
 
 #include "g2t/common/files.hpp"
 #include "g2t/schema/library_io.hpp"
@@ -228,12 +233,72 @@ void writeContents(const h5::Writer& w, hid_t file, const Library& lib) {
   if (lib.bounds) detail::writeBounds(w, root, *lib.bounds);
 }
 
-/// Writes the HDF5 file `tmp` (created empty by the atomic writer) in the checksummed format with a
-/// 512-byte user block, and closes it; the seal is written into the user block afterwards. HDF5's core
-/// driver with a backing store holds the file in memory and writes it to `tmp` when closing it: a write
-/// failure (disk full) then fails that one flush, after which HDF5 still shuts down cleanly (with the
-/// sec2 driver a failed write left HDF5 to crash at process exit, issue 13 item 1).
-void writeFile(const h5::Writer& w, const std::string& tmp, const Library& lib) {
+/// The core driver's memory (file image callbacks): HDF5 allocates and grows its in-memory file here, and
+/// the buffer it releases when the file is *closed* is kept - the file exactly as HDF5 would have written
+/// it to disk, superblock final (unlike H5Fget_file_image of the open file, whose superblock-v2 checksum
+/// HDF5 1.10.8 gets wrong). Only the core driver's own buffer passes through (no initial image is set).
+struct Image {
+  char* mem = nullptr;      ///< the driver's current buffer (ours once the file is closed)
+  std::size_t size = 0;     ///< its allocated size (rounded up to the driver's increment)
+  bool closed = false;
+  ~Image() { std::free(mem); }
+
+  static void* allocate(std::size_t size, H5FD_file_image_op_t, void* udata) {
+    return track(static_cast<Image*>(udata), std::malloc(size), size);
+  }
+  static void* copy(void* dest, const void* src, std::size_t size, H5FD_file_image_op_t, void*) {
+    return std::memcpy(dest, src, size);
+  }
+  static void* resize(void* ptr, std::size_t size, H5FD_file_image_op_t, void* udata) {
+    Image* im = static_cast<Image*>(udata);
+    void* p = std::realloc(ptr, size);
+    if (p == nullptr) return nullptr;  // HDF5 keeps `ptr` and fails the write
+    if (ptr == im->mem) im->mem = nullptr;
+    return track(im, p, size);
+  }
+  static herr_t release(void* ptr, H5FD_file_image_op_t op, void* udata) {
+    Image* im = static_cast<Image*>(udata);
+    if (ptr != nullptr && ptr == im->mem && op == H5FD_FILE_IMAGE_OP_FILE_CLOSE) {
+      im->closed = true;  // keep it: the closed file
+      return 0;
+    }
+    if (ptr == im->mem) im->mem = nullptr;
+    std::free(ptr);
+    return 0;
+  }
+  static void* sameData(void* udata) { return udata; }
+  static herr_t noFree(void*) { return 0; }
+
+ private:
+  static void* track(Image* im, void* p, std::size_t size) {
+    if (p != nullptr) {
+      im->mem = static_cast<char*>(p);
+      im->size = size;
+    }
+    return p;
+  }
+};
+
+/// The length of the closed file in `im`: the end-of-file address of its version-2 superblock (at the
+/// user block's end; HDF5 file format specification: signature, version, offset and length sizes, flags,
+/// base, extension, end-of-file and root addresses, checksum).
+std::size_t fileLength(const h5::Writer& w, const Image& im) {
+  const std::size_t sb = detail::kSealBytes;
+  const unsigned char* p = reinterpret_cast<const unsigned char*>(im.mem) + sb;
+  if (im.size < sb + 48 || std::memcmp(p, "\x89HDF\r\n\x1a\n", 8) != 0 || p[8] != 2 || p[9] != 8) {
+    w.fail("/", "HDF5 did not leave a version-2 superblock with 8-byte addresses after the user block");
+  }
+  std::uint64_t eof = 0;
+  for (int k = 7; k >= 0; --k) eof = (eof << 8) | p[28 + k];
+  if (eof < sb + 48 || eof > im.size) w.fail("/", "the superblock's end-of-file address is outside HDF5's buffer");
+  return static_cast<std::size_t>(eof);
+}
+
+/// Builds the file in memory (HDF5's core driver, no backing store) in the checksummed format with a
+/// 512-byte user block and closes it; returns the closed file's length in `im`. HDF5 never touches the
+/// disk: a full disk fails in the one atomic writer (with HDF5 writing, a failed write at close left it to
+/// crash at process exit, issue 13 item 1).
+std::size_t buildFile(const h5::Writer& w, const Library& lib, Image& im) {
   h5::Plist fcpl = w.fileCreationPlist();
   w.check(H5Pset_userblock(fcpl.get(), detail::kSealBytes), "/", "cannot reserve the 512-byte user block for the seal");
   h5::Plist fapl(w.check(H5Pcreate(H5P_FILE_ACCESS), "/", "cannot create a file access property list"));
@@ -241,11 +306,18 @@ void writeFile(const h5::Writer& w, const std::string& tmp, const Library& lib) 
   w.check(H5Pset_fclose_degree(fapl.get(), H5F_CLOSE_SEMI), "/", "cannot set the close degree");
   w.check(H5Pset_libver_bounds(fapl.get(), layout::kLibverLow, layout::kLibverHigh), "/",
           "cannot select the checksummed (1.8) file format");
-  w.check(H5Pset_fapl_core(fapl.get(), 1 << 20, /*backing_store=*/1), "/", "cannot select the core driver");
-  h5::File f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()));
-  if (!f.valid()) w.fail("/", "cannot create the HDF5 file");
+  w.check(H5Pset_fapl_core(fapl.get(), 1 << 20, /*backing_store=*/0), "/", "cannot select the in-memory driver");
+  H5FD_file_image_callbacks_t cb{&Image::allocate, &Image::copy,     &Image::resize, &Image::release,
+                                 &Image::sameData, &Image::noFree, &im};
+  w.check(H5Pset_file_image_callbacks(fapl.get(), &cb), "/", "cannot set the file image callbacks");
+  static std::atomic<unsigned> counter{0};
+  const std::string name = "g2t-image-" + std::to_string(counter++);  // never created on disk
+  h5::File f(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()));
+  if (!f.valid()) w.fail("/", "cannot create the in-memory file");
   writeContents(w, f.get(), lib);
-  w.check(f.close(), "/", "cannot close the file (HDF5's last writes)");
+  w.check(f.close(), "/", "cannot close the in-memory file");
+  if (!im.closed) w.fail("/", "HDF5 did not hand over the closed in-memory file");
+  return fileLength(w, im);
 }
 
 }  // namespace
@@ -260,14 +332,17 @@ void writeLibrary(const Library& lib, const std::string& path, const WriteOption
                                            "read it with its samples to write it");
   }
   validateLibrary(lib, path);
+  Image im;
+  std::size_t length = 0;
+  {
+    h5::Session session;
+    length = buildFile(h5::Writer(path, options.deflate_level), lib, im);
+  }
+  // The seal (seal.hpp) into the 512-byte user block, over the bytes after it.
+  const std::string seal = detail::sealFor(std::string_view(im.mem + detail::kSealBytes, length - detail::kSealBytes));
+  std::memcpy(im.mem, seal.data(), detail::kSealBytes);
   try {
-    common::writeFileAtomicallyWith(path, [&](const std::string& tmp) {
-      {
-        h5::Session session;
-        writeFile(h5::Writer(path, options.deflate_level), tmp, lib);
-      }
-      detail::sealFile(tmp, path);  // the seal (seal.hpp) into the 512-byte user block
-    });
+    common::writeFileAtomically(path, std::string_view(im.mem, length));
   } catch (const common::FileError& e) {
     const std::string msg = e.what();  // "<path>: <problem>"
     throw FormatError(path, "/", msg.rfind(path + ": ", 0) == 0 ? msg.substr(path.size() + 2) : msg);

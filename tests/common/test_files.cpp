@@ -13,7 +13,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <stdexcept>
 
 namespace g2t::common {
 namespace {
@@ -100,56 +99,6 @@ TEST(AtomicWriter, FileSizeLimitFailsCleanly) {  // disk full stand-in: RLIMIT_F
   EXPECT_EQ(WEXITSTATUS(status), 0);
   EXPECT_EQ(slurp(d / "keep.bin"), "old");
   EXPECT_EQ(names(d), std::vector<std::string>{"keep.bin"});
-}
-
-// writeFileAtomicallyWith: a file made by name (as HDF5 makes one), then synced and renamed.
-TEST(AtomicWriter, ProducerWritesTheTemporaryThenItIsRenamed) {
-  const fs::path d = scratch("producer");
-  const std::string target = (d / "lib.h5").string();
-  std::string seen;
-  writeFileAtomicallyWith(target, [&](const std::string& tmp) {
-    seen = tmp;
-    EXPECT_TRUE(fs::is_regular_file(tmp));  // created (empty) by the writer
-    EXPECT_EQ(fs::file_size(tmp), 0u);
-    std::ofstream(tmp, std::ios::binary | std::ios::trunc) << "made by name";
-  });
-  EXPECT_EQ(seen.rfind(target + ".tmp.", 0), 0u) << seen;
-  EXPECT_EQ(slurp(target), "made by name");
-  EXPECT_EQ(names(d), std::vector<std::string>{"lib.h5"});
-}
-
-TEST(AtomicWriter, ProducerFailureRemovesTheTemporaryAndKeepsTheTarget) {
-  const fs::path d = scratch("producer_fails");
-  std::ofstream(d / "lib.h5") << "old";
-  EXPECT_THROW(writeFileAtomicallyWith((d / "lib.h5").string(),
-                                       [](const std::string& tmp) {
-                                         std::ofstream(tmp) << "partial";
-                                         throw std::runtime_error("HDF5 failed");
-                                       }),
-               std::runtime_error);
-  EXPECT_EQ(slurp(d / "lib.h5"), "old");
-  EXPECT_EQ(names(d), std::vector<std::string>{"lib.h5"});
-  // A folder that does not exist: the writer's own error, before the producer runs.
-  bool ran = false;
-  try {
-    writeFileAtomicallyWith((d / "no/such/lib.h5").string(), [&](const std::string&) { ran = true; });
-    ADD_FAILURE() << "no exception";
-  } catch (const FileError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot create the temporary file"), std::string::npos) << e.what();
-  }
-  EXPECT_FALSE(ran);
-}
-
-TEST(AtomicWriter, ProducerIntoADeviceWritesAPrivateTemporaryAndRemovesIt) {
-  std::string tmp;
-  writeFileAtomicallyWith("/dev/null", [&](const std::string& t) {
-    tmp = t;
-    std::ofstream(t, std::ios::binary | std::ios::trunc) << "bytes";
-  });
-  ASSERT_FALSE(tmp.empty());
-  EXPECT_NE(tmp.rfind("/dev/", 0), 0u) << tmp;  // never next to the device
-  EXPECT_FALSE(fs::exists(tmp));
-  EXPECT_TRUE(fs::is_character_file("/dev/null"));
 }
 
 TEST(CappedReader, RefusesDevicesFifosAndLargeFiles) {  // item 2

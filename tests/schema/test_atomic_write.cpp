@@ -52,8 +52,8 @@ TEST(SchemaAtomicWrite, FailureDuringHdf5WriteRemovesTempAndKeepsOldFile) {
   const Library big = syntheticLibrary(8, 400, true);
   const std::uintmax_t size = writeSize(big);
   ASSERT_GT(size, std::uintmax_t{3} << 20);
-  // In a child with a file size limit (a full disk's stand-in), HDF5's own writes into the temporary file
-  // fail (EFBIG): with 16 KiB its first write (at H5Fcreate), with half the file its write at H5Fclose.
+  // In a child with a file size limit (a full disk's stand-in) the write of the temporary file fails
+  // (EFBIG) after part of it: a small limit and one at half the file.
   for (const std::uintmax_t limit : {std::uintmax_t{16384}, size / 2}) {
     const pid_t child = ::fork();
     if (child == 0) {

@@ -257,7 +257,7 @@ TEST_F(SchemaRejection, ImplausibleSizeIsNotAllocated) {
 // hit bytes that are still plausible, e.g. inside a description string) or throws FormatError, silently.
 // Known HDF5 1.10.8 behaviour: a few damaged object headers make HDF5 print "infinite loop closing
 // library" when the process exits (h5dump does the same on those files); nothing is printed during the call.
-// Damage is not always detectable: the file format has no checksums over these (v1) headers or raw data.
+// Damage is not always detectable: HDF5's checksums cover the metadata, not raw data.
 TEST_F(SchemaRejection, RandomByteDamageGivesFormatErrorOrValidLibrary) {
 #if defined(__SANITIZE_ADDRESS__)
   // Damaged headers make HDF5 itself attempt terabyte mallocs (which ASan aborts on instead of returning

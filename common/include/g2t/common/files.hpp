@@ -15,17 +15,11 @@
 ///     writer) are removed (see removeStaleTemporaries).
 ///   - Any failure (disk full, no permission, missing folder) throws FileError naming the path and the
 ///     system's reason; the temporary file is removed and the target is untouched.
-/// writeFileAtomicallyWith(path, produce): the same steps for a file that a library writes itself by name
-///   (HDF5): `produce(tmp)` creates the file `tmp` (a name that does not exist yet), writes it completely
-///   and closes it; then it is fsync'ed and renamed onto `path` (a regular file or a new name). For "-" or
-///   a device/FIFO target, `tmp` is a private file in the system's temporary folder whose bytes are then
-///   written into the target. An exception from `produce` is passed on after `tmp` is removed.
 /// readFileCapped(path, max_bytes, what): the bytes of a regular file of at most `max_bytes`; a missing
 ///   file, a device, a FIFO, a folder or a larger file throws FileError naming `what` and the path (so a
 ///   stray /dev/zero neither blocks nor fills memory).
 /// Thread safety: all functions may be called concurrently (distinct temporary names per call).
 #include <cstddef>
-#include <functional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -40,9 +34,6 @@ class FileError : public std::runtime_error {
 
 /// See the file comment. `path` "-" = standard output.
 void writeFileAtomically(const std::string& path, std::string_view bytes);
-
-/// See the file comment. `path` "-" = standard output.
-void writeFileAtomicallyWith(const std::string& path, const std::function<void(const std::string& tmp)>& produce);
 
 /// Removes `<dir>/<name>.tmp.<pid>[.<n>[.<host>]]` files of `path` whose writer process is no longer
 /// running on this host (temporaries tagged with another host are left alone: shared folders). Returns

@@ -48,12 +48,11 @@ struct WriteOptions {
   int deflate_level = 0;
 };
 
-/// Validates `lib` (see validate.hpp) and stores it with g2t::common::writeFileAtomicallyWith
-/// (g2t/common/files.hpp): HDF5 writes the file in its checksummed 1.8 format under a temporary name, the
-/// seal is written into its 512-byte user block, then it is synced and renamed onto a regular `path`
-/// (stale temporaries of killed writers are removed first); a device or FIFO gets the bytes of a private
-/// temporary; "-" is standard output; "" is refused. On failure (disk full, ...) `path` is untouched and no
-/// temporary file is left.
+/// Validates `lib` (see validate.hpp), builds the HDF5 file in memory (checksummed 1.8 format, sealed) and
+/// stores it with g2t::common::writeFileAtomically (g2t/common/files.hpp): a regular `path` is written
+/// under a temporary name and renamed once complete and synced (stale temporaries of killed writers are
+/// removed first); a device or FIFO is written directly; "-" is standard output; "" is refused. On failure
+/// (disk full, ...) `path` is untouched and no temporary file is left. Peak memory: about the file's size.
 void writeLibrary(const Library& lib, const std::string& path, const WriteOptions& options = {});
 
 /// Reads and fully validates a library held in memory (the bytes of a library file, seal included; used

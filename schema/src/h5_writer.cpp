@@ -2,8 +2,6 @@
 #include "h5_writer.hpp"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <utility>
 
 #include "g2t/schema/format_error.hpp"
@@ -23,32 +21,9 @@ std::string child(const Node& parent, const std::string& name) {
 
 Writer::Writer(std::string file, int deflate_level) : file_(std::move(file)), deflate_level_(deflate_level) {}
 
-namespace {
-
-/// HDF5's file drivers describe a failed system call as "<what> failed: time = ..., filename = ...,
-/// errno = N, error message = '<strerror>', ..." (the time with a line break) or "<what>, errno = N, error
-/// message = '<strerror>'": shortened to
-/// "<what> failed: <strerror>", with a note when N says the disk or the file size limit is full.
-std::string systemErrorText(const std::string& detail) {
-  const std::size_t time = std::min(detail.find(": time = "), detail.find(", errno = "));
-  const std::size_t msg = detail.find("error message = '");
-  if (time == std::string::npos || msg == std::string::npos) return detail;
-  const std::size_t begin = msg + std::strlen("error message = '");
-  const std::size_t end = detail.find('\'', begin);
-  std::string text = detail.substr(0, time) + ": " + detail.substr(begin, end == std::string::npos ? end : end - begin);
-  for (int err : {ENOSPC, EFBIG, EDQUOT}) {
-    if (detail.find("errno = " + std::to_string(err) + ",") != std::string::npos) {
-      return text + ", disk full or file size limit";
-    }
-  }
-  return text;
-}
-
-}  // namespace
-
 void Writer::fail(const std::string& object, const std::string& what) const {
   const std::string detail = lastError();
-  throw FormatError(file_, object, detail.empty() ? what : what + " (HDF5: " + systemErrorText(detail) + ")");
+  throw FormatError(file_, object, detail.empty() ? what : what + " (HDF5: " + detail + ")");
 }
 
 hid_t Writer::check(hid_t id, const std::string& object, const char* what) const {

@@ -9,9 +9,9 @@ secs=${1:-45}
 shift || true
 dir=build-fuzz
 targets=(library library_sealed pgm map_yaml scenario config)
-# Fuzzed for SECONDS each; fuzz_library_sealed only replays its regressions here: fuzzing it reaches a known
-# crash inside libhdf5 1.10.8 (fuzz/README.md), which would make this run fail at random. Long runs: README.
-fuzzed=(library pgm map_yaml scenario config)
+# Fuzzed for SECONDS each (fuzz_library_sealed again since libraries are in HDF5's checksummed format and the
+# old format is refused before HDF5: the known libhdf5 1.10.8 crash is no longer reachable, fuzz/README.md).
+fuzzed=(library library_sealed pgm map_yaml scenario config)
 mkdir -p "$dir"
 if [ ! -f "$dir/CMakeCache.txt" ]; then
   CC=clang-14 CXX=clang++-14 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DG2T_FUZZ=ON \
@@ -40,7 +40,9 @@ for t in "${targets[@]}"; do
   fi
   case " ${fuzzed[*]} " in *" $t "*) ;; *) echo "fuzz_$t: regressions only"; continue ;; esac
   mkdir -p "$dir/corpus/$t" "$dir/artifacts/$t"
-  if "$exe" -seed=1 -max_total_time="$secs" -timeout=30 -rss_limit_mb=2048 -max_len=131072 \
+  max_len=131072
+  case $t in library*) max_len=524288 ;; esac  # the seed library (~290 KB) whole: a cut one is only refused
+  if "$exe" -seed=1 -max_total_time="$secs" -timeout=30 -rss_limit_mb=2048 -max_len="$max_len" \
        -artifact_prefix="$dir/artifacts/$t/" "$@" "$dir/corpus/$t" "$dir/seeds/$t" > "$dir/fuzz_$t.log" 2>&1; then
     echo "fuzz_$t: $(grep -E '^#[0-9]+' "$dir/fuzz_$t.log" | tail -1)"
   else

@@ -44,7 +44,7 @@ TEST(SchemaAtomicWrite, InvalidLibraryWritesNothing) {
   EXPECT_TRUE(listDir(dir).empty());
 }
 
-TEST(SchemaAtomicWrite, FailureDuringHdf5WriteRemovesTempAndKeepsOldFile) {
+TEST(SchemaAtomicWrite, FailureDuringTheWriteRemovesTempAndKeepsOldFile) {
   const std::string dir = scratchDir("atomic_midwrite");
   const std::string path = dir + "/lib.h5";
   writeLibrary(syntheticLibrary(1, 4, false), path);

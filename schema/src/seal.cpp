@@ -6,7 +6,6 @@
 #include <zlib.h>
 
 #include <algorithm>
-
 #include <cerrno>
 #include <cinttypes>
 #include <cstdio>

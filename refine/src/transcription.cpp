@@ -81,7 +81,33 @@ Transcription::Transcription(OcpData data) : d_(std::move(data)) {
   if (static_cast<int>(d_.alpha_bound.size()) != 2 * N_ + 1) throw std::invalid_argument("refine: alpha bounds per point");
   corners_at_.assign(2 * N_ + 1, {});
   for (std::size_t r = 0; r < d_.corners.size(); ++r) corners_at_.at(d_.corners[r].point).push_back(static_cast<int>(r));
+  probeSparsity();
   buildStructure();
+}
+
+void Transcription::probeSparsity() {
+  // Derivatives that vanish at two generic points vanish identically (the model is analytic); x3, y3 do
+  // not enter the rates (rates() leaves them out).
+  const double points[2][6] = {{0.3, 0.2, -0.15, 0.1, 0.05, 0.02}, {-1.1, -0.4, 0.35, -0.3, -0.2, -0.1}};
+  const model::Geometry& g = d_.vehicle.geometry;
+  for (const auto& pt : points) {
+    AD6 z[5];
+    for (int a = 0; a < 5; ++a) z[a] = AD6(pt[a], 6, a);
+    const model::State<AD6> r = rates<AD6>(g, z, AD6(pt[5], 6, 5), 1.0);
+    for (int i = 0; i < 7; ++i) {
+      for (int a = 0; a < 5; ++a) rate_dep_[i][2 + a] = rate_dep_[i][2 + a] || r(i).derivatives()[a] != 0.0;
+      rate_dep_u_[i] = rate_dep_u_[i] || r(i).derivatives()[5] != 0.0;
+    }
+    for (int body = 0; body < 3; ++body) {
+      for (int axis = 0; axis < 2; ++axis) {
+        const CornerRow row{0, body, 1, axis, 0.7, -0.4, 0.9, 0.0, 0.0};
+        AD5 p[5];
+        for (int a = 0; a < 5; ++a) p[a] = AD5(a < 2 ? 10.0 * pt[a] : pt[a - 2], 5, a);
+        const AD5 v = cornerCoordinate<AD5>(d_.vehicle, row, p[0], p[1], p[2], p[3], p[4]);
+        for (int a = 0; a < 5; ++a) corner_dep_[body][a] = corner_dep_[body][a] || v.derivatives()[a] != 0.0;
+      }
+    }
+  }
 }
 
 void Transcription::buildStructure() {
@@ -116,13 +142,18 @@ void Transcription::buildStructure() {
   for (int i = 0; i < 7; ++i) J(i, i);
   for (int k = 0; k < N_; ++k) {
     const int o0 = 15 * k, om = 15 * k + 7, o1 = 15 * (k + 1), ou = uOffset(k), oh = hOffset(seg_of_[k]);
+    // Collocation row i: x_k, x_{k+1} (identity and F), m_k (F); midpoint row i: x_k, x_{k+1} (identity
+    // and F), m_k (identity). constraints() writes the values in this order.
     for (int blk = 0; blk < 2; ++blk) {
       for (int i = 0; i < 7; ++i) {
         const int r = 7 + 14 * k + 7 * blk + i;
-        for (int j = 0; j < 7; ++j) J(r, o0 + j);
-        for (int j = 0; j < 7; ++j) J(r, om + j);
-        for (int j = 0; j < 7; ++j) J(r, o1 + j);
-        J(r, ou);
+        for (int j = 0; j < 7; ++j)
+          if (j == i || rate_dep_[i][j]) J(r, o0 + j);
+        for (int j = 0; j < 7; ++j)
+          if (blk == 0 ? rate_dep_[i][j] : j == i) J(r, om + j);
+        for (int j = 0; j < 7; ++j)
+          if (j == i || rate_dep_[i][j]) J(r, o1 + j);
+        if (rate_dep_u_[i]) J(r, ou);
         J(r, oh);
       }
     }
@@ -131,7 +162,8 @@ void Transcription::buildStructure() {
   for (std::size_t q = 0; q < switch_nodes_.size(); ++q) J(7 + 14 * N_ + 7 + static_cast<int>(q), 15 * switch_nodes_[q] + 6);
   for (std::size_t r = 0; r < d_.corners.size(); ++r) {
     const int o = pointOffset(d_.corners[r].point);
-    for (int j = 0; j < 5; ++j) J(corner_row0_ + static_cast<int>(r), o + j);
+    for (int j = 0; j < 5; ++j)
+      if (corner_dep_[d_.corners[r].body][j]) J(corner_row0_ + static_cast<int>(r), o + j);
     J(corner_row0_ + static_cast<int>(r), slackOffset(static_cast<int>(r)));
   }
   auto H = [&](int a, int b) { s.hess_row.push_back(std::min(a, b)), s.hess_col.push_back(std::max(a, b)); };
@@ -139,8 +171,15 @@ void Transcription::buildStructure() {
     for (int P = 0; P < 3; ++P) {
       const int o = P == 0 ? 15 * k : P == 1 ? 15 * k + 7 : 15 * (k + 1);
       const int idx[7] = {o + 2, o + 3, o + 4, o + 5, o + 6, uOffset(k), hOffset(seg_of_[k])};
-      for (int a = 0; a < 7; ++a)
-        for (int b = a; b < 7; ++b) H(idx[a], idx[b]);
+      // The entries hessian() writes (its Hm): (theta3, beta3, beta2, alpha) among themselves and with h;
+      // omega with itself and h; u with itself (midpoints) and h.
+      for (int a = 0; a < 4; ++a)
+        for (int b = a; b < 4; ++b) H(idx[a], idx[b]);
+      for (int a = 0; a < 4; ++a) H(idx[a], idx[6]);
+      H(idx[4], idx[4]);
+      H(idx[4], idx[6]);
+      if (P == 1) H(idx[5], idx[5]);
+      H(idx[5], idx[6]);
     }
   }
   for (int p = 0; p <= 2 * N_; ++p) {
@@ -231,11 +270,14 @@ void Transcription::constraints(const VectorXd& x, VectorXd& c, std::vector<doub
     for (int i = 0; i < 7; ++i) {
       const double Fs = F[0][i] + 4.0 * F[1][i] + F[2][i];
       c[rc + i] = x[o[2] + i] - x[o[0] + i] - h / 6.0 * Fs;
-      if (jac) {
-        for (int j = 0; j < 7; ++j) put((i == j ? -1.0 : 0.0) - h / 6.0 * dF[0][i][j]);
-        for (int j = 0; j < 7; ++j) put(-4.0 * h / 6.0 * dF[1][i][j]);
-        for (int j = 0; j < 7; ++j) put((i == j ? 1.0 : 0.0) - h / 6.0 * dF[2][i][j]);
-        put(-h / 6.0 * (dFu[0][i] + 4.0 * dFu[1][i] + dFu[2][i]));
+      if (jac) {  // the structure's order (buildStructure)
+        for (int j = 0; j < 7; ++j)
+          if (j == i || rate_dep_[i][j]) put((i == j ? -1.0 : 0.0) - h / 6.0 * dF[0][i][j]);
+        for (int j = 0; j < 7; ++j)
+          if (rate_dep_[i][j]) put(-4.0 * h / 6.0 * dF[1][i][j]);
+        for (int j = 0; j < 7; ++j)
+          if (j == i || rate_dep_[i][j]) put((i == j ? 1.0 : 0.0) - h / 6.0 * dF[2][i][j]);
+        if (rate_dep_u_[i]) put(-h / 6.0 * (dFu[0][i] + 4.0 * dFu[1][i] + dFu[2][i]));
         put(-Fs / 6.0);
       }
     }
@@ -243,10 +285,12 @@ void Transcription::constraints(const VectorXd& x, VectorXd& c, std::vector<doub
       const double Fd = F[0][i] - F[2][i];
       c[rm + i] = x[o[1] + i] - 0.5 * (x[o[0] + i] + x[o[2] + i]) - h / 8.0 * Fd;
       if (jac) {
-        for (int j = 0; j < 7; ++j) put((i == j ? -0.5 : 0.0) - h / 8.0 * dF[0][i][j]);
-        for (int j = 0; j < 7; ++j) put(i == j ? 1.0 : 0.0);
-        for (int j = 0; j < 7; ++j) put((i == j ? -0.5 : 0.0) + h / 8.0 * dF[2][i][j]);
-        put(-h / 8.0 * (dFu[0][i] - dFu[2][i]));
+        for (int j = 0; j < 7; ++j)
+          if (j == i || rate_dep_[i][j]) put((i == j ? -0.5 : 0.0) - h / 8.0 * dF[0][i][j]);
+        put(1.0);
+        for (int j = 0; j < 7; ++j)
+          if (j == i || rate_dep_[i][j]) put((i == j ? -0.5 : 0.0) + h / 8.0 * dF[2][i][j]);
+        if (rate_dep_u_[i]) put(-h / 8.0 * (dFu[0][i] - dFu[2][i]));
         put(-Fd / 8.0);
       }
     }
@@ -269,7 +313,8 @@ void Transcription::constraints(const VectorXd& x, VectorXd& c, std::vector<doub
       for (int a = 0; a < 5; ++a) p[a] = AD5(x[o + a], 5, a);
       const AD5 v = cornerCoordinate<AD5>(d_.vehicle, row, p[0], p[1], p[2], p[3], p[4]);
       c[ri] = v.value() - x[slackOffset(static_cast<int>(r))];
-      for (int a = 0; a < 5; ++a) put(v.derivatives()[a]);
+      for (int a = 0; a < 5; ++a)
+        if (corner_dep_[row.body][a]) put(v.derivatives()[a]);
       put(-1.0);
     } else {
       c[ri] = cornerCoordinate<double>(d_.vehicle, row, x[o], x[o + 1], x[o + 2], x[o + 3], x[o + 4]) -
@@ -334,8 +379,13 @@ void Transcription::hessian(const VectorXd& x, const VectorXd& y, std::vector<do
       Hm[4][6] = w[P][5] + 2.0 * c * d_.w_omega * omega;
       Hm[5][5] = 2.0 * wu * h;
       Hm[5][6] = w[P][6] + 2.0 * wu * u;
-      for (int a = 0; a < 7; ++a)
-        for (int b = a; b < 7; ++b) values[q_++] = Hm[a][b];
+      for (int a = 0; a < 4; ++a)  // the structure's order (buildStructure)
+        for (int b = a; b < 4; ++b) values[q_++] = Hm[a][b];
+      for (int a = 0; a < 4; ++a) values[q_++] = Hm[a][6];
+      values[q_++] = Hm[4][4];
+      values[q_++] = Hm[4][6];
+      if (P == 1) values[q_++] = Hm[5][5];
+      values[q_++] = Hm[5][6];
     }
   }
   for (int p = 0; p <= 2 * N_; ++p) {

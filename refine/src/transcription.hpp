@@ -11,7 +11,10 @@
 /// omega = 0 at every switch of direction; corridor rows: a body corner's coordinate in its safe box's
 /// frame minus its slack = 0, the slack bounded by the box. Objective: sum over intervals of
 /// h/6 (phi_k + 4 phi_m + phi_{k+1}) with phi = factor_j * trailer speed + w_omega omega^2, plus
-/// w_u h u_k^2. Exact gradients, Jacobians and Lagrangian Hessian (jet.hpp, Eigen AutoDiff).
+/// w_u h u_k^2. Exact gradients, Jacobians and Lagrangian Hessian (jet.hpp, Eigen AutoDiff). The
+/// Jacobian and Hessian structures hold only the model's structural non-zeros (which state rate depends
+/// on which state, which body on which pose component: probed by forward AD at generic points), so
+/// that the KKT matrix carries no explicit zeros into the factorisation.
 
 #include <array>
 #include <vector>
@@ -77,8 +80,14 @@ class Transcription : public NlpProblem {
   int coreVariables() const { return 15 * N_ + 7 + static_cast<int>(d_.segments.size()); }
 
  private:
+  void probeSparsity();
   void buildStructure();
   OcpData d_;
+  /// Structural non-zeros: rate_dep_[i][j] when F_i depends on state j, rate_dep_u_[i] when on u,
+  /// corner_dep_[b][j] when a corner of body b depends on pose component j.
+  std::array<std::array<bool, 7>, 7> rate_dep_{};
+  std::array<bool, 7> rate_dep_u_{};
+  std::array<std::array<bool, 5>, 3> corner_dep_{};
   int N_ = 0;
   std::vector<int> seg_of_;
   std::vector<int> switch_nodes_;

@@ -222,6 +222,10 @@ struct Simulation {
   StateArray end{};
   double cost = 0.0;
   std::string problem;                 ///< first bound violation, empty if none
+  /// Samples whose steering exceeds its bound: (truck-travel time, excess in rad). When every
+  /// violation is of this kind, `problem` names the first of them and the solve can be tightened.
+  std::vector<std::pair<double, double>> steering_over;
+  bool only_steering = true;           ///< no violation other than steering_over
   std::vector<double> collision_times; ///< truck-travel times of colliding samples
 };
 
@@ -241,13 +245,17 @@ Simulation simulate(const schema::Library& lib, const std::vector<ControlPiece>&
     if (!sim.path.empty()) sim.cost += (dir < 0 ? lib.cost.backward_factor : 1.0) * (s.s_m - sim.path.back().s_m);
     sim.path.push_back(s);
     const model::Limits& L = veh.limits;
-    if (sim.problem.empty()) {
-      const double tol = 1e-6;
-      if (std::abs(x[3]) > L.beta3_max + tol) sim.problem = "beta3 = " + fmt(x[3]) + " rad beyond its bound";
-      else if (std::abs(x[4]) > L.beta2_max + tol) sim.problem = "beta2 = " + fmt(x[4]) + " rad beyond its bound";
-      else if (std::abs(x[5]) > alpha_bound(t) + tol) sim.problem = "steering " + fmt(x[5]) + " rad beyond its bound " + fmt(alpha_bound(t));
-      else if (std::abs(x[6]) > L.omega_max + tol) sim.problem = "steering rate " + fmt(x[6]) + " rad/m beyond omega_max";
+    const double tol = 1e-6;
+    std::string other;
+    if (std::abs(x[3]) > L.beta3_max + tol) other = "beta3 = " + fmt(x[3]) + " rad beyond its bound";
+    else if (std::abs(x[4]) > L.beta2_max + tol) other = "beta2 = " + fmt(x[4]) + " rad beyond its bound";
+    else if (std::abs(x[6]) > L.omega_max + tol) other = "steering rate " + fmt(x[6]) + " rad/m beyond omega_max";
+    if (!other.empty()) sim.only_steering = false;
+    if (std::abs(x[5]) > alpha_bound(t) + tol) {
+      sim.steering_over.emplace_back(t, std::abs(x[5]) - alpha_bound(t));
+      if (sim.problem.empty()) sim.problem = "steering " + fmt(x[5]) + " rad beyond its bound " + fmt(alpha_bound(t));
     }
+    if (sim.problem.empty()) sim.problem = other;
     if (!detail::poseFree(veh, x.head<5>(), grid)) sim.collision_times.push_back(t);
   };
   int dir_prev = 0;
@@ -257,7 +265,10 @@ Simulation simulate(const schema::Library& lib, const std::vector<ControlPiece>&
       sample(c.direction);  // the cusp appears as the last sample of one segment and the first of the next
       dir_prev = c.direction;
     }
-    if (std::abs(c.u) > veh.limits.u_max + 1e-6 && sim.problem.empty()) sim.problem = "steering acceleration beyond u_max";
+    if (std::abs(c.u) > veh.limits.u_max + 1e-6) {
+      sim.only_steering = false;
+      if (sim.problem.empty()) sim.problem = "steering acceleration beyond u_max";
+    }
     const int n = std::max(1, static_cast<int>(std::ceil(c.duration_m / o.check_step_m)));
     const double h = c.duration_m / n;
     const double u = c.u;
@@ -442,6 +453,22 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
         return finish();
       }
       res.refined_objective = ir.objective;
+      // Truck-travel time of every point on the solution's own step lengths (the re-simulation's clock):
+      // the nominal grid times drift from it by the change of h_j, metres over a long segment.
+      std::vector<double> t_sol(2 * g.N + 1);
+      {
+        double t0 = 0.0;
+        for (std::size_t j = 0; j < g.segments.size(); ++j) {
+          const double h = ir.x[tr.hOffset(static_cast<int>(j))];
+          for (int i = 0; i < g.segments[j].intervals; ++i) {
+            const int k = g.first_interval[j] + i;
+            t_sol[2 * k] = t0 + i * h;
+            t_sol[2 * k + 1] = t0 + (i + 0.5) * h;
+          }
+          t0 += g.segments[j].intervals * h;
+        }
+        t_sol[2 * g.N] = t0;
+      }
       std::vector<ControlPiece> controls;
       for (int k = 0; k < g.N; ++k) {
         const int j = tr.segmentOf(k);
@@ -466,7 +493,23 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
       res.start_error_m = std::hypot(ir.x[0] - s0[0], ir.x[1] - s0[1]);
       res.start_error_rad = 0.0;
       for (int i = 2; i < 6; ++i) res.start_error_rad = std::max(res.start_error_rad, std::abs(ir.x[i] - s0[i]));
-      if (!sim.problem.empty()) return res.reason = "re-simulated path violates a bound: " + sim.problem, finish();
+      if (!sim.problem.empty()) {
+        res.reason = "re-simulated path violates a bound: " + sim.problem + " after " + std::to_string(round) + " tightenings";
+        if (!sim.only_steering || round == options_.max_tightenings) return finish();
+        // Only the steering exceeds its bound (the shooting correction moved it, or it peaked between
+        // points): lower the bound at the points within 1.5 m of every violation by its excess plus the
+        // back-off, and re-solve from this solution - much cheaper than the finer second attempt.
+        std::vector<double> lower(2 * g.N + 1, 0.0);
+        for (const auto& [tv, excess] : sim.steering_over) {
+          for (int p = 1; p < 2 * g.N; ++p) {
+            if (std::abs(t_sol[p] - tv) <= 1.5) lower[p] = std::max(lower[p], excess + options_.steering_backoff_rad);
+          }
+        }
+        for (int p = 1; p < 2 * g.N; ++p) d.alpha_bound[p] = std::max(0.0, d.alpha_bound[p] - lower[p]);
+        if (options_.trace) std::fprintf(stderr, "steering tightened: %s at t %.2f\n", sim.problem.c_str(), sim.steering_over.front().first);
+        x_prev = ir.x;
+        continue;
+      }
       if (res.goal_error_m > options_.goal_tolerance_m || res.goal_error_rad > options_.goal_tolerance_rad ||
           std::abs(sim.end[6]) > options_.goal_tolerance_rad) {
         res.reason = "re-simulated path misses the goal by " + fmt(res.goal_error_m) + " m / " + fmt(res.goal_error_rad) + " rad";
@@ -483,6 +526,9 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
             std::fprintf(stderr, "collision at t %.2f, corner rows within 1 m: %d\n", tc, rows_near);
           }
         }
+        // The points are chosen by their nominal grid times (g.t_from_start), not by t_sol: choosing them
+        // by the solution's own times (where the collision is) made parking-lot variant 13's re-solves
+        // stall (137 -> 501 iterations on bench_refine); refine/README.md.
         for (double tc : sim.collision_times) {
           for (int p = 1; p < 2 * g.N; ++p) {
             if (std::abs(g.t_from_start[p] - tc) <= 1.5) extra[p] = std::min(extra[p] + 0.05, 0.3);

@@ -2,8 +2,9 @@
 /// @file jet.hpp
 /// Second-order forward-mode automatic differentiation: a Jet<N> carries a value, its gradient and its
 /// Hessian with respect to N seed variables. Used to take exact first and second derivatives of the
-/// templated model (kinematics.hpp, body_poses.hpp) for the refinement's Lagrangian Hessian.
-/// Plain value type, no global state.
+/// templated model (kinematics.hpp, body_poses.hpp) for the refinement's Lagrangian Hessian. The
+/// Hessian is symmetric and only its upper triangle is kept, packed row by row (hess(i, k), k >= i:
+/// half the arithmetic of the full matrix). Plain value type, no global state.
 
 #include <Eigen/Core>
 #include <cmath>
@@ -13,13 +14,15 @@ namespace g2t::refine::detail {
 template <int N> struct Jet {
   double v;
   double g[N];
-  double H[N][N];
+  static constexpr int kPacked = N * (N + 1) / 2;
+  double H[kPacked];  ///< upper triangle, row by row: (0,0), (0,1), ..., (0,N-1), (1,1), ...
+  /// Second derivative d2 / (d x_i d x_k), i <= k.
+  double hess(int i, int k) const { return H[i * N - i * (i - 1) / 2 + (k - i)]; }
 
   Jet() : Jet(0.0) {}
   Jet(double value) : v(value) {  // NOLINT: constants mix freely with jets
     for (int i = 0; i < N; ++i) g[i] = 0.0;
-    for (int i = 0; i < N; ++i)
-      for (int k = 0; k < N; ++k) H[i][k] = 0.0;
+    for (int q = 0; q < kPacked; ++q) H[q] = 0.0;
   }
   struct Uninit {};
   /// Gradient and Hessian left unset: for operations that write every entry.
@@ -35,16 +38,15 @@ template <int N> struct Jet {
 template <int N> Jet<N> chain(const Jet<N>& a, double value, double d1, double d2) {
   Jet<N> r(value, typename Jet<N>::Uninit{});
   for (int i = 0; i < N; ++i) r.g[i] = d1 * a.g[i];
-  for (int i = 0; i < N; ++i)
-    for (int k = 0; k < N; ++k) r.H[i][k] = d1 * a.H[i][k] + d2 * a.g[i] * a.g[k];
+  for (int i = 0, q = 0; i < N; ++i)
+    for (int k = i; k < N; ++k, ++q) r.H[q] = d1 * a.H[q] + d2 * a.g[i] * a.g[k];
   return r;
 }
 
 template <int N> Jet<N> operator+(const Jet<N>& a, const Jet<N>& b) {
   Jet<N> r(a.v + b.v, typename Jet<N>::Uninit{});
   for (int i = 0; i < N; ++i) r.g[i] = a.g[i] + b.g[i];
-  for (int i = 0; i < N; ++i)
-    for (int k = 0; k < N; ++k) r.H[i][k] = a.H[i][k] + b.H[i][k];
+  for (int q = 0; q < Jet<N>::kPacked; ++q) r.H[q] = a.H[q] + b.H[q];
   return r;
 }
 template <int N> Jet<N> operator-(const Jet<N>& a) { return chain(a, -a.v, -1.0, 0.0); }
@@ -52,9 +54,8 @@ template <int N> Jet<N> operator-(const Jet<N>& a, const Jet<N>& b) { return a +
 template <int N> Jet<N> operator*(const Jet<N>& a, const Jet<N>& b) {
   Jet<N> r(a.v * b.v, typename Jet<N>::Uninit{});
   for (int i = 0; i < N; ++i) r.g[i] = a.g[i] * b.v + a.v * b.g[i];
-  for (int i = 0; i < N; ++i)
-    for (int k = 0; k < N; ++k)
-      r.H[i][k] = a.H[i][k] * b.v + a.v * b.H[i][k] + a.g[i] * b.g[k] + b.g[i] * a.g[k];
+  for (int i = 0, q = 0; i < N; ++i)
+    for (int k = i; k < N; ++k, ++q) r.H[q] = a.H[q] * b.v + a.v * b.H[q] + a.g[i] * b.g[k] + b.g[i] * a.g[k];
   return r;
 }
 template <int N> Jet<N> operator*(double s, const Jet<N>& a) { return chain(a, s * a.v, s, 0.0); }

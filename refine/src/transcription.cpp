@@ -372,7 +372,7 @@ void Transcription::hessian(const VectorXd& x, const VectorXd& y, std::vector<do
       const double c = kSimpson[P], omega = x[o + 6], wu = P == 1 ? d_.w_u : 0.0;
       double Hm[7][7] = {};
       for (int a = 0; a < 4; ++a) {
-        for (int b = 0; b < 4; ++b) Hm[a][b] = h * q.H[a][b];
+        for (int b = a; b < 4; ++b) Hm[a][b] = h * q.hess(a, b);
         Hm[a][6] = q.g[a];
       }
       Hm[4][4] = 2.0 * h * c * d_.w_omega;
@@ -399,7 +399,7 @@ void Transcription::hessian(const VectorXd& x, const VectorXd& y, std::vector<do
       sum = sum + lam * cornerCoordinate<J3>(d_.vehicle, d_.corners[r], J3(x[o]), J3(x[o + 1]), th, b3, b2);
     }
     for (int a = 0; a < 3; ++a)
-      for (int b = a; b < 3; ++b) values[q_++] = sum.H[a][b];
+      for (int b = a; b < 3; ++b) values[q_++] = sum.hess(a, b);
   }
 }
 

@@ -130,7 +130,7 @@ void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
   }
 }
 
-IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const IpmOptions& o) {
+IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const IpmOptions& o, const IpmWarmStart* warm) {
   const NlpStructure& s = problem.structure();
   if (s.n != key_n_ || s.m != key_m_ || s.jac_row != key_jac_row_ || s.jac_col != key_jac_col_ ||
       s.hess_row != key_hess_row_ || s.hess_col != key_hess_col_) {
@@ -150,7 +150,7 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       x[i] = std::min(x[i], u - o.bound_push * std::max(1.0, std::abs(u)));
     }
   }
-  double mu = o.mu_init;
+  double mu = warm ? warm->mu : o.mu_init;
   const double mu_min = o.tol_compl / 10.0;
   VectorXd y = VectorXd::Zero(s.m);
   Slacks sl = slacks(x, s);
@@ -158,6 +158,14 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
   for (int i = 0; i < s.n; ++i) {
     if (std::isfinite(s.xl[i])) zl[i] = std::min(o.bound_mult_init_max, mu / sl.sl[i]);
     if (std::isfinite(s.xu[i])) zu[i] = std::min(o.bound_mult_init_max, mu / sl.su[i]);
+  }
+  if (warm) {
+    const int my = static_cast<int>(std::min<Eigen::Index>(warm->y.size(), s.m));
+    y.head(my) = warm->y.head(my);
+    for (int i = 0; i < std::min<int>(s.n, static_cast<int>(warm->zl.size())); ++i) {
+      if (std::isfinite(s.xl[i]) && warm->zl[i] > 0.0) zl[i] = warm->zl[i];
+      if (std::isfinite(s.xu[i]) && i < warm->zu.size() && warm->zu[i] > 0.0) zu[i] = warm->zu[i];
+    }
   }
   VectorXd g(s.n), c(s.m), c_trial(s.m);
   std::vector<double> jac(s.jac_row.size()), hess(s.hess_row.size());
@@ -395,6 +403,9 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
                  t_fact, n_fact, t_solve, t_ls);
   res.x = x;
   res.y = y;
+  res.zl = zl;
+  res.zu = zu;
+  res.mu = mu;
   return res;
 }
 

@@ -74,14 +74,26 @@ struct IpmResult {
   double objective = 0.0;
   double primal_inf = 0.0;  ///< ||c||_inf at the returned point
   double dual_inf = 0.0;    ///< ||grad L||_inf at the returned point (unscaled)
+  double mu = 0.0;          ///< barrier parameter at the end
   Eigen::VectorXd x, y;
+  Eigen::VectorXd zl, zu;   ///< bound multipliers at the returned point (0 for infinite bounds)
+};
+
+/// Dual warm start for a re-solve of a problem that extends a solved one (same leading variables and
+/// constraints, rows or variables appended): y's leading entries, the leading variables' bound
+/// multipliers (used where positive and the bound is finite) and the initial barrier. Entries beyond
+/// the given vectors start as in a cold start.
+struct IpmWarmStart {
+  Eigen::VectorXd y, zl, zu;
+  double mu = 1e-2;
 };
 
 class InteriorPoint {
  public:
   /// Solves from x0 (pushed inside its bounds). Re-analyses the KKT pattern when the problem's
   /// structure differs from the last one solved.
-  IpmResult solve(NlpProblem& problem, const Eigen::VectorXd& x0, const IpmOptions& options = {});
+  IpmResult solve(NlpProblem& problem, const Eigen::VectorXd& x0, const IpmOptions& options = {},
+                  const IpmWarmStart* warm = nullptr);
 
  private:
   void buildPattern(const NlpStructure& s);

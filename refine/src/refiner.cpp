@@ -398,6 +398,17 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
     for (int p = 0; p <= 2 * g.N; ++p) d.xy_ref.insert(d.xy_ref.end(), {warm[p][0], warm[p][1]});
     std::vector<double> extra(2 * g.N + 1, 0.0);
     VectorXd x_prev;  // solution of the previous (looser) solve
+    // Its duals (leading rows and variables) and final barrier: a re-solve continues from where that
+    // solve ended instead of from a cold dual start (mu_0 = 1e-2, y = 0); bench_refine: the re-solved
+    // variants take 3-40 % fewer iterations (refine/README.md).
+    detail::IpmWarmStart duals_prev;
+    auto keepForResolve = [&](const detail::IpmResult& ir, const detail::Transcription& tr) {
+      x_prev = ir.x;
+      duals_prev.y = ir.y.head(tr.coreConstraints());
+      duals_prev.zl = ir.zl.head(tr.coreVariables());
+      duals_prev.zu = ir.zu.head(tr.coreVariables());
+      duals_prev.mu = ir.mu;
+    };
     for (int round = 0; round <= options_.max_tightenings; ++round) {
       const double c_boxes = cpuMs();
       d.corners.clear();
@@ -437,7 +448,7 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
       detail::IpmOptions io;
       io.max_iterations = options_.max_iterations;
       io.trace = options_.trace;
-      const detail::IpmResult ir = ws_->ipm.solve(tr, x0, io);
+      const detail::IpmResult ir = ws_->ipm.solve(tr, x0, io, x_prev.size() > 0 ? &duals_prev : nullptr);
       res.iterations += ir.iterations;
       const double c_post = cpuMs();
       if (options_.trace) {
@@ -507,7 +518,7 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
         }
         for (int p = 1; p < 2 * g.N; ++p) d.alpha_bound[p] = std::max(0.0, d.alpha_bound[p] - lower[p]);
         if (options_.trace) std::fprintf(stderr, "steering tightened: %s at t %.2f\n", sim.problem.c_str(), sim.steering_over.front().first);
-        x_prev = ir.x;
+        keepForResolve(ir, tr);
         continue;
       }
       if (res.goal_error_m > options_.goal_tolerance_m || res.goal_error_rad > options_.goal_tolerance_rad ||
@@ -534,7 +545,7 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
             if (std::abs(g.t_from_start[p] - tc) <= 1.5) extra[p] = std::min(extra[p] + 0.05, 0.3);
           }
         }
-        x_prev = ir.x;
+        keepForResolve(ir, tr);
         continue;
       }
       res.status = RefineStatus::kRefined;

@@ -78,6 +78,8 @@ class Transcription : public NlpProblem {
   void fillSlacks(Eigen::VectorXd& x) const;
   /// Number of variables before the slacks (states, controls, steps).
   int coreVariables() const { return 15 * N_ + 7 + static_cast<int>(d_.segments.size()); }
+  /// Number of constraints before the corridor rows (start, defects, goal, switches).
+  int coreConstraints() const { return corner_row0_; }
 
  private:
   void probeSparsity();

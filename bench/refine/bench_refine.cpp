@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
   ro.steering_backoff_rad = envNumber("G2T_REFINE_STEERING_BACKOFF", ro.steering_backoff_rad);
   ro.max_iterations = static_cast<int>(envNumber("G2T_REFINE_MAX_ITERATIONS", ro.max_iterations));
   ro.lattice_candidates = static_cast<int>(envNumber("G2T_REFINE_CANDIDATES", ro.lattice_candidates));
+  ro.corridor_activation_m = envNumber("G2T_REFINE_ACTIVATION", ro.corridor_activation_m);
   ro.trace = envNumber("G2T_REFINE_TRACE", 0) != 0;
   refine::Refiner refiner(lib, ro);
   std::vector<Row> rows;

@@ -492,7 +492,8 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
           pieces.push_back({controls[k].direction, controls[k].duration_m, controls[k].u, sw});
         }
         double residual = 0.0;
-        detail::correctByShooting(veh.geometry, s0, g0, options_.check_step_m, 8, 1e-8, pieces, &residual);
+        const int steps = detail::correctByShooting(veh.geometry, s0, g0, options_.check_step_m, 8, 1e-8, pieces, &residual);
+        if (options_.trace) std::fprintf(stderr, "shooting: %d chord steps, residual %.1e\n", steps, residual);
         for (int k = 0; k < g.N; ++k) controls[k].u = pieces[k].u;
       }
       const double c_sim = cpuMs();

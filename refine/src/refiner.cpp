@@ -517,7 +517,8 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
             if (std::abs(t_sol[p] - tv) <= 1.5) lower[p] = std::max(lower[p], excess + options_.steering_backoff_rad);
           }
         }
-        for (int p = 1; p < 2 * g.N; ++p) d.alpha_bound[p] = std::max(0.0, d.alpha_bound[p] - lower[p]);
+        // (never below half the bound: a degenerate [0, 0] range would leave the interior point no interior)
+        for (int p = 1; p < 2 * g.N; ++p) d.alpha_bound[p] = std::max(0.5 * d.alpha_bound[p], d.alpha_bound[p] - lower[p]);
         if (options_.trace) std::fprintf(stderr, "steering tightened: %s at t %.2f\n", sim.problem.c_str(), sim.steering_over.front().first);
         keepForResolve(ir, tr);
         continue;

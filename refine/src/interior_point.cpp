@@ -130,7 +130,7 @@ void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
   }
 }
 
-IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const IpmOptions& o) {
+IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const IpmOptions& o, const IpmWarmStart* warm) {
   const NlpStructure& s = problem.structure();
   if (s.n != key_n_ || s.m != key_m_ || s.jac_row != key_jac_row_ || s.jac_col != key_jac_col_ ||
       s.hess_row != key_hess_row_ || s.hess_col != key_hess_col_) {
@@ -150,7 +150,7 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       x[i] = std::min(x[i], u - o.bound_push * std::max(1.0, std::abs(u)));
     }
   }
-  double mu = o.mu_init;
+  double mu = warm ? warm->mu : o.mu_init;
   const double mu_min = o.tol_compl / 10.0;
   VectorXd y = VectorXd::Zero(s.m);
   Slacks sl = slacks(x, s);
@@ -158,6 +158,14 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
   for (int i = 0; i < s.n; ++i) {
     if (std::isfinite(s.xl[i])) zl[i] = std::min(o.bound_mult_init_max, mu / sl.sl[i]);
     if (std::isfinite(s.xu[i])) zu[i] = std::min(o.bound_mult_init_max, mu / sl.su[i]);
+  }
+  if (warm) {
+    const int my = static_cast<int>(std::min<Eigen::Index>(warm->y.size(), s.m));
+    y.head(my) = warm->y.head(my);
+    for (int i = 0; i < std::min<int>(s.n, static_cast<int>(warm->zl.size())); ++i) {
+      if (std::isfinite(s.xl[i]) && warm->zl[i] > 0.0) zl[i] = warm->zl[i];
+      if (std::isfinite(s.xu[i]) && i < warm->zu.size() && warm->zu[i] > 0.0) zu[i] = warm->zu[i];
+    }
   }
   VectorXd g(s.n), c(s.m), c_trial(s.m);
   std::vector<double> jac(s.jac_row.size()), hess(s.hess_row.size());
@@ -237,9 +245,11 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       sigma[i] = (std::isfinite(s.xl[i]) ? zl[i] / sl.sl[i] : 0.0) + (std::isfinite(s.xu[i]) ? zu[i] / sl.su[i] : 0.0);
     }
     // Inertia correction: the KKT matrix must have exactly m negative eigenvalues.
-    // After an iteration that needed a regularisation, start at a third of it rather than at 0 (one
-    // factorisation less per iteration while the Hessian stays indefinite; Ipopt tries 0 first).
-    double dw = dw_needed ? std::max(1e-20, dw_last / 3.0) : 0.0;
+    // After an iteration that needed a regularisation, start at half of it rather than at 0 (one
+    // factorisation less per iteration while the Hessian stays indefinite; Ipopt tries 0 first). Half,
+    // not Ipopt's third: on bench_refine's 63 refinements 6 % fewer factorisations (2696 -> 2536) for
+    // 0.5 % more iterations (2078 -> 2089); a fifth or 1/1.5 gave more of one or the other.
+    double dw = dw_needed ? std::max(1e-20, dw_last / 2.0) : 0.0;
     const double dc = 1e-9;
     bool factored = false;
     for (int attempt = 0; attempt < 40; ++attempt) {
@@ -251,7 +261,7 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
         break;
       }
       if (dw == 0.0) {
-        dw = dw_last == 0.0 ? 1e-4 : std::max(1e-20, dw_last / 3.0);
+        dw = dw_last == 0.0 ? 1e-4 : std::max(1e-20, dw_last / 2.0);
       } else {
         dw *= (dw_last == 0.0 ? 100.0 : 8.0);
       }
@@ -393,6 +403,9 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
                  t_fact, n_fact, t_solve, t_ls);
   res.x = x;
   res.y = y;
+  res.zl = zl;
+  res.zu = zu;
+  res.mu = mu;
   return res;
 }
 

@@ -222,6 +222,10 @@ struct Simulation {
   StateArray end{};
   double cost = 0.0;
   std::string problem;                 ///< first bound violation, empty if none
+  /// Samples whose steering exceeds its bound: (truck-travel time, excess in rad). When every
+  /// violation is of this kind, `problem` names the first of them and the solve can be tightened.
+  std::vector<std::pair<double, double>> steering_over;
+  bool only_steering = true;           ///< no violation other than steering_over
   std::vector<double> collision_times; ///< truck-travel times of colliding samples
 };
 
@@ -241,13 +245,17 @@ Simulation simulate(const schema::Library& lib, const std::vector<ControlPiece>&
     if (!sim.path.empty()) sim.cost += (dir < 0 ? lib.cost.backward_factor : 1.0) * (s.s_m - sim.path.back().s_m);
     sim.path.push_back(s);
     const model::Limits& L = veh.limits;
-    if (sim.problem.empty()) {
-      const double tol = 1e-6;
-      if (std::abs(x[3]) > L.beta3_max + tol) sim.problem = "beta3 = " + fmt(x[3]) + " rad beyond its bound";
-      else if (std::abs(x[4]) > L.beta2_max + tol) sim.problem = "beta2 = " + fmt(x[4]) + " rad beyond its bound";
-      else if (std::abs(x[5]) > alpha_bound(t) + tol) sim.problem = "steering " + fmt(x[5]) + " rad beyond its bound " + fmt(alpha_bound(t));
-      else if (std::abs(x[6]) > L.omega_max + tol) sim.problem = "steering rate " + fmt(x[6]) + " rad/m beyond omega_max";
+    const double tol = 1e-6;
+    std::string other;
+    if (std::abs(x[3]) > L.beta3_max + tol) other = "beta3 = " + fmt(x[3]) + " rad beyond its bound";
+    else if (std::abs(x[4]) > L.beta2_max + tol) other = "beta2 = " + fmt(x[4]) + " rad beyond its bound";
+    else if (std::abs(x[6]) > L.omega_max + tol) other = "steering rate " + fmt(x[6]) + " rad/m beyond omega_max";
+    if (!other.empty()) sim.only_steering = false;
+    if (std::abs(x[5]) > alpha_bound(t) + tol) {
+      sim.steering_over.emplace_back(t, std::abs(x[5]) - alpha_bound(t));
+      if (sim.problem.empty()) sim.problem = "steering " + fmt(x[5]) + " rad beyond its bound " + fmt(alpha_bound(t));
     }
+    if (sim.problem.empty()) sim.problem = other;
     if (!detail::poseFree(veh, x.head<5>(), grid)) sim.collision_times.push_back(t);
   };
   int dir_prev = 0;
@@ -257,7 +265,10 @@ Simulation simulate(const schema::Library& lib, const std::vector<ControlPiece>&
       sample(c.direction);  // the cusp appears as the last sample of one segment and the first of the next
       dir_prev = c.direction;
     }
-    if (std::abs(c.u) > veh.limits.u_max + 1e-6 && sim.problem.empty()) sim.problem = "steering acceleration beyond u_max";
+    if (std::abs(c.u) > veh.limits.u_max + 1e-6) {
+      sim.only_steering = false;
+      if (sim.problem.empty()) sim.problem = "steering acceleration beyond u_max";
+    }
     const int n = std::max(1, static_cast<int>(std::ceil(c.duration_m / o.check_step_m)));
     const double h = c.duration_m / n;
     const double u = c.u;
@@ -387,6 +398,17 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
     for (int p = 0; p <= 2 * g.N; ++p) d.xy_ref.insert(d.xy_ref.end(), {warm[p][0], warm[p][1]});
     std::vector<double> extra(2 * g.N + 1, 0.0);
     VectorXd x_prev;  // solution of the previous (looser) solve
+    // Its duals (leading rows and variables) and final barrier: a re-solve continues from where that
+    // solve ended instead of from a cold dual start (mu_0 = 1e-2, y = 0); bench_refine: the re-solved
+    // variants take 3-40 % fewer iterations (refine/README.md).
+    detail::IpmWarmStart duals_prev;
+    auto keepForResolve = [&](const detail::IpmResult& ir, const detail::Transcription& tr) {
+      x_prev = ir.x;
+      duals_prev.y = ir.y.head(tr.coreConstraints());
+      duals_prev.zl = ir.zl.head(tr.coreVariables());
+      duals_prev.zu = ir.zu.head(tr.coreVariables());
+      duals_prev.mu = ir.mu;
+    };
     for (int round = 0; round <= options_.max_tightenings; ++round) {
       const double c_boxes = cpuMs();
       d.corners.clear();
@@ -426,7 +448,7 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
       detail::IpmOptions io;
       io.max_iterations = options_.max_iterations;
       io.trace = options_.trace;
-      const detail::IpmResult ir = ws_->ipm.solve(tr, x0, io);
+      const detail::IpmResult ir = ws_->ipm.solve(tr, x0, io, x_prev.size() > 0 ? &duals_prev : nullptr);
       res.iterations += ir.iterations;
       const double c_post = cpuMs();
       if (options_.trace) {
@@ -442,6 +464,22 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
         return finish();
       }
       res.refined_objective = ir.objective;
+      // Truck-travel time of every point on the solution's own step lengths (the re-simulation's clock):
+      // the nominal grid times drift from it by the change of h_j, metres over a long segment.
+      std::vector<double> t_sol(2 * g.N + 1);
+      {
+        double t0 = 0.0;
+        for (std::size_t j = 0; j < g.segments.size(); ++j) {
+          const double h = ir.x[tr.hOffset(static_cast<int>(j))];
+          for (int i = 0; i < g.segments[j].intervals; ++i) {
+            const int k = g.first_interval[j] + i;
+            t_sol[2 * k] = t0 + i * h;
+            t_sol[2 * k + 1] = t0 + (i + 0.5) * h;
+          }
+          t0 += g.segments[j].intervals * h;
+        }
+        t_sol[2 * g.N] = t0;
+      }
       std::vector<ControlPiece> controls;
       for (int k = 0; k < g.N; ++k) {
         const int j = tr.segmentOf(k);
@@ -454,7 +492,8 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
           pieces.push_back({controls[k].direction, controls[k].duration_m, controls[k].u, sw});
         }
         double residual = 0.0;
-        detail::correctByShooting(veh.geometry, s0, g0, options_.check_step_m, 8, 1e-8, pieces, &residual);
+        const int steps = detail::correctByShooting(veh.geometry, s0, g0, options_.check_step_m, 8, 1e-8, pieces, &residual);
+        if (options_.trace) std::fprintf(stderr, "shooting: %d chord steps, residual %.1e\n", steps, residual);
         for (int k = 0; k < g.N; ++k) controls[k].u = pieces[k].u;
       }
       const double c_sim = cpuMs();
@@ -466,7 +505,24 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
       res.start_error_m = std::hypot(ir.x[0] - s0[0], ir.x[1] - s0[1]);
       res.start_error_rad = 0.0;
       for (int i = 2; i < 6; ++i) res.start_error_rad = std::max(res.start_error_rad, std::abs(ir.x[i] - s0[i]));
-      if (!sim.problem.empty()) return res.reason = "re-simulated path violates a bound: " + sim.problem, finish();
+      if (!sim.problem.empty()) {
+        res.reason = "re-simulated path violates a bound: " + sim.problem + " after " + std::to_string(round) + " tightenings";
+        if (!sim.only_steering || round == options_.max_tightenings) return finish();
+        // Only the steering exceeds its bound (the shooting correction moved it, or it peaked between
+        // points): lower the bound at the points within 1.5 m of every violation by its excess plus the
+        // back-off, and re-solve from this solution - much cheaper than the finer second attempt.
+        std::vector<double> lower(2 * g.N + 1, 0.0);
+        for (const auto& [tv, excess] : sim.steering_over) {
+          for (int p = 1; p < 2 * g.N; ++p) {
+            if (std::abs(t_sol[p] - tv) <= 1.5) lower[p] = std::max(lower[p], excess + options_.steering_backoff_rad);
+          }
+        }
+        // (never below half the bound: a degenerate [0, 0] range would leave the interior point no interior)
+        for (int p = 1; p < 2 * g.N; ++p) d.alpha_bound[p] = std::max(0.5 * d.alpha_bound[p], d.alpha_bound[p] - lower[p]);
+        if (options_.trace) std::fprintf(stderr, "steering tightened: %s at t %.2f\n", sim.problem.c_str(), sim.steering_over.front().first);
+        keepForResolve(ir, tr);
+        continue;
+      }
       if (res.goal_error_m > options_.goal_tolerance_m || res.goal_error_rad > options_.goal_tolerance_rad ||
           std::abs(sim.end[6]) > options_.goal_tolerance_rad) {
         res.reason = "re-simulated path misses the goal by " + fmt(res.goal_error_m) + " m / " + fmt(res.goal_error_rad) + " rad";
@@ -483,12 +539,15 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
             std::fprintf(stderr, "collision at t %.2f, corner rows within 1 m: %d\n", tc, rows_near);
           }
         }
+        // The points are chosen by their nominal grid times (g.t_from_start), not by t_sol: choosing them
+        // by the solution's own times (where the collision is) made parking-lot variant 13's re-solves
+        // stall (137 -> 501 iterations on bench_refine); refine/README.md.
         for (double tc : sim.collision_times) {
           for (int p = 1; p < 2 * g.N; ++p) {
             if (std::abs(g.t_from_start[p] - tc) <= 1.5) extra[p] = std::min(extra[p] + 0.05, 0.3);
           }
         }
-        x_prev = ir.x;
+        keepForResolve(ir, tr);
         continue;
       }
       res.status = RefineStatus::kRefined;

@@ -12,6 +12,7 @@ add_library(g2t_schema
   src/validate_library.cpp
   src/write_library.cpp
   src/read_library.cpp
+  src/mapped_floats.cpp
   src/seal.cpp)
 add_library(g2t::schema ALIAS g2t_schema)
 set_target_properties(g2t_schema PROPERTIES EXPORT_NAME schema)

@@ -148,13 +148,14 @@ int main() {
   const auto t_load = Clock::now();
   g2t::runtime::LoadOptions load;
   load.samples_on_demand = true;
+  load.heuristic_in_place = true;
   const g2t::schema::Library lib = loadLibrary(lib_path, {}, load);
   const double load_ms = msSince(t_load);
   const auto t_ctx = Clock::now();
   const PlanningContext ctx(lib);
   const double ctx_ms = msSince(t_ctx);
   const double rss_ctx = rssMb("VmRSS:");
-  std::printf("## Context (%s)\n\n| step | ms |\n|---|---|\n| library load (samples on demand) | %.0f |\n| PlanningContext "
+  std::printf("## Context (%s)\n\n| step | ms |\n|---|---|\n| library load (samples on demand, heuristic table in place) | %.0f |\n| PlanningContext "
               "(footprint table %s, bound tables %s) | %.0f |\n\n",
               std::filesystem::path(lib_path).filename().c_str(), load_ms,
               ctx.footprintsStored() ? "stored in the library" : "built", ctx.boundsStored() ? "stored" : "built", ctx_ms);

@@ -317,7 +317,7 @@ void checkHeuristic(const schema::Library& lib, LibraryCheckReport& rep, Recorde
   for (std::size_t k = 0; k < h.start_heading.size(); ++k) {
     auto check = [&](int dx, int dy, int eh, int ea, double cost, const std::string& path) {
       if (std::abs(dx) > R || std::abs(dy) > R) return;
-      const float v = h.cost[h.index(k, static_cast<std::size_t>(eh) * l.alphaCount() + ea, HA, dx, dy)];
+      const float v = h.value(h.index(k, static_cast<std::size_t>(eh) * l.alphaCount() + ea, HA, dx, dy));
       ++rep.heuristic_entries_checked;
       if (!(v <= cost * (1.0 + 1e-6) + 1e-6)) {
         std::ostringstream os;

@@ -111,9 +111,11 @@ int main(int argc, char** argv) {
     const g2t::io::Scenario sc = g2t::io::loadScenario(scenario_path);
     const g2t::runtime::OccupancyGrid grid = g2t::io::loadMap(sc.map_path);
     const auto t_load = Clock::now();
-    // Samples on demand: the plan reads only its own primitives' trajectories (runtime/README.md).
+    // Samples on demand and the heuristic table in place: the plan reads only its own primitives'
+    // trajectories and the table's pages its search looks up (runtime/README.md).
     g2t::runtime::LoadOptions load;
     load.samples_on_demand = true;
+    load.heuristic_in_place = true;
     const g2t::schema::Library lib = g2t::runtime::loadLibrary(library, {}, load);
     const double load_ms = msSince(t_load);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -16,7 +17,7 @@ namespace {
 
 LookupTableHeuristic::LookupTableHeuristic(const schema::LatticeInfo& lattice, const schema::HeuristicTable& table,
                                            const EuclideanHeuristic& fallback)
-    : table_(&table), fallback_(fallback) {
+    : table_(&table), values_(table.valueBytes()), fallback_(fallback) {
   headings_ = lattice.headingCount();
   alphas_ = lattice.alphaCount();
   radius_ = table.radius_cells;
@@ -29,8 +30,8 @@ LookupTableHeuristic::LookupTableHeuristic(const schema::LatticeInfo& lattice, c
   }
   const std::size_t slabs = table.start_heading.size();
   const std::size_t slab_size = static_cast<std::size_t>(width_) * width_ * headings_ * alphas_;
-  if (table.cost.size() != slabs * slab_size) {
-    fail("cost has " + std::to_string(table.cost.size()) + " values, expected " + std::to_string(slabs) +
+  if (table.valueCount() != slabs * slab_size) {
+    fail("cost has " + std::to_string(table.valueCount()) + " values, expected " + std::to_string(slabs) +
          " slabs x " + std::to_string(slab_size));
   }
   for (int a = 0; a < alphas_; ++a) {
@@ -107,7 +108,9 @@ double LookupTableHeuristic::tableValue(const LatticeState& from, const LatticeS
                                         static_cast<std::size_t>(headings_) * alphas_, static_cast<int32_t>(mx),
                                         static_cast<int32_t>(my));
   // float storage rounds to 2^-24 relative; shrink so that rounding up never breaks admissibility.
-  return static_cast<double>(table_->cost[idx]) * (1.0 - 1e-6);
+  float v;
+  std::memcpy(&v, values_ + idx * sizeof(float), sizeof v);  // a mapped table need not be aligned
+  return static_cast<double>(v) * (1.0 - 1e-6);
 }
 
 double LookupTableHeuristic::estimate(const LatticeState& from, const LatticeState& goal) const {

@@ -12,6 +12,7 @@
 #include "footprint_table.hpp"
 #include "h5_reader.hpp"
 #include "layout.hpp"
+#include "mapped_floats.hpp"
 #include "seal.hpp"
 #include "trajectory_file.hpp"
 
@@ -283,7 +284,8 @@ void readProvenance(const Reader& r, const Node& root, Provenance& p) {
   p.solver_options = r.textDataset(n, "solver_options");
 }
 
-std::optional<HeuristicTable> readHeuristic(const Reader& r, const Node& root, const LatticeInfo& l, bool load) {
+/// The heuristic table; its values mapped from the file when `in_place` and they are stored plainly there.
+std::optional<HeuristicTable> readHeuristic(const Reader& r, const Node& root, const LatticeInfo& l, bool load, bool in_place) {
   if (!r.has(root, "heuristic")) return std::nullopt;
   h5::Group g = r.group(root, "heuristic");
   const Node n{g.get(), "/heuristic"};
@@ -303,7 +305,8 @@ std::optional<HeuristicTable> readHeuristic(const Reader& r, const Node& root, c
   if (!load) return std::nullopt;
   h.start_heading = r.read<int32_t>(sh);
   h.start_alpha = start_alpha;
-  h.cost = r.read<float>(cd);
+  if (in_place) h.mapped = detail::mapFloats(r, cd);
+  if (!h.mapped) h.cost = r.read<float>(cd);
   return h;
 }
 
@@ -335,7 +338,7 @@ Library readOpen(const std::string& path, hid_t file, const ReadOptions& opt, h5
   readPrimitives(r, root, lib.primitives, opt.load_trajectories, on_demand ? &rows : nullptr);
   const std::size_t ocp_count = readOcps(r, root, lib.ocps, opt.load_ocps);
   readProvenance(r, root, lib.provenance);
-  lib.heuristic = readHeuristic(r, root, lib.lattice, opt.load_heuristic);
+  lib.heuristic = readHeuristic(r, root, lib.lattice, opt.load_heuristic, opt.heuristic_in_place && owner);
   lib.footprints = detail::readFootprints(r, root, opt.load_footprints);
   lib.bounds = detail::readBounds(r, root, lib.lattice, opt.load_bounds);
   validateLibrary(lib, path, ocp_count);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -286,15 +287,25 @@ void checkHeuristic(const Checker& c, const Library& lib, const HeuristicTable& 
   const std::size_t W = 2 * static_cast<std::size_t>(h.radius_cells) + 1;
   const std::size_t want = h.start_heading.size() * W * W * static_cast<std::size_t>(lib.lattice.headingCount()) *
                            static_cast<std::size_t>(lib.lattice.alphaCount());
-  if (h.cost.size() != want) {
-    c.fail("/heuristic/cost", std::to_string(h.cost.size()) + " values, expected K*W*W*H*A = " + std::to_string(want));
+  if (h.valueCount() != want) {
+    c.fail("/heuristic/cost", std::to_string(h.valueCount()) + " values, expected K*W*W*H*A = " + std::to_string(want));
   }
-  for (std::size_t i = 0; i < h.cost.size(); ++i) {
-    if (std::isnan(h.cost[i]) || h.cost[i] < 0) {
-      c.fail("/heuristic/cost (flat index " + std::to_string(i) + ")",
-             "value " + Checker::num(h.cost[i]) + " is NaN or negative (unreachable is +inf)");
+  // In blocks copied out of the table (a mapped table's values need not be aligned); a mapped table's
+  // pages go back to the page cache once checked, so that the check does not make it all resident.
+  constexpr std::size_t kBlock = std::size_t{1} << 16;
+  std::vector<float> v(std::min(want, kBlock));
+  for (std::size_t b = 0; b < want; b += kBlock) {
+    const std::size_t n = std::min(want - b, kBlock);
+    std::memcpy(v.data(), h.valueBytes() + b * sizeof(float), n * sizeof(float));
+    for (std::size_t i = 0; i < n; ++i) {
+      if (std::isnan(v[i]) || v[i] < 0) {
+        c.fail("/heuristic/cost (flat index " + std::to_string(b + i) + ")",
+               "value " + Checker::num(v[i]) + " is NaN or negative (unreachable is +inf)");
+      }
     }
+    if (h.mapped) h.mapped->release(b, n);
   }
+  if (h.mapped) h.mapped->release(0, want);  // the pages that straddled two blocks
 }
 
 }  // namespace

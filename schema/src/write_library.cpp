@@ -208,7 +208,7 @@ void writeHeuristic(const h5::Writer& w, const Node& root, const HeuristicTable&
   const hsize_t HA = static_cast<hsize_t>(l.headingCount()) * static_cast<hsize_t>(l.alphaCount());
   w.dataset(n, "start_heading", h.start_heading, {K}, "1", "start heading index of slab k");
   w.dataset(n, "start_alpha", h.start_alpha, {K}, "1", "start alpha index of slab k");
-  w.dataset(n, "cost", h.cost, {K, HA, W * W}, "m",
+  w.dataset(n, "cost", h.valueBytes(), {K, HA, W * W}, h5::TypeOf<float>::file(), h5::TypeOf<float>::mem(), "m",  // held or mapped
             "cost[k][end_heading * A + end_alpha][(dy + R) * W + (dx + R)]; +inf = unreachable within R", true);
 }
 

@@ -3,6 +3,7 @@
 // when read, safe from several threads.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -14,6 +15,9 @@
 #include "g2t/runtime/stored_tables.hpp"
 #include "g2t/schema/format_error.hpp"
 #include "g2t/schema/library_io.hpp"
+#include "g2t/runtime/lookup_heuristic.hpp"
+#include "g2t/runtime/primitive_set.hpp"
+#include "heuristic_table.hpp"
 #include "synthetic_library.hpp"
 #include "reseal.hpp"
 #include "temp_dir.hpp"
@@ -126,6 +130,50 @@ TEST(SamplesOnDemand, WithoutStoredTablesTheContextReadsTheSamplesAndPlansTheSam
   EXPECT_EQ(rl.cost, rw.cost);
   EXPECT_EQ(rl.stats.expanded, rw.stats.expanded);
   EXPECT_EQ(rl.path.size(), rw.path.size());
+}
+
+TEST(HeuristicInPlace, SamePlansAsATableReadWhole) {
+  // The heuristic table mapped from the file (LoadOptions::heuristic_in_place) gives the same look-ups.
+  const g2t::testing::TempDir dir("g2t_heuristic_in_place");
+  const std::string path = (dir / "lib.h5").string();
+  schema::Library lib = synth::makeSyntheticLibrary();
+  lib.heuristic = synth::buildHeuristicTable(PrimitiveSet(lib), 4, 16.0);
+  lib.footprints = storedFootprintTable(lib);
+  lib.bounds = storedBoundTable(lib);
+  schema::writeLibrary(lib, path);  // contiguous, uncompressed: the default
+  const schema::Library whole = loadLibrary(path);
+  LoadOptions o = onDemand();
+  o.heuristic_in_place = true;
+  const schema::Library mapped = loadLibrary(path, {}, o);
+  ASSERT_TRUE(mapped.heuristic && whole.heuristic);
+  ASSERT_NE(mapped.heuristic->mapped, nullptr);
+  EXPECT_TRUE(mapped.heuristic->cost.empty());
+  EXPECT_EQ(whole.heuristic->mapped, nullptr);
+  ASSERT_EQ(mapped.heuristic->valueCount(), whole.heuristic->cost.size());
+  EXPECT_EQ(std::memcmp(mapped.heuristic->valueBytes(), whole.heuristic->cost.data(), whole.heuristic->cost.size() * sizeof(float)), 0);
+  const LookupTableHeuristic hw(whole), hm(mapped);
+  int finite = 0;
+  for (int dx = -5; dx <= 5; ++dx) {
+    for (int h = 0; h < 16; ++h) {
+      const LatticeState from{0, 0, static_cast<int16_t>(h), static_cast<int16_t>(h % 3)}, to{dx, 2 - dx / 2, 3, 1};
+      ASSERT_EQ(hm.tableValue(from, to), hw.tableValue(from, to));
+      finite += std::isfinite(hw.tableValue(from, to)) ? 1 : 0;
+    }
+  }
+  EXPECT_GT(finite, 100);  // the comparison saw table values, not only the window's outside
+  const PlanningContext cw(whole), cm(mapped);
+  Planner pw(cw), pm(cm);
+  const OccupancyGrid grid = wallWithGap(0.25);
+  for (const auto& [start, goal] : {std::pair<LatticeState, LatticeState>{{14, 30, 0, 1}, {44, 30, 0, 1}},
+                                    {{20, 24, 4, 1}, {22, 27, 0, 1}}}) {
+    const PlanResult rw = pw.plan(grid, start, goal);
+    const PlanResult rm = pm.plan(grid, start, goal);
+    ASSERT_EQ(rw.status, PlanStatus::kFound);
+    EXPECT_EQ(rm.status, rw.status);
+    EXPECT_EQ(rm.cost, rw.cost);
+    EXPECT_EQ(rm.stats.expanded, rw.stats.expanded);
+    EXPECT_EQ(rm.motions.size(), rw.motions.size());
+  }
 }
 
 TEST(SamplesOnDemand, ConcurrentReadsGiveTheSameSamples) {

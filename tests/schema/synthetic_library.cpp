@@ -229,7 +229,13 @@ std::string firstDifference(const Library& a, const Library& b) {
     d.field("heuristic.cost_cap_m", a.heuristic->cost_cap_m, b.heuristic->cost_cap_m);
     d.field("heuristic.start_heading", a.heuristic->start_heading, b.heuristic->start_heading);
     d.field("heuristic.start_alpha", a.heuristic->start_alpha, b.heuristic->start_alpha);
-    d.field("heuristic.cost", a.heuristic->cost, b.heuristic->cost);
+    // Held or mapped from the file (ReadOptions::heuristic_in_place): the values, wherever they are.
+    const auto values = [](const HeuristicTable& h) {
+      std::vector<float> v(h.valueCount());
+      if (!v.empty()) std::memcpy(v.data(), h.valueBytes(), v.size() * sizeof(float));
+      return v;
+    };
+    d.field("heuristic.cost", values(*a.heuristic), values(*b.heuristic));
   }
   return d.out;
 }

@@ -225,6 +225,9 @@ TEST_F(SchemaRejection, NonFiniteAndInvalidValues) {
   p = copy("heuristic_nan.h5");
   overwrite<float>(p, "/heuristic/cost", 5, std::numeric_limits<float>::quiet_NaN());
   EXPECT_CONTAINS(rejection(p), "/heuristic/cost");
+  ReadOptions in_place;  // the same check on a table mapped from the file
+  in_place.heuristic_in_place = true;
+  EXPECT_CONTAINS(rejection(p, in_place), "/heuristic/cost (flat index 5)");
 }
 
 TEST_F(SchemaRejection, ImplausibleSizeIsNotAllocated) {

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 
 #include "g2t/schema/library_io.hpp"
 #include "synthetic_library.hpp"
@@ -22,6 +23,42 @@ TEST(SchemaRoundTrip, AllFieldsBitExactWithAndWithoutCompression) {
     const Library back = readLibrary(path);
     EXPECT_EQ(firstDifference(lib, back), "") << "deflate level " << level;
   }
+}
+
+TEST(SchemaRoundTrip, HeuristicInPlaceMapsTheStoredTableOrReadsIt) {
+  const std::string dir = scratchDir("roundtrip_in_place");
+  const Library lib = syntheticLibrary();
+  ReadOptions in_place;
+  in_place.heuristic_in_place = true;
+  for (int level : {0, 4}) {
+    const std::string path = dir + "/lib" + std::to_string(level) + ".h5";
+    WriteOptions opt;
+    opt.deflate_level = level;
+    writeLibrary(lib, path, opt);
+    const Library back = readLibrary(path, in_place);
+    ASSERT_TRUE(back.heuristic.has_value());
+    // Contiguous and unfiltered: mapped, nothing copied; compressed: read as usual.
+    EXPECT_EQ(back.heuristic->mapped != nullptr, level == 0) << "deflate level " << level;
+    EXPECT_EQ(back.heuristic->cost.empty(), level == 0) << "deflate level " << level;
+    EXPECT_EQ(firstDifference(lib, back), "") << "deflate level " << level;
+  }
+  // An in-memory image is always read.
+  const std::string contiguous = dir + "/lib0.h5";
+  const std::vector<char> bytes = fileBytes(contiguous);
+  const Library image = readLibraryImage(bytes.data(), bytes.size(), "image", in_place);
+  EXPECT_EQ(image.heuristic->mapped, nullptr);
+  EXPECT_EQ(firstDifference(lib, image), "");
+  // A copy of the table keeps the mapping after its Library is gone; a mapped table writes back as it was.
+  HeuristicTable kept;
+  {
+    const Library back = readLibrary(contiguous, in_place);
+    kept = *back.heuristic;
+    writeLibrary(back, dir + "/rewritten.h5");
+  }
+  ASSERT_NE(kept.mapped, nullptr);
+  ASSERT_EQ(kept.valueCount(), lib.heuristic->cost.size());
+  EXPECT_EQ(std::memcmp(kept.valueBytes(), lib.heuristic->cost.data(), kept.valueCount() * sizeof(float)), 0);
+  EXPECT_EQ(firstDifference(lib, readLibrary(dir + "/rewritten.h5")), "");
 }
 
 TEST(SchemaRoundTrip, DifferenceDetectorSeesADifference) {

@@ -20,6 +20,11 @@ struct LoadOptions {
   /// tables (/footprints, /bounds) or with other options, a PlanningContext reads every primitive's
   /// samples at construction (and keeps them).
   bool samples_on_demand = false;
+  /// Map the heuristic table read-only from the file instead of copying it (schema::ReadOptions::
+  /// heuristic_in_place): only the pages a search reads become resident (the paper library's table is
+  /// 19.7 MB). The file must not be truncated or rewritten in place while the Library lives (a later
+  /// look-up would fault); replacing it by rename, as lattice-factory writes, is safe.
+  bool heuristic_in_place = false;
 };
 
 /// Throws what readLibrary throws for an unreadable file, std::invalid_argument for an inconsistent one.

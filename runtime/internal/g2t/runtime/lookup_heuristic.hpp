@@ -45,6 +45,7 @@ class LookupTableHeuristic final : public Heuristic {
     int8_t symmetry = 0;
   };
   const schema::HeuristicTable* table_;
+  const unsigned char* values_;  ///< table_->valueBytes(): held or mapped from the file (read by memcpy)
   EuclideanHeuristic fallback_;
   int32_t radius_ = 0, width_ = 0, headings_ = 0, alphas_ = 0;
   std::vector<StartMap> start_map_;              // per heading * A + alpha

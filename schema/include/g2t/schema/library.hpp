@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <string>
@@ -127,6 +128,32 @@ struct Provenance {
   int64_t attempted = 0, solved = 0, failed = 0, rejected = 0;
 };
 
+/// float32 values mapped read-only from a library file (HeuristicTable::mapped). The mapping lives as long
+/// as this object; its pages are the file's (page cache), so only pages read become resident. The values
+/// lie where the file has them, not necessarily aligned to a float: read them with operator[] or memcpy.
+/// The file must not be truncated or rewritten in place meanwhile (a read past a truncated end faults);
+/// files replaced by rename, as the factory writes them, are safe. Thread safe: read-only.
+class MappedFloats {
+ public:
+  virtual ~MappedFloats() = default;
+  /// size() native float32 values, packed.
+  const unsigned char* bytes() const { return bytes_; }
+  std::size_t size() const { return size_; }
+  float operator[](std::size_t i) const {
+    float v;
+    std::memcpy(&v, bytes_ + i * sizeof(float), sizeof v);
+    return v;
+  }
+  /// Gives the resident pages wholly inside values [first, first + count) back to the page cache (a
+  /// later read maps them again); for a caller that has read the values once and is done with them.
+  virtual void release(std::size_t first, std::size_t count) const = 0;
+
+ protected:
+  MappedFloats(const unsigned char* bytes, std::size_t size) : bytes_(bytes), size_(size) {}
+  const unsigned char* bytes_;
+  std::size_t size_;
+};
+
 /// Free-space cost-to-go table (HLUT, filled by the factory's reduction step; optional).
 struct HeuristicTable {
   int32_t radius_cells = 0;   ///< table covers |dx|, |dy| <= radius_cells
@@ -138,8 +165,21 @@ struct HeuristicTable {
   /// (index() below); infinity where unreachable within the radius (the factory stores min(true cost,
   /// cost_cap_m), never infinity). float to halve the size. End state outermost and the displacement
   /// innermost because a search asks for one goal from many nearby starts: its look-ups stay in a few
-  /// W x W planes instead of touching a new cache line each.
+  /// W x W planes instead of touching a new cache line each. Empty when the values are mapped from the
+  /// file (`mapped`); read them through value() / valueBytes() / valueCount().
   std::vector<float> cost;
+  /// Set when readLibrary mapped the values read-only from the file instead of copying them
+  /// (ReadOptions::heuristic_in_place); shared by copies of the table. Null otherwise.
+  std::shared_ptr<const MappedFloats> mapped;
+
+  /// Value i in the layout of `cost`, held or mapped.
+  float value(std::size_t i) const { return mapped ? (*mapped)[i] : cost[i]; }
+  std::size_t valueCount() const { return mapped ? mapped->size() : cost.size(); }
+  /// The values as packed native float32 bytes (not necessarily aligned to a float when mapped): for code
+  /// that reads many of them (with memcpy).
+  const unsigned char* valueBytes() const {
+    return mapped ? mapped->bytes() : reinterpret_cast<const unsigned char*>(cost.data());
+  }
 
   /// Flat index into `cost` of (slab, end state end_heading * A + end_alpha, displacement (dx, dy)
   /// cells, |dx|, |dy| <= radius_cells). `end_states` = H * A. Not range-checked (hot path).

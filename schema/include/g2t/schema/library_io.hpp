@@ -29,6 +29,12 @@ struct ReadOptions {
   /// with these tolerances (validateForPlanning's per-primitive rules; the sample counts are checked up
   /// front). readLibraryImage ignores it (reads everything).
   std::optional<PlanningTolerances> samples_on_demand = std::nullopt;
+  /// With load_heuristic: map /heuristic/cost read-only from the file (HeuristicTable::mapped) instead of
+  /// copying it, when it is stored as the factory writes it by default (contiguous, unfiltered, float32
+  /// little-endian on a little-endian host); else it is read as usual. Validation reads every value once
+  /// and gives the pages back, so only the pages a search reads stay resident (the paper library's 19.7 MB
+  /// table: a few MB). See MappedFloats for the file's lifetime. readLibraryImage ignores it.
+  bool heuristic_in_place = false;
 
   /// Everything a planner needs: no OCP records.
   static ReadOptions runtime() {

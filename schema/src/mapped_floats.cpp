@@ -1,0 +1,75 @@
+// Internal: see mapped_floats.hpp.
+#include "mapped_floats.hpp"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdint>
+
+namespace g2t::schema::detail {
+namespace {
+
+class FileMappedFloats final : public MappedFloats {
+ public:
+  FileMappedFloats(void* base, std::size_t length, std::size_t skip, std::size_t count)
+      : MappedFloats(static_cast<const unsigned char*>(base) + skip, count), base_(base), length_(length) {}
+  ~FileMappedFloats() override { ::munmap(base_, length_); }
+
+  void release(std::size_t first, std::size_t count) const override {
+    if (first >= size_) return;
+    if (count > size_ - first) count = size_ - first;
+    const std::uintptr_t page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
+    const auto begin = (reinterpret_cast<std::uintptr_t>(bytes_ + first * sizeof(float)) + page - 1) & ~(page - 1);
+    const auto end = reinterpret_cast<std::uintptr_t>(bytes_ + (first + count) * sizeof(float)) & ~(page - 1);
+    // Never written, so dropping the pages loses nothing: a later read maps the file's page again.
+    if (end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_DONTNEED);
+  }
+
+ private:
+  void* base_;
+  std::size_t length_;
+};
+
+bool littleEndianHost() {
+#if defined(__BYTE_ORDER__) && defined(__ORDER_LITTLE_ENDIAN__)
+  return __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__;
+#else
+  return false;
+#endif
+}
+
+/// Whether `d` holds its values as plain little-endian float32 bytes in contiguous storage of the file.
+bool plainInFile(const h5::Data& d) {
+  h5::Plist dcpl(H5Dget_create_plist(d.ds.get()));
+  h5::Datatype t(H5Dget_type(d.ds.get()));
+  return dcpl.valid() && t.valid() && H5Pget_layout(dcpl.get()) == H5D_CONTIGUOUS && H5Pget_nfilters(dcpl.get()) == 0 &&
+         H5Pget_external_count(dcpl.get()) == 0 && H5Tequal(t.get(), H5T_IEEE_F32LE) > 0 && littleEndianHost();
+}
+
+}  // namespace
+
+std::shared_ptr<const MappedFloats> mapFloats(const h5::Reader& r, const h5::Data& d) {
+  if (d.count == 0 || !plainInFile(d)) return nullptr;
+  const haddr_t offset = H5Dget_offset(d.ds.get());  // from the start of the file, user block (seal) included
+  const std::uint64_t bytes = d.count * sizeof(float);
+  if (offset == HADDR_UNDEF || H5Dget_storage_size(d.ds.get()) != bytes) return nullptr;  // any alignment: read by memcpy
+  const int fd = ::open(r.file().c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return nullptr;
+  struct stat st {};
+  const bool stat_ok = ::fstat(fd, &st) == 0;
+  if (stat_ok && (offset > static_cast<std::uint64_t>(st.st_size) || bytes > static_cast<std::uint64_t>(st.st_size) - offset)) {
+    ::close(fd);
+    r.fail(d.path, "its " + std::to_string(bytes) + " bytes at offset " + std::to_string(offset) + " extend beyond the end of the file (" +
+                       std::to_string(st.st_size) + " bytes)");
+  }
+  const auto page = static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+  const std::uint64_t start = offset / page * page, skip = offset - start;
+  void* base = stat_ok ? ::mmap(nullptr, skip + bytes, PROT_READ, MAP_PRIVATE, fd, static_cast<off_t>(start)) : MAP_FAILED;
+  ::close(fd);  // the mapping keeps the file
+  if (base == MAP_FAILED) return nullptr;
+  return std::make_shared<FileMappedFloats>(base, skip + bytes, skip, d.count);
+}
+
+}  // namespace g2t::schema::detail

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdint>
 
 namespace g2t::schema::detail {
@@ -13,21 +14,32 @@ namespace {
 
 class FileMappedFloats final : public MappedFloats {
  public:
-  FileMappedFloats(void* base, std::size_t length, std::size_t skip, std::size_t count)
-      : MappedFloats(static_cast<const unsigned char*>(base) + skip, count), base_(base), length_(length) {}
-  ~FileMappedFloats() override { ::munmap(base_, length_); }
+  FileMappedFloats(int fd, std::uint64_t offset, void* base, std::size_t length, std::size_t skip, std::size_t count)
+      : MappedFloats(static_cast<const unsigned char*>(base) + skip, count), fd_(fd), offset_(offset), base_(base), length_(length) {}
+  ~FileMappedFloats() override {
+    ::munmap(base_, length_);
+    ::close(fd_);
+  }
 
-  void release(std::size_t first, std::size_t count) const override {
-    if (first >= size_) return;
-    if (count > size_ - first) count = size_ - first;
-    const std::uintptr_t page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
-    const auto begin = (reinterpret_cast<std::uintptr_t>(bytes_ + first * sizeof(float)) + page - 1) & ~(page - 1);
-    const auto end = reinterpret_cast<std::uintptr_t>(bytes_ + (first + count) * sizeof(float)) & ~(page - 1);
-    // Never written, so dropping the pages loses nothing: a later read maps the file's page again.
-    if (end > begin) (void)::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_DONTNEED);
+  bool copy(std::size_t first, std::size_t count, float* out) const override {
+    if (first > size_ || count > size_ - first) return false;
+    auto* to = reinterpret_cast<char*>(out);
+    std::size_t left = count * sizeof(float);
+    auto at = static_cast<off_t>(offset_ + first * sizeof(float));
+    while (left > 0) {
+      const ssize_t got = ::pread(fd_, to, left, at);
+      if (got < 0 && errno == EINTR) continue;
+      if (got <= 0) return false;
+      to += got;
+      at += got;
+      left -= static_cast<std::size_t>(got);
+    }
+    return true;
   }
 
  private:
+  int fd_;                 // kept open for copy()
+  std::uint64_t offset_;   // of value 0 in the file
   void* base_;
   std::size_t length_;
 };
@@ -67,9 +79,11 @@ std::shared_ptr<const MappedFloats> mapFloats(const h5::Reader& r, const h5::Dat
   const auto page = static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
   const std::uint64_t start = offset / page * page, skip = offset - start;
   void* base = stat_ok ? ::mmap(nullptr, skip + bytes, PROT_READ, MAP_PRIVATE, fd, static_cast<off_t>(start)) : MAP_FAILED;
-  ::close(fd);  // the mapping keeps the file
-  if (base == MAP_FAILED) return nullptr;
-  return std::make_shared<FileMappedFloats>(base, skip + bytes, skip, d.count);
+  if (base == MAP_FAILED) {
+    ::close(fd);
+    return nullptr;
+  }
+  return std::make_shared<FileMappedFloats>(fd, offset, base, skip + bytes, skip, d.count);
 }
 
 }  // namespace g2t::schema::detail

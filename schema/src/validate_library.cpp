@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -290,22 +289,22 @@ void checkHeuristic(const Checker& c, const Library& lib, const HeuristicTable& 
   if (h.valueCount() != want) {
     c.fail("/heuristic/cost", std::to_string(h.valueCount()) + " values, expected K*W*W*H*A = " + std::to_string(want));
   }
-  // In blocks copied out of the table (a mapped table's values need not be aligned); a mapped table's
-  // pages go back to the page cache once checked, so that the check does not make it all resident.
+  // In blocks copied out of the table: a mapped table's values need not be aligned, and are copied from
+  // the file, so that the check does not make the mapping resident (MappedFloats::copy).
   constexpr std::size_t kBlock = std::size_t{1} << 16;
   std::vector<float> v(std::min(want, kBlock));
   for (std::size_t b = 0; b < want; b += kBlock) {
     const std::size_t n = std::min(want - b, kBlock);
-    std::memcpy(v.data(), h.valueBytes() + b * sizeof(float), n * sizeof(float));
+    if (!h.copyValues(b, n, v.data())) {
+      c.fail("/heuristic/cost", "cannot read values " + std::to_string(b) + " .. " + std::to_string(b + n - 1) + " from the file");
+    }
     for (std::size_t i = 0; i < n; ++i) {
       if (std::isnan(v[i]) || v[i] < 0) {
         c.fail("/heuristic/cost (flat index " + std::to_string(b + i) + ")",
                "value " + Checker::num(v[i]) + " is NaN or negative (unreachable is +inf)");
       }
     }
-    if (h.mapped) h.mapped->release(b, n);
   }
-  if (h.mapped) h.mapped->release(0, want);  // the pages that straddled two blocks
 }
 
 }  // namespace

@@ -144,9 +144,10 @@ class MappedFloats {
     std::memcpy(&v, bytes_ + i * sizeof(float), sizeof v);
     return v;
   }
-  /// Gives the resident pages wholly inside values [first, first + count) back to the page cache (a
-  /// later read maps them again); for a caller that has read the values once and is done with them.
-  virtual void release(std::size_t first, std::size_t count) const = 0;
+  /// Copies values [first, first + count) (within size()) into `out` from the file itself, not through
+  /// the mapping, so that none of its pages becomes resident: for a caller that reads every value once
+  /// (validation). False when the file cannot be read.
+  virtual bool copy(std::size_t first, std::size_t count, float* out) const = 0;
 
  protected:
   MappedFloats(const unsigned char* bytes, std::size_t size) : bytes_(bytes), size_(size) {}
@@ -175,6 +176,13 @@ struct HeuristicTable {
   /// Value i in the layout of `cost`, held or mapped.
   float value(std::size_t i) const { return mapped ? (*mapped)[i] : cost[i]; }
   std::size_t valueCount() const { return mapped ? mapped->size() : cost.size(); }
+  /// Copies values [first, first + count) into `out` (a mapped table: from the file, leaving the mapping
+  /// untouched; MappedFloats::copy). False when the file cannot be read.
+  bool copyValues(std::size_t first, std::size_t count, float* out) const {
+    if (mapped) return mapped->copy(first, count, out);
+    std::memcpy(out, cost.data() + first, count * sizeof(float));
+    return true;
+  }
   /// The values as packed native float32 bytes (not necessarily aligned to a float when mapped): for code
   /// that reads many of them (with memcpy).
   const unsigned char* valueBytes() const {

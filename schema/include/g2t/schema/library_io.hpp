@@ -31,9 +31,10 @@ struct ReadOptions {
   std::optional<PlanningTolerances> samples_on_demand = std::nullopt;
   /// With load_heuristic: map /heuristic/cost read-only from the file (HeuristicTable::mapped) instead of
   /// copying it, when it is stored as the factory writes it by default (contiguous, unfiltered, float32
-  /// little-endian on a little-endian host); else it is read as usual. Validation reads every value once
-  /// and gives the pages back, so only the pages a search reads stay resident (the paper library's 19.7 MB
-  /// table: a few MB). See MappedFloats for the file's lifetime. readLibraryImage ignores it.
+  /// little-endian on a little-endian host); else it is read as usual. Validation copies the values from
+  /// the file in blocks without touching the mapping, so only the pages a search reads become resident
+  /// (the paper library's 19.7 MB table: a few MB). The mapping keeps one file descriptor open; see
+  /// MappedFloats for the file's lifetime. readLibraryImage ignores it.
   bool heuristic_in_place = false;
 
   /// Everything a planner needs: no OCP records.

@@ -60,6 +60,19 @@ bool plainInFile(const h5::Data& d) {
          H5Pget_external_count(dcpl.get()) == 0 && H5Tequal(t.get(), H5T_IEEE_F32LE) > 0 && littleEndianHost();
 }
 
+/// A duplicate of the descriptor HDF5 reads `d`'s file through (the sec2 driver's), so that the mapping
+/// is of the very file HDF5 parsed, not of whatever the path names now; -1 for another driver.
+int openedFile(const h5::Data& d) {
+  const hid_t file = H5Iget_file_id(d.ds.get());
+  if (file < 0) return -1;
+  h5::Plist fapl(H5Fget_access_plist(file));
+  void* handle = nullptr;  // for sec2: the address of its int descriptor
+  const bool ok = fapl.valid() && H5Pget_driver(fapl.get()) == H5FD_SEC2 && H5Fget_vfd_handle(file, H5P_DEFAULT, &handle) >= 0 &&
+                  handle != nullptr;
+  H5Fclose(file);  // releases the reference H5Iget_file_id took, not the file
+  return ok ? ::fcntl(*static_cast<int*>(handle), F_DUPFD_CLOEXEC, 0) : -1;
+}
+
 }  // namespace
 
 std::shared_ptr<const MappedFloats> mapFloats(const h5::Reader& r, const h5::Data& d) {
@@ -67,7 +80,7 @@ std::shared_ptr<const MappedFloats> mapFloats(const h5::Reader& r, const h5::Dat
   const haddr_t offset = H5Dget_offset(d.ds.get());  // from the start of the file, user block (seal) included
   const std::uint64_t bytes = d.count * sizeof(float);
   if (offset == HADDR_UNDEF || H5Dget_storage_size(d.ds.get()) != bytes) return nullptr;  // any alignment: read by memcpy
-  const int fd = ::open(r.file().c_str(), O_RDONLY | O_CLOEXEC);
+  const int fd = openedFile(d);
   if (fd < 0) return nullptr;
   struct stat st {};
   const bool stat_ok = ::fstat(fd, &st) == 0;

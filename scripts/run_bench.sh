@@ -55,7 +55,8 @@
 #                        takes minutes; 3 gives medians robust to one disturbed build
 #   Cluttered yards (bench/yards; limits in expansions, so that load changes times, not outcomes):
 #   G2T_YARDS_COUNT        [20] instances per class (estimated ~15 min of one core); 100 (the seeds file's) for the
-#                          issue's full run (estimated ~1.5 h of one core: not run through this script), 3 for a quick try
+#                          issue's full run, which is bench/yards/full_run.sh on its own (the same limits for
+#                          every class, shards on every core, folded by bench_yards --fold), 3 for a quick try
 #   G2T_YARDS_OUR_EXP      [200000] expansions per plan of ours: the same outcomes on a loaded and an idle machine
 #   G2T_YARDS_PAPER_EVERY  [1] the paper's method on every k-th instance (0: never): the ratio ours / paper
 #                          is taken over the instances both ran; it needs ~1-2 s per plan (its limit)
@@ -154,15 +155,12 @@ echo "run_bench: bench_context and startup_memory.sh"
 bash bench/runtime/startup_memory.sh "$build" "$library" 5 >"$raw/startup.md"
 
 # ---- 7. cluttered yards ----
-echo "run_bench: bench_yards (bench/yards/seeds.txt)"
-yards_args=(--library "$library" --paper-every "${G2T_YARDS_PAPER_EVERY:-1}"
-            --paper-max-exp "${G2T_YARDS_PAPER_EXP:-30000}" --check-every "${G2T_YARDS_CHECK_EVERY:-10}"
-            --check-max-exp "${G2T_YARDS_CHECK_EXP:-150000}" --our-limit-s "${G2T_YARDS_OUR_LIMIT:-120}"
-            --our-max-exp "${G2T_YARDS_OUR_EXP:-200000}" --count "${G2T_YARDS_COUNT:-20}")
+echo "run_bench: bench_yards (bench/yards/seeds.txt, bench/yards/full_run.sh)"
 mkdir -p "$results"
-"$build/bench/yards/bench_yards" "${yards_args[@]}" --md "$results/yards.md" --csv "$results/yards.csv" \
-  --instances-csv "$results/yards_instances.csv" 2>"$raw/yards.log" >/dev/null ||
-  die "bench_yards failed or found a disagreement with the reference (see $results/yards.md; log: G2T_RAW_DIR)"
+G2T_LIBRARY="$library" G2T_YARDS_COUNT="${G2T_YARDS_COUNT:-20}" bash bench/yards/full_run.sh "$build" "$raw/yards" \
+  >/dev/null 2>"$raw/yards.log" ||
+  die "bench_yards failed or found a disagreement with the reference (see $raw/yards/yards.md; log: G2T_RAW_DIR)"
+cp "$raw/yards/yards.md" "$raw/yards/yards.csv" "$raw/yards/yards_instances.csv" "$results/"
 
 # ---- one report ----
 settings=(G2T_BENCH_REPS G2T_OMPL_RUNS G2T_OMPL_TIME_LIMIT G2T_OMPL_PLANNERS G2T_SCENARIOS G2T_OUR_TIME_LIMIT

@@ -18,7 +18,13 @@
 // Usage: bench_yards [--library F] [--seeds F] [--classes a,b] [--count N] [--check-every K]
 //        [--check-limit-s S] [--paper-every K] [--paper-limit-s S] [--files DIR] [--generate-only]
 //        [--weight W] [--our-limit-s S] [--paper-max-exp N] [--check-max-exp N] [--md F] [--csv F]
-//        [--instances-csv F] [--heading-after N] [--heading-nodes N] [--our-max-exp N]
+//        [--instances-csv F] [--heading-after N] [--heading-nodes N] [--our-max-exp N] [--shard I/N]
+//        [--fold F1,F2,...]
+// --shard I/N plans only the instances whose index within their class is I modulo N (0 <= I < N; the
+// paper's method and the reference keep their --paper-every / --check-every rule on that index), so that N
+// processes with the same arguments but I cover the run once; --fold reads the --instances-csv files of such
+// shards (or of any runs) and prints the per-class table of their union without planning
+// (bench/yards/full_run.sh is the full run on both cores).
 // --our-max-exp N stops ours after N expansions (default: no expansion limit, only --our-limit-s): an
 // expansion limit stops the same searches on a loaded and an idle machine, a wall limit does not.
 // --heading-after / --heading-nodes set ours' InformedHeuristicOptions::heading_obstacle_after / _nodes
@@ -82,6 +88,8 @@ struct Args {
   // searches on a loaded and an idle machine.
   double paper_max_exp = 30000, check_max_exp = 150000;  // ours: SearchLimits::max_time_s (the Planner's default)
   std::string md, csv, instances_csv;
+  int shard = 0, shards = 1;
+  std::vector<std::string> fold;  // instance CSVs to summarise instead of planning
 };
 
 [[noreturn]] void usage(const std::string& msg) {
@@ -89,7 +97,8 @@ struct Args {
             << "usage: bench_yards [--library F] [--seeds F] [--classes a,b] [--count N] [--check-every K]\n"
                "       [--check-limit-s S] [--paper-every K] [--paper-limit-s S] [--files DIR] [--generate-only]\n"
                "       [--weight W] [--our-limit-s S] [--paper-max-exp N] [--check-max-exp N] [--md F] [--csv F]\n"
-               "       [--instances-csv F] [--heading-after N] [--heading-nodes N] [--our-max-exp N]\n";
+               "       [--instances-csv F] [--heading-after N] [--heading-nodes N] [--our-max-exp N] [--shard I/N]\n"
+               "       [--fold F1,F2,...]\n";
   std::exit(2);
 }
 
@@ -130,6 +139,17 @@ Args parse(int argc, char** argv) {
     else if (f == "--md") a.md = val();
     else if (f == "--csv") a.csv = val();
     else if (f == "--instances-csv") a.instances_csv = val();
+    else if (f == "--shard") {
+      const std::string v = val();
+      const std::size_t slash = v.find('/');
+      if (slash == std::string::npos) usage("--shard " + v + ": expected I/N");
+      a.shard = static_cast<int>(number(f, v.substr(0, slash), 0));
+      a.shards = static_cast<int>(number(f, v.substr(slash + 1), 1));
+      if (a.shard >= a.shards) usage("--shard " + v + ": I must be below N");
+    } else if (f == "--fold") {
+      std::stringstream ss(val());
+      for (std::string c; std::getline(ss, c, ',');) a.fold.push_back(c);
+    }
     else usage("unknown argument " + f);
   }
   return a;
@@ -249,10 +269,181 @@ void writeOut(const std::string& path, const std::string& text) {
   std::filesystem::rename(tmp, path);
 }
 
+/// One line per instance (the --instances-csv format that --fold reads back).
+std::string instancesCsv(const std::vector<Row>& rows) {
+  std::ostringstream inst;
+  inst << "name,class,seed,occupied,map_ms,ours_status,ours_ms,ours_cpu_ms,ours_expanded,ours_cost,paper_status,"
+          "paper_ms,paper_cpu_ms,paper_expanded,paper_cost,ref_status,ref_ms,ref_cost\n";
+  for (const Row& r : rows) {
+    auto st = [](const Run& x) { return x.ran ? runtime::toString(x.status) : "-"; };
+    inst << r.name << "," << yards::toString(r.cls) << "," << r.seed << "," << fmt(r.occupied, 4) << ","
+         << fmt(r.map_s * 1e3, 2) << "," << st(r.ours) << "," << fmt(r.ours.time_s * 1e3, 3) << ","
+         << fmt(r.ours.cpu_s * 1e3, 3) << "," << r.ours.expanded << "," << fmt(r.ours.cost, 6) << "," << st(r.paper)
+         << "," << fmt(r.paper.time_s * 1e3, 3) << "," << fmt(r.paper.cpu_s * 1e3, 3) << ","
+         << r.paper.expanded << "," << fmt(r.paper.cost, 6) << "," << st(r.ref) << "," << fmt(r.ref.time_s * 1e3, 3)
+         << "," << fmt(r.ref.cost, 6) << "\n";
+  }
+  return inst.str();
+}
+
+/// The rows of --instances-csv files; exits 2 naming the file and line on anything else. An instance in
+/// two files is an error (shards must not overlap).
+std::vector<Row> readInstances(const std::vector<std::string>& files) {
+  std::vector<Row> rows;
+  std::map<std::string, std::string> seen;  // instance name -> file
+  const std::string header = instancesCsv({});
+  for (const std::string& path : files) {
+    std::ifstream in(path);
+    if (!in) usage("--fold: " + path + " cannot be read");
+    std::string line;
+    if (!std::getline(in, line) || line + "\n" != header) usage("--fold: " + path + ": not a --instances-csv file (header)");
+    for (int no = 2; std::getline(in, line); ++no) {
+      const std::string where = "--fold: " + path + ":" + std::to_string(no) + ": ";
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+      if (f.size() != 18) usage(where + "expected 18 fields, found " + std::to_string(f.size()));
+      auto num = [&](const std::string& v) {
+        char* end = nullptr;
+        const double d = std::strtod(v.c_str(), &end);
+        if (v == "n/a") return std::nan("");
+        if (v.empty() || *end || !std::isfinite(d)) usage(where + "'" + v + "' is not a number");
+        return d;
+      };
+      auto run = [&](const std::string& status, Run& r) {
+        if (status == "-") return;
+        bool known = false;
+        for (PlanStatus k : {PlanStatus::kFound, PlanStatus::kNoPath, PlanStatus::kInvalidStart,
+                             PlanStatus::kInvalidGoal, PlanStatus::kLimitReached}) {
+          if (status == runtime::toString(k)) r.status = k, known = true;
+        }
+        if (!known) usage(where + "unknown status '" + status + "'");
+        r.ran = true;
+      };
+      Row r;
+      r.name = f[0];
+      try {
+        r.cls = yards::parseYardClass(f[1]);
+      } catch (const std::invalid_argument& e) {
+        usage(where + e.what());
+      }
+      r.seed = static_cast<uint64_t>(std::strtoull(f[2].c_str(), nullptr, 10));
+      r.occupied = num(f[3]);
+      r.map_s = num(f[4]) / 1e3;
+      run(f[5], r.ours);
+      r.ours.time_s = num(f[6]) / 1e3, r.ours.cpu_s = num(f[7]) / 1e3;
+      r.ours.expanded = static_cast<std::size_t>(num(f[8])), r.ours.cost = num(f[9]);
+      run(f[10], r.paper);
+      r.paper.time_s = num(f[11]) / 1e3, r.paper.cpu_s = num(f[12]) / 1e3;
+      r.paper.expanded = static_cast<std::size_t>(num(f[13])), r.paper.cost = num(f[14]);
+      run(f[15], r.ref);
+      r.ref.time_s = num(f[16]) / 1e3, r.ref.cost = num(f[17]);
+      if (!r.ours.ran) usage(where + "ours did not run");
+      if (const auto it = seen.find(r.name); it != seen.end()) usage(where + r.name + " is also in " + it->second);
+      seen[r.name] = path;
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+
+/// The per-class table (Markdown into md, class,metric,value into csv) over `rows`, classes in `order`.
+void summarise(const std::vector<Row>& rows, const std::vector<yards::YardClass>& order, double weight,
+               std::ostringstream& md, std::ostringstream& csv) {
+  const std::vector<std::string> head = {
+      "class", "n", "found", "no_path", "other", "reachable found", "cpu median ms", "cpu p95 ms", "cpu max ms",
+      "found > 50 ms", "found > 500 ms", "median exp", "p95 exp", "max exp", "no_path cpu max ms",
+      "no_path > 1 s", "paper run", "paper found", "paper cpu median ms", "paper cpu p95 ms",
+      "cpu ours/paper median", "cpu ours/paper p95", "exp ours/paper median", "checked", "agree",
+      "wall median ms", "wall p95 ms", "wall max ms"};
+  md << "|";
+  for (const auto& h : head) md << " " << h << " |";
+  md << "\n|";
+  for (std::size_t i = 0; i < head.size(); ++i) md << "---|";
+  md << "\n";
+  csv << "class,metric,value\n";
+  for (const yards::YardClass cls : order) {
+    std::vector<double> t, tw, e, nt, ratio, eratio, pt;
+    int n = 0, found = 0, nopath = 0, other = 0, reachable = 0, checked = 0, agree = 0, pfound = 0, prun = 0;
+    for (const Row& r : rows) {
+      if (r.cls != cls) continue;
+      ++n;
+      const bool reach = r.ours.status == PlanStatus::kFound || (r.paper.ran && r.paper.status == PlanStatus::kFound) ||
+                         (r.ref.ran && r.ref.status == PlanStatus::kFound);
+      reachable += reach;
+      if (r.ours.status == PlanStatus::kFound) {
+        ++found;
+        t.push_back(r.ours.cpu_s * 1e3);
+        tw.push_back(r.ours.time_s * 1e3);
+        e.push_back(static_cast<double>(r.ours.expanded));
+      } else if (r.ours.status == PlanStatus::kNoPath) {
+        ++nopath;
+        nt.push_back(r.ours.cpu_s * 1e3);
+      } else {
+        ++other;
+      }
+      prun += r.paper.ran;
+      if (r.paper.ran && r.paper.status == PlanStatus::kFound) {
+        ++pfound;
+        pt.push_back(r.paper.cpu_s * 1e3);
+        if (r.ours.status == PlanStatus::kFound) {
+          ratio.push_back(r.ours.cpu_s / std::max(r.paper.cpu_s, 1e-9));
+          eratio.push_back(static_cast<double>(std::max<std::size_t>(r.ours.expanded, 1)) /
+                           static_cast<double>(std::max<std::size_t>(r.paper.expanded, 1)));
+        }
+      }
+      if (r.ref.ran && (r.ref.status == PlanStatus::kFound || r.ref.status == PlanStatus::kNoPath)) {
+        ++checked;
+        agree += r.ref.status == r.ours.status &&
+                 (r.ref.status != PlanStatus::kFound || costAgrees(r.ours.cost, r.ref.cost, weight));
+      }
+    }
+    auto above = [](const std::vector<double>& v, double x) {
+      return std::to_string(std::count_if(v.begin(), v.end(), [x](double d) { return d > x; }));
+    };
+    auto maxOf = [](const std::vector<double>& v) { return v.empty() ? std::nan("") : *std::max_element(v.begin(), v.end()); };
+    const std::string name = yards::toString(cls);
+    const std::vector<std::string> cells = {
+        name, std::to_string(n), std::to_string(found), std::to_string(nopath), std::to_string(other),
+        std::to_string(found) + "/" + std::to_string(reachable), fmt(quantile(t, 0.5), 2), fmt(quantile(t, 0.95), 1),
+        fmt(maxOf(t), 1), above(t, 50.0), above(t, 500.0), fmt(quantile(e, 0.5), 0), fmt(quantile(e, 0.95), 0),
+        fmt(maxOf(e), 0), fmt(maxOf(nt), 1), above(nt, 1000.0), std::to_string(prun), std::to_string(pfound),
+        fmt(quantile(pt, 0.5), 1), fmt(quantile(pt, 0.95), 1), fmt(quantile(ratio, 0.5), 3), fmt(quantile(ratio, 0.95), 3),
+        fmt(quantile(eratio, 0.5), 4), std::to_string(checked), std::to_string(agree), fmt(quantile(tw, 0.5), 2),
+        fmt(quantile(tw, 0.95), 1), fmt(maxOf(tw), 1)};
+    md << "|";
+    for (const auto& c : cells) md << " " << c << " |";
+    md << "\n";
+    for (std::size_t i = 1; i < head.size(); ++i) csv << name << "," << head[i] << "," << cells[i] << "\n";
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const Args args = parse(argc, argv);
+  if (!args.fold.empty()) {  // summarise earlier runs' instance lines, plan nothing
+    const std::vector<Row> rows = readInstances(args.fold);
+    std::vector<yards::YardClass> order;
+    for (const yards::YardClass c : yards::allYardClasses()) {
+      if (std::any_of(rows.begin(), rows.end(), [c](const Row& r) { return r.cls == c; })) order.push_back(c);
+    }
+    std::ostringstream md, csv;
+    summarise(rows, order, args.weight, md, csv);
+    int disagreements = 0;
+    for (const Row& r : rows) {
+      const bool decided = r.ref.ran && (r.ref.status == PlanStatus::kFound || r.ref.status == PlanStatus::kNoPath);
+      disagreements += decided && (r.ref.status != r.ours.status ||
+                                   (r.ref.status == PlanStatus::kFound && !costAgrees(r.ours.cost, r.ref.cost, args.weight)));
+    }
+    md << "\nFolded from " << args.fold.size() << " instance files (" << rows.size()
+       << " instances; limits as in each run's own table). Disagreements with the reference: " << disagreements << ".\n";
+    std::cout << md.str();
+    writeOut(args.md, md.str());
+    writeOut(args.csv, csv.str());
+    writeOut(args.instances_csv, instancesCsv(rows));
+    return disagreements == 0 ? 0 : 1;
+  }
   std::vector<SeedLine> seeds = readSeeds(args.seeds);
   if (!args.classes.empty()) {
     std::vector<SeedLine> keep;
@@ -302,6 +493,7 @@ int main(int argc, char** argv) {
   for (const SeedLine& sl : seeds) {
     const int n = args.count > 0 ? args.count : sl.count;
     for (int i = 0; i < n; ++i) {
+      if (i % args.shards != args.shard) continue;
       const uint64_t seed = yards::instanceSeed(sl.base, i);
       const yards::YardInstance y = gen.make(sl.cls, seed);
       const std::string sc_path = yards::writeYard(y, dir.string());
@@ -351,79 +543,10 @@ int main(int argc, char** argv) {
   }
 
   // ---- per-class summary ----
-  std::ostringstream md, csv, inst;
-  const std::vector<std::string> head = {
-      "class", "n", "found", "no_path", "other", "reachable found", "cpu median ms", "cpu p95 ms", "cpu max ms",
-      "median exp", "p95 exp", "max exp", "no_path cpu max ms", "paper found", "paper cpu median ms",
-      "paper cpu p95 ms", "cpu ours/paper median", "cpu ours/paper p95", "exp ours/paper median", "checked", "agree",
-      "wall median ms", "wall p95 ms", "wall max ms"};
-  md << "|";
-  for (const auto& h : head) md << " " << h << " |";
-  md << "\n|";
-  for (std::size_t i = 0; i < head.size(); ++i) md << "---|";
-  md << "\n";
-  csv << "class,metric,value\n";
-  inst << "name,class,seed,occupied,map_ms,ours_status,ours_ms,ours_cpu_ms,ours_expanded,ours_cost,paper_status,"
-          "paper_ms,paper_cpu_ms,paper_expanded,paper_cost,ref_status,ref_ms,ref_cost\n";
-  for (const Row& r : rows) {
-    auto st = [](const Run& x) { return x.ran ? runtime::toString(x.status) : "-"; };
-    inst << r.name << "," << yards::toString(r.cls) << "," << r.seed << "," << fmt(r.occupied, 4) << ","
-         << fmt(r.map_s * 1e3, 2) << "," << st(r.ours) << "," << fmt(r.ours.time_s * 1e3, 3) << ","
-         << fmt(r.ours.cpu_s * 1e3, 3) << "," << r.ours.expanded << "," << fmt(r.ours.cost, 6) << "," << st(r.paper)
-         << "," << fmt(r.paper.time_s * 1e3, 3) << "," << fmt(r.paper.cpu_s * 1e3, 3) << ","
-         << r.paper.expanded << "," << fmt(r.paper.cost, 6) << "," << st(r.ref) << "," << fmt(r.ref.time_s * 1e3, 3)
-         << "," << fmt(r.ref.cost, 6) << "\n";
-  }
-  for (const SeedLine& sl : seeds) {
-    std::vector<double> t, tw, e, nt, ratio, eratio, pt;
-    int n = 0, found = 0, nopath = 0, other = 0, reachable = 0, checked = 0, agree = 0, pfound = 0;
-    for (const Row& r : rows) {
-      if (r.cls != sl.cls) continue;
-      ++n;
-      const bool reach = r.ours.status == PlanStatus::kFound || (r.paper.ran && r.paper.status == PlanStatus::kFound) ||
-                         (r.ref.ran && r.ref.status == PlanStatus::kFound);
-      reachable += reach;
-      if (r.ours.status == PlanStatus::kFound) {
-        ++found;
-        t.push_back(r.ours.cpu_s * 1e3);
-        tw.push_back(r.ours.time_s * 1e3);
-        e.push_back(static_cast<double>(r.ours.expanded));
-      } else if (r.ours.status == PlanStatus::kNoPath) {
-        ++nopath;
-        nt.push_back(r.ours.cpu_s * 1e3);
-      } else {
-        ++other;
-      }
-      if (r.paper.ran && r.paper.status == PlanStatus::kFound) {
-        ++pfound;
-        pt.push_back(r.paper.cpu_s * 1e3);
-        if (r.ours.status == PlanStatus::kFound) {
-          ratio.push_back(r.ours.cpu_s / std::max(r.paper.cpu_s, 1e-9));
-          eratio.push_back(static_cast<double>(std::max<std::size_t>(r.ours.expanded, 1)) /
-                           static_cast<double>(std::max<std::size_t>(r.paper.expanded, 1)));
-        }
-      }
-      if (r.ref.ran && (r.ref.status == PlanStatus::kFound || r.ref.status == PlanStatus::kNoPath)) {
-        ++checked;
-        agree += r.ref.status == r.ours.status &&
-                 (r.ref.status != PlanStatus::kFound || costAgrees(r.ours.cost, r.ref.cost, args.weight));
-      }
-    }
-    const std::string name = yards::toString(sl.cls);
-    const std::vector<std::string> cells = {
-        name, std::to_string(n), std::to_string(found), std::to_string(nopath), std::to_string(other),
-        std::to_string(found) + "/" + std::to_string(reachable), fmt(quantile(t, 0.5), 2), fmt(quantile(t, 0.95), 1),
-        fmt(t.empty() ? std::nan("") : *std::max_element(t.begin(), t.end()), 1), fmt(quantile(e, 0.5), 0),
-        fmt(quantile(e, 0.95), 0), fmt(e.empty() ? std::nan("") : *std::max_element(e.begin(), e.end()), 0),
-        fmt(nt.empty() ? std::nan("") : *std::max_element(nt.begin(), nt.end()), 1), std::to_string(pfound),
-        fmt(quantile(pt, 0.5), 1), fmt(quantile(pt, 0.95), 1), fmt(quantile(ratio, 0.5), 3), fmt(quantile(ratio, 0.95), 3),
-        fmt(quantile(eratio, 0.5), 4), std::to_string(checked), std::to_string(agree), fmt(quantile(tw, 0.5), 2),
-        fmt(quantile(tw, 0.95), 1), fmt(tw.empty() ? std::nan("") : *std::max_element(tw.begin(), tw.end()), 1)};
-    md << "|";
-    for (const auto& c : cells) md << " " << c << " |";
-    md << "\n";
-    for (std::size_t i = 1; i < head.size(); ++i) csv << name << "," << head[i] << "," << cells[i] << "\n";
-  }
+  std::vector<yards::YardClass> order;
+  for (const SeedLine& sl : seeds) order.push_back(sl.cls);
+  std::ostringstream md, csv;
+  summarise(rows, order, args.weight, md, csv);
   md << "\nPlanning time: cpu = thread CPU time of plan() (snapping, per-goal heuristic preparation, search, "
         "path), wall = the search's clock (search + per-goal preparation); the per-map checker, field masks and "
         "eroded map are apart (median per map, wall: "
@@ -433,11 +556,12 @@ int main(int argc, char** argv) {
      << ". Paper's method limits " << args.paper_max_exp << " expansions / " << args.paper_limit_s
      << " s, reference limits " << args.check_max_exp << " expansions / " << args.check_limit_s << " s. Ours with suboptimality bound " << args.weight
      << ", heading-aware bound after " << args.heading_after << " expansions, " << args.heading_nodes << " nodes"
+     << (args.shards > 1 ? ". Shard " + std::to_string(args.shard) + "/" + std::to_string(args.shards) : std::string())
      << ". Disagreements with the reference: " << disagreements
      << ".\n";
   std::cout << md.str();
   writeOut(args.md, md.str());
   writeOut(args.csv, csv.str());
-  writeOut(args.instances_csv, inst.str());
+  writeOut(args.instances_csv, instancesCsv(rows));
   return disagreements == 0 ? 0 : 1;
 }

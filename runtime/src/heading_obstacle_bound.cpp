@@ -39,18 +39,17 @@ std::vector<double> diskCentres(const model::BodyRect& r, double rho) {
 
 HeadingObstacleBound::HeadingObstacleBound(const PrimitiveSet& set, const model::BodyRect& trailer, double rho,
                                            double scale, double corner_rho)
-    : headings_(set.headingCount()), alphas_(set.alphaCount()), res_(set.lattice().resolution_m), scale_(scale) {
+    : headings_(set.headingCount()), alphas_(set.alphaCount()), res_(set.lattice().resolution_m), scale_(scale),
+      set_(&set) {
   usable_ = rho > 0.0 && trailer.x_min + rho <= trailer.x_max - rho;
   if (!usable_) return;
   // Disk centres on the trailer's centre line (rho <= width / 2, -x_min, x_max: the eroded map's radius).
-  const std::vector<double> ts = diskCentres(trailer, rho);
+  trailer_along_ = diskCentres(trailer, rho);
   const schema::Library& lib = set.library();
   // The truck's rectangle too, where a disk of radius rho fits in it (the paper rig's truck is as wide as
   // its trailer); the dolly's 2 m square does not take a 1.3 m disk.
   const model::BodyRect& truck = lib.vehicle.footprint.truck;
-  const bool truck_disks = truck.width / 2 >= rho && truck.x_min + rho <= truck.x_max - rho;
-  const std::vector<double> tt = truck_disks ? diskCentres(truck, rho) : std::vector<double>{};
-  const model::Geometry& geo = lib.vehicle.geometry;
+  if (truck.width / 2 >= rho && truck.x_min + rho <= truck.x_max - rho) truck_along_ = diskCentres(truck, rho);
   // Corner disks: radius corner_rho, inset by it from two sides at each corner of every body it fits in.
   const model::Footprint& fp = lib.vehicle.footprint;
   auto corner_points = [&](const model::BodyRect& r) {
@@ -61,8 +60,10 @@ HeadingObstacleBound::HeadingObstacleBound(const PrimitiveSet& set, const model:
     }
     return c;
   };
-  const auto ct = corner_points(fp.trailer), cd = corner_points(fp.dolly), ck = corner_points(fp.truck);
-  if (!ct.empty() || !cd.empty() || !ck.empty()) corner_rho_ = corner_rho;
+  corners_trailer_ = corner_points(fp.trailer);
+  corners_dolly_ = corner_points(fp.dolly);
+  corners_truck_ = corner_points(fp.truck);
+  if (!corners_trailer_.empty() || !corners_dolly_.empty() || !corners_truck_.empty()) corner_rho_ = corner_rho;
   const std::vector<Motion>& motions = set.motions();
   struct Raw {
     int16_t to_class, from_class, dx, dy;  // class = heading * alphas + alpha
@@ -78,54 +79,25 @@ HeadingObstacleBound::HeadingObstacleBound(const PrimitiveSet& set, const model:
   }
   std::vector<Raw> raw;
   raw.reserve(motions.size());
-  schema::holdAllSamples(lib);  // every motion's samples are read below
+  // The points themselves are made again per map (prepareOffsets), straight into map offsets: here only
+  // their index ranges and extent.
+  schema::holdAllSamples(lib);  // every motion's samples are read below (and again per map)
+  std::vector<double> centres, corners;
+  uint32_t points = 0;
   for (uint32_t mi = 0; mi < motions.size(); ++mi) {
     const Motion& m = motions[mi];
-    const schema::Primitive& p = schema::withSamples(lib, static_cast<std::size_t>(m.primitive));
-    Member mem{floatDown(m.cost), static_cast<uint32_t>(points_.size() / 2), 0, 0, 0};
-    std::vector<double> corner_xy;  // appended after the motion's disk centres
-    double since = kInf, px = 0.0, py = 0.0;
-    for (std::size_t i = 0; i < p.samples(); ++i) {
-      const double x = p.state(i, 0), y = p.state(i, 1), th = p.state(i, 2);
-      since += std::hypot(x - px, y - py);
-      px = x;
-      py = y;
-      if (since < kSampleSpacing_m && i + 1 != p.samples()) continue;
-      since = 0.0;
-      auto add = [&](double ox, double oy, double heading, const std::vector<double>& along) {
-        for (double t : along) {
-          const double cx = ox + t * std::cos(heading), cy = oy + t * std::sin(heading);
-          points_.push_back(cx);
-          points_.push_back(cy);
-          extent_ = std::max({extent_, std::abs(cx), std::abs(cy)});
-        }
-      };
-      add(x, y, th, ts);
-      const model::BodyPoses<double> b =
-          model::bodyPoses<double>(geo, x, y, th, p.state(i, model::kBeta3), p.state(i, model::kBeta2));
-      if (truck_disks) add(b.truck_rear_axle.x, b.truck_rear_axle.y, b.theta1, tt);
-      auto corners = [&](const std::vector<std::pair<double, double>>& body, const model::Point<double>& o,
-                         double heading) {
-        const double c = std::cos(heading), sn = std::sin(heading);
-        for (const auto& [bx, by] : body) {
-          corner_xy.push_back(o.x + c * bx - sn * by);
-          corner_xy.push_back(o.y + sn * bx + c * by);
-        }
-      };
-      corners(ct, b.trailer_axle, b.theta3);
-      corners(cd, b.dolly_axle, b.theta2);
-      corners(ck, b.truck_rear_axle, b.theta1);
-    }
-    mem.point_end = static_cast<uint32_t>(points_.size() / 2);
+    motionPoints(mi, centres, corners);
+    for (double v : centres) extent_ = std::max(extent_, std::abs(v));
+    for (double v : corners) extent_ = std::max(extent_, std::abs(v));
+    Member mem{floatDown(m.cost), points, 0, 0, 0};
+    mem.point_end = points + static_cast<uint32_t>(centres.size() / 2);
     mem.corner_begin = mem.point_end;
-    for (std::size_t q = 0; q < corner_xy.size(); ++q) {
-      points_.push_back(corner_xy[q]);
-      extent_ = std::max(extent_, std::abs(corner_xy[q]));
-    }
-    mem.corner_end = static_cast<uint32_t>(points_.size() / 2);
+    mem.corner_end = mem.corner_begin + static_cast<uint32_t>(corners.size() / 2);
+    points = mem.corner_end;
     raw.push_back({static_cast<int16_t>(m.end_heading * alphas_ + m.end_alpha), static_cast<int16_t>(from_class[mi]),
                    m.dx, m.dy, static_cast<int8_t>(m.direction > 0 ? 0 : 1), mem});
   }
+  points_ = points;
   // Edges: the motions grouped by (end class, direction, start class, displacement), members by cost.
   std::sort(raw.begin(), raw.end(), [](const Raw& a, const Raw& b) {
     if (a.to_class != b.to_class) return a.to_class < b.to_class;
@@ -152,6 +124,43 @@ HeadingObstacleBound::HeadingObstacleBound(const PrimitiveSet& set, const model:
   }
   for (int k = 0; k < 2 * classes; ++k) edge_offsets_[k + 1] += edge_offsets_[k];
   buildDirectional(set);
+}
+
+void HeadingObstacleBound::motionPoints(uint32_t mi, std::vector<double>& centres, std::vector<double>& corners) const {
+  centres.clear();
+  corners.clear();
+  const schema::Library& lib = set_->library();
+  const model::Geometry& geo = lib.vehicle.geometry;
+  const schema::Primitive& p = schema::withSamples(lib, static_cast<std::size_t>(set_->motions()[mi].primitive));
+  double since = kInf, px = 0.0, py = 0.0;
+  for (std::size_t i = 0; i < p.samples(); ++i) {
+    const double x = p.state(i, 0), y = p.state(i, 1), th = p.state(i, 2);
+    since += std::hypot(x - px, y - py);
+    px = x;
+    py = y;
+    if (since < kSampleSpacing_m && i + 1 != p.samples()) continue;
+    since = 0.0;
+    auto add = [&](double ox, double oy, double heading, const std::vector<double>& along) {
+      for (double t : along) {
+        centres.push_back(ox + t * std::cos(heading));
+        centres.push_back(oy + t * std::sin(heading));
+      }
+    };
+    add(x, y, th, trailer_along_);
+    const model::BodyPoses<double> b =
+        model::bodyPoses<double>(geo, x, y, th, p.state(i, model::kBeta3), p.state(i, model::kBeta2));
+    add(b.truck_rear_axle.x, b.truck_rear_axle.y, b.theta1, truck_along_);
+    auto body = [&](const std::vector<std::pair<double, double>>& at, const model::Point<double>& o, double heading) {
+      const double c = std::cos(heading), sn = std::sin(heading);
+      for (const auto& [bx, by] : at) {
+        corners.push_back(o.x + c * bx - sn * by);
+        corners.push_back(o.y + sn * bx + c * by);
+      }
+    };
+    body(corners_trailer_, b.trailer_axle, b.theta3);
+    body(corners_dolly_, b.dolly_axle, b.theta2);
+    body(corners_truck_, b.truck_rear_axle, b.theta1);
+  }
 }
 
 void HeadingObstacleBound::buildDirectional(const PrimitiveSet& set) {
@@ -202,13 +211,12 @@ double HeadingObstacleBound::fromStart(int32_t x, int32_t y, int h) const {
   return b;
 }
 
-void HeadingObstacleBound::prepareOffsets(const OccupancyGrid& eroded, const OccupancyGrid* corners) {
+bool HeadingObstacleBound::prepareOffsets(const OccupancyGrid& eroded, const OccupancyGrid* corners) {
   const double ratio = res_ / eroded.resolution();
   const int k = static_cast<int>(std::lround(ratio));
-  fast_ = k >= 1 && std::abs(ratio - k) <= 1e-9 * ratio;
-  if (!fast_) return;
+  if (!(k >= 1 && std::abs(ratio - k) <= 1e-9 * ratio)) return false;
   const uint64_t key = eroded.contentHash(), ckey = corners ? corners->contentHash() : 0;
-  if (have_offsets_ && key == offsets_key_ && ckey == corners_key_) return;
+  if (have_offsets_ && key == offsets_key_ && ckey == corners_key_) return true;
   k_ = k;
   const double mres = eroded.resolution();
   pad_ = static_cast<int>(std::ceil(extent_ / mres)) + 2;
@@ -227,17 +235,30 @@ void HeadingObstacleBound::prepareOffsets(const OccupancyGrid& eroded, const Occ
   else padded_corners_.clear();
   // A point at world p + lattice point (x, y) lies in map cell floor((x r - ox + p) / mres) = x k + floor((p -
   // ox) / mres), exactly because x r / mres = x k is an integer (up to the round-off of r / mres, below).
+  // The points are made again from the samples (motionPoints, the constructor's order) and kept only as
+  // these offsets: 4 B each instead of their 16 B of coordinates.
   phase_x_ = pad_;
   phase_y_ = pad_;
-  offsets_.resize(points_.size() / 2);
-  for (std::size_t i = 0; i < offsets_.size(); ++i) {
-    const int64_t cx = static_cast<int64_t>(std::floor((points_[2 * i] - eroded.originX()) / mres));
-    const int64_t cy = static_cast<int64_t>(std::floor((points_[2 * i + 1] - eroded.originY()) / mres));
-    offsets_[i] = static_cast<int32_t>(cy * pw_ + cx);
+  offsets_.assign(points_, 0);
+  std::vector<double> centres, corner_xy;
+  const std::vector<Motion>& motions = set_->motions();
+  std::size_t i = 0;
+  auto put = [&](const std::vector<double>& xy) {
+    for (std::size_t q = 0; q < xy.size(); q += 2, ++i) {
+      const int64_t cx = static_cast<int64_t>(std::floor((xy[q] - eroded.originX()) / mres));
+      const int64_t cy = static_cast<int64_t>(std::floor((xy[q + 1] - eroded.originY()) / mres));
+      offsets_[i] = static_cast<int32_t>(cy * pw_ + cx);
+    }
+  };
+  for (uint32_t mi = 0; mi < motions.size(); ++mi) {
+    motionPoints(mi, centres, corner_xy);
+    put(centres);
+    put(corner_xy);
   }
   offsets_key_ = key;
   corners_key_ = ckey;
   have_offsets_ = true;
+  return true;
 }
 
 std::size_t HeadingObstacleBound::freeNodes(const OccupancyGrid& eroded, double res, int headings) {
@@ -253,25 +274,13 @@ std::size_t HeadingObstacleBound::freeNodes(const OccupancyGrid& eroded, double 
 }
 
 bool HeadingObstacleBound::memberFree(const Member& m, int32_t sx, int32_t sy) const {
-  if (fast_) {
-    const int64_t base = (static_cast<int64_t>(sy) * k_ + phase_y_) * pw_ + static_cast<int64_t>(sx) * k_ + phase_x_;
-    for (uint32_t i = m.point_begin; i < m.point_end; ++i) {
-      if (padded_[static_cast<std::size_t>(base + offsets_[i])]) return false;
-    }
-    if (!padded_corners_.empty()) {
-      for (uint32_t i = m.corner_begin; i < m.corner_end; ++i) {
-        if (padded_corners_[static_cast<std::size_t>(base + offsets_[i])]) return false;
-      }
-    }
-    return true;
-  }
-  const double wx = sx * res_, wy = sy * res_;
+  const int64_t base = (static_cast<int64_t>(sy) * k_ + phase_y_) * pw_ + static_cast<int64_t>(sx) * k_ + phase_x_;
   for (uint32_t i = m.point_begin; i < m.point_end; ++i) {
-    if (map_->occupiedAt(wx + points_[2 * i], wy + points_[2 * i + 1])) return false;
+    if (padded_[static_cast<std::size_t>(base + offsets_[i])]) return false;
   }
-  if (corners_) {
+  if (!padded_corners_.empty()) {
     for (uint32_t i = m.corner_begin; i < m.corner_end; ++i) {
-      if (corners_->occupiedAt(wx + points_[2 * i], wy + points_[2 * i + 1])) return false;
+      if (padded_corners_[static_cast<std::size_t>(base + offsets_[i])]) return false;
     }
   }
   return true;
@@ -288,15 +297,13 @@ bool HeadingObstacleBound::compute(const OccupancyGrid& eroded, const LatticeSta
                   corners->originY() != eroded.originY())) {
     corners = nullptr;  // no corner disks, or a map of another geometry: check the centre disks only
   }
-  map_ = &eroded;
-  corners_ = corners;
   if (!freeBox(eroded)) return false;
   const std::size_t n = static_cast<std::size_t>(nx_) * ny_ * classes();
   if (n > kMaxNodes) return false;
   auto inside = [&](int32_t x, int32_t y) { return x >= x0_ && y >= y0_ && x < x0_ + nx_ && y < y0_ + ny_; };
   if (!inside(goal.x, goal.y)) return false;
   start_ = start;
-  prepareOffsets(eroded, corners);
+  if (!prepareOffsets(eroded, corners)) return false;
   // g_ holds the distance, its sign bit marks settled nodes (-0.0 for the goal), so that a relaxation reads
   // one value: ng < g_[u] is false for a settled u. The arrays are random-access bound (~40 ns per edge).
   g_.assign(2 * n, std::numeric_limits<float>::infinity());

@@ -42,7 +42,7 @@ constexpr double kCornerDiskRadius_m = 0.5;
 
 class HeadingObstacleBound {
  public:
-  /// Over the motions of `set`; `trailer` the trailer rectangle (body frame, origin at the rear axle), `rho`
+  /// Over the motions of `set` (which must outlive the bound: compute() reads its samples again per map); `trailer` the trailer rectangle (body frame, origin at the rear axle), `rho`
   /// the disk radius the eroded map was made for (0: the bound is unusable, compute() returns false);
   /// `scale` = min(1, backward_factor). `corner_rho` > 0 adds disks of that radius in the corners of the
   /// three body rectangles (where they fit), checked on a second map eroded by corner_rho (compute()).
@@ -53,7 +53,8 @@ class HeadingObstacleBound {
   /// at most `max_nodes` x-y-heading nodes' worth (each x-y-heading node has alphas x 2 directions of
   /// search nodes, so max_nodes x alphas x 2 of those) and stopping at `deadline` (the bound stays admissible wherever it stops).
   /// Returns false (bound empty: lowerBound gives 0) if the goal is off the map, the bounding box of the
-  /// eroded map's free cells holds more than 8 M x-y-heading nodes, or the bound is unusable.
+  /// eroded map's free cells holds more than 8 M x-y-heading nodes, the lattice resolution is not an
+  /// integer multiple of the map's (the planner's checker grid always is), or the bound is unusable.
   /// `corners`: the map eroded by corner_rho (same geometry as `eroded`), or null to skip the corner disks.
   bool compute(const OccupancyGrid& eroded, const LatticeState& start, const LatticeState& goal,
                std::size_t max_nodes,
@@ -78,16 +79,19 @@ class HeadingObstacleBound {
 
   /// Nodes the last compute() settled; for benchmarks and tests.
   std::size_t settled() const { return settled_; }
+  /// Heap memory, bytes: per library the edges and members (~0.1 MB for the paper library), per map the
+  /// padded maps and 4 B per disk centre (2.65 M of them for the paper library: 10.6 MB), per compute() 4 B
+  /// per node of the free cells' bounding box. The samples the points are made from belong to the library
+  /// (schema::holdAllSamples) and are not counted.
   std::size_t memoryBytes() const {
-    return g_.capacity() * sizeof(float) + points_.capacity() * sizeof(double) +
-           edges_.capacity() * sizeof(Edge) + members_.capacity() * sizeof(Member) + padded_.capacity() +
-           offsets_.capacity() * sizeof(int32_t) + padded_corners_.capacity();
+    return g_.capacity() * sizeof(float) + edges_.capacity() * sizeof(Edge) + members_.capacity() * sizeof(Member) +
+           padded_.capacity() + offsets_.capacity() * sizeof(int32_t) + padded_corners_.capacity();
   }
 
  private:
   struct Member {  // one motion of an edge
     float cost;                       // m, rounded down
-    uint32_t point_begin, point_end;  // its disk centres: indices into points_ / 2 (and offsets_)
+    uint32_t point_begin, point_end;  // its disk centres: indices into offsets_
     uint32_t corner_begin, corner_end;  // its corner disk centres, likewise
   };
   struct Edge {  // the motions with one (start heading, displacement, end heading, direction), reversed
@@ -97,7 +101,12 @@ class HeadingObstacleBound {
     uint32_t member_begin, member_end;  // into members_, by increasing cost
   };
   bool memberFree(const Member& m, int32_t sx, int32_t sy) const;
-  void prepareOffsets(const OccupancyGrid& eroded, const OccupancyGrid* corners);
+  /// The padded maps and every disk centre's offset into them for `eroded` (cached per map); false if the
+  /// lattice resolution is not an integer multiple of the map's.
+  bool prepareOffsets(const OccupancyGrid& eroded, const OccupancyGrid* corners);
+  /// Motion mi's disk centres (x, y pairs, m from its start lattice point) at its checked samples: the
+  /// centre-line disks of trailer and truck into `centres`, the corner disks into `corners`.
+  void motionPoints(uint32_t mi, std::vector<double>& centres, std::vector<double>& corners) const;
   /// Sets x0_, y0_, nx_, ny_ to the free eroded cells' lattice-point bounding box; false if there is none.
   bool freeBox(const OccupancyGrid& eroded);
   /// Node (x, y, class c = heading * alphas + alpha, direction d of the motion that reached it: 0 forward,
@@ -123,12 +132,14 @@ class HeadingObstacleBound {
   std::vector<Edge> edges_;            // grouped by (end heading, direction: 0 forward, 1 backward)
   std::vector<uint32_t> edge_offsets_; // size 2 classes + 1, by (end class, direction)
   std::vector<Member> members_;
-  std::vector<double> points_;         // (x, y) pairs, m from the motion's start lattice point
-  double extent_ = 0.0;                // largest |coordinate| in points_, m
+  const PrimitiveSet* set_ = nullptr;
+  std::vector<double> trailer_along_, truck_along_;  // disk centres on the bodies' centre lines, m (truck: none if it does not fit)
+  std::vector<std::pair<double, double>> corners_trailer_, corners_dolly_, corners_truck_;  // body frame, m
+  std::size_t points_ = 0;             // disk centres of all motions (motionPoints)
+  double extent_ = 0.0;                // largest |coordinate| of a disk centre, m
 
-  // Per map (cached): when lattice resolution / map resolution is an integer k, the eroded map padded by
+  // Per map (cached): with lattice resolution / map resolution an integer k, the eroded map padded by
   // pad_ occupied cells, and every point as an offset into it from its start lattice point's cell.
-  bool fast_ = false;
   int k_ = 0, pad_ = 0, pw_ = 0;
   int64_t phase_x_ = 0, phase_y_ = 0;  // cell of lattice point 0 in the padded map
   std::vector<uint8_t> padded_, padded_corners_;  // the eroded maps, padded; the second empty without corners
@@ -137,8 +148,6 @@ class HeadingObstacleBound {
   bool have_offsets_ = false;
 
   // Per compute().
-  const OccupancyGrid* map_ = nullptr;      // the eroded map of the last compute()
-  const OccupancyGrid* corners_ = nullptr;  // its corner map, or null
   double corner_rho_ = 0.0;
   bool valid_ = false;
   int32_t x0_ = 0, y0_ = 0, nx_ = 0, ny_ = 0;  // the lattice points of the eroded map's free cells' bounding box

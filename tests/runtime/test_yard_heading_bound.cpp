@@ -186,3 +186,22 @@ TEST(YardHeadingBound, OffWithoutErosionRadius) {
   EXPECT_FALSE(bound.compute(grid, {4, 4, 0, 0}, {60, 4, 0, 0}, 1000));
   EXPECT_EQ(bound.lowerBound({4, 4, 0, 0}), 0.0);
 }
+
+TEST(YardHeadingBound, RefusesMapWhoseCellsDoNotDivideTheLattice) {
+  // The disk centres are kept only as offsets into the map's cells, which needs lattice resolution / cell
+  // size to be an integer (the planner's checker grid always is); any other map gets no bound (0), not a
+  // wrong one.
+  const g2t::schema::Library& lib = library();
+  const PrimitiveSet set(lib);
+  detail::HeadingObstacleBound bound(set, lib.vehicle.footprint.trailer, 0.6, 1.0);
+  const double res = 0.3;
+  ASSERT_GT(std::abs(lib.lattice.resolution_m / res - std::round(lib.lattice.resolution_m / res)), 1e-6);
+  const OccupancyGrid free_map(120, 60, res, 0.0, 0.0, std::vector<uint8_t>(120 * 60, 0));
+  const LatticeState start{4, 4, 0, 0}, goal{40, 4, 0, 0};
+  EXPECT_FALSE(bound.compute(free_map, start, goal, 1000));
+  EXPECT_FALSE(bound.valid());
+  EXPECT_EQ(bound.lowerBound(start), 0.0);
+  // The same map at 0.25 m cells is taken.
+  const OccupancyGrid aligned(144, 72, 0.25, 0.0, 0.0, std::vector<uint8_t>(144 * 72, 0));
+  EXPECT_TRUE(bound.compute(aligned, start, goal, 1000));
+}

@@ -143,8 +143,10 @@ Args parse(int argc, char** argv) {
       const std::string v = val();
       const std::size_t slash = v.find('/');
       if (slash == std::string::npos) usage("--shard " + v + ": expected I/N");
-      a.shard = static_cast<int>(number(f, v.substr(0, slash), 0));
-      a.shards = static_cast<int>(number(f, v.substr(slash + 1), 1));
+      const double i = number(f, v.substr(0, slash), 0), n = number(f, v.substr(slash + 1), 1);
+      if (i != std::floor(i) || n != std::floor(n) || n > 1e6) usage("--shard " + v + ": I and N must be integers (N <= 1e6)");
+      a.shard = static_cast<int>(i);
+      a.shards = static_cast<int>(n);
       if (a.shard >= a.shards) usage("--shard " + v + ": I must be below N");
     } else if (f == "--fold") {
       std::stringstream ss(val());

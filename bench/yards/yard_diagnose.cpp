@@ -110,9 +110,9 @@ int main(int argc, char** argv) {
     char* end = nullptr;
     const double d = std::strtod(v.c_str(), &end);
     if (f == "--library") library = v;
-    else if (f == "--max-exp" && !v.empty() && !*end && d >= 1) max_exp = d;
-    else if (f == "--heading-nodes" && !v.empty() && !*end && d >= 0) heading_nodes = d;
-    else usage("bad argument " + f + " " + v);
+    else if (f == "--max-exp" && !v.empty() && !*end && d >= 1 && d == std::floor(d) && d <= 1e12) max_exp = d;
+    else if (f == "--heading-nodes" && !v.empty() && !*end && d >= 0 && d == std::floor(d) && d <= 1e12) heading_nodes = d;
+    else usage("bad argument " + f + " " + v + " (--library a file; --max-exp an integer >= 1, --heading-nodes >= 0)");
   }
   const std::size_t us = name.rfind('_');
   if (us == std::string::npos || us + 1 >= name.size()) usage(name + ": expected <class>_<seed>");
@@ -120,11 +120,17 @@ int main(int argc, char** argv) {
   uint64_t seed = 0;
   try {
     cls = yards::parseYardClass(name.substr(0, us));
-    std::size_t used = 0;
-    seed = std::stoull(name.substr(us + 1), &used);
-    if (used != name.size() - us - 1) throw std::invalid_argument("seed");
   } catch (const std::exception& e) {
     usage(name + ": " + e.what());
+  }
+  const std::string digits = name.substr(us + 1);
+  if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 20) {
+    usage(name + ": the seed '" + digits + "' is not an unsigned decimal integer");
+  }
+  try {
+    seed = std::stoull(digits);
+  } catch (const std::exception&) {
+    usage(name + ": the seed '" + digits + "' does not fit 64 bits");
   }
 
   const schema::Library lib = runtime::loadLibrary(library);

@@ -19,23 +19,13 @@
 #include "g2t/runtime/primitive_set.hpp"
 #include "heuristic_table.hpp"
 #include "synthetic_library.hpp"
-#include "reseal.hpp"
+#include "stored_files.hpp"
 #include "temp_dir.hpp"
 
 namespace g2t::runtime {
 namespace {
 
-OccupancyGrid wallWithGap(double res) {
-  const int n = static_cast<int>(30.0 / res);
-  std::vector<uint8_t> cells(static_cast<std::size_t>(n) * n, 0);
-  for (int iy = 0; iy < n; ++iy) {
-    for (int ix = 0; ix < n; ++ix) {
-      const double x = (ix + 0.5) * res, y = (iy + 0.5) * res;
-      if (x > 14.5 && x < 15.5 && (y < 12.0 || y > 18.0)) cells[static_cast<std::size_t>(iy) * n + ix] = 1;
-    }
-  }
-  return OccupancyGrid(n, n, res, 0.0, 0.0, cells);
-}
+using test_files::wallWithGap;
 
 LoadOptions onDemand() {
   LoadOptions o;

@@ -16,32 +16,14 @@
 #include "g2t/schema/format_error.hpp"
 #include "g2t/schema/library_io.hpp"
 #include "synthetic_library.hpp"
-#include "reseal.hpp"
+#include "stored_files.hpp"
 #include "temp_dir.hpp"
 
 namespace g2t::runtime {
 namespace {
 
-/// Writes `bytes` to `path` and re-seals it (the seal's CRC would refuse the edit before the checks behind it).
-void writeResealed(const std::string& path, const std::string& bytes) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  ASSERT_NE(f, nullptr);
-  ASSERT_EQ(std::fwrite(bytes.data(), 1, bytes.size(), f), bytes.size());
-  std::fclose(f);
-  g2t::test::resealLibrary(path);
-}
-
-OccupancyGrid wallWithGap(double res) {
-  const int n = static_cast<int>(30.0 / res);
-  std::vector<uint8_t> cells(static_cast<std::size_t>(n) * n, 0);
-  for (int iy = 0; iy < n; ++iy) {
-    for (int ix = 0; ix < n; ++ix) {
-      const double x = (ix + 0.5) * res, y = (iy + 0.5) * res;
-      if (x > 14.5 && x < 15.5 && (y < 12.0 || y > 18.0)) cells[static_cast<std::size_t>(iy) * n + ix] = 1;
-    }
-  }
-  return OccupancyGrid(n, n, res, 0.0, 0.0, cells);
-}
+using test_files::writeResealed;
+using test_files::wallWithGap;
 
 schema::Library readBack(const schema::Library& lib, const g2t::testing::TempDir& dir) {
   const std::string path = (dir / "stored.h5").string();

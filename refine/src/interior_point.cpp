@@ -70,16 +70,23 @@ double fractionToBoundary(const VectorXd& dist, const VectorXd& step_towards, do
 
 void InteriorPoint::buildPattern(const NlpStructure& s) {
   const int N = s.n + s.m;
-  std::vector<std::vector<int>> cols(N);
-  for (std::size_t k = 0; k < s.hess_row.size(); ++k) cols[s.hess_col[k]].push_back(s.hess_row[k]);
-  for (std::size_t k = 0; k < s.jac_row.size(); ++k) cols[s.n + s.jac_row[k]].push_back(s.jac_col[k]);
-  for (int i = 0; i < N; ++i) cols[i].push_back(i);
+  // Entries by column (counting sort: Hessian, Jacobian transposed, diagonal), then sorted and made unique.
+  std::vector<int> start(N + 1, 0);
+  for (int c : s.hess_col) ++start[c + 1];
+  for (int r : s.jac_row) ++start[s.n + r + 1];
+  for (int i = 0; i < N; ++i) ++start[i + 1];
+  for (int i = 0; i < N; ++i) start[i + 1] += start[i];
+  std::vector<int> rows(start[N]), next(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < s.hess_row.size(); ++k) rows[next[s.hess_col[k]]++] = s.hess_row[k];
+  for (std::size_t k = 0; k < s.jac_row.size(); ++k) rows[next[s.n + s.jac_row[k]]++] = s.jac_col[k];
+  for (int i = 0; i < N; ++i) rows[next[i]++] = i;
   col_ptr_.assign(1, 0);
   row_idx_.clear();
-  for (auto& c : cols) {
-    std::sort(c.begin(), c.end());
-    c.erase(std::unique(c.begin(), c.end()), c.end());
-    row_idx_.insert(row_idx_.end(), c.begin(), c.end());
+  row_idx_.reserve(rows.size());
+  for (int i = 0; i < N; ++i) {
+    const auto b = rows.begin() + start[i], e = rows.begin() + start[i + 1];
+    std::sort(b, e);
+    row_idx_.insert(row_idx_.end(), b, std::unique(b, e));
     col_ptr_.push_back(static_cast<int>(row_idx_.size()));
   }
   hess_pos_.resize(s.hess_row.size());
@@ -114,14 +121,20 @@ void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
   // changed no iteration count on the benchmark's 63 refinements.)
   kkt_.solve(rhs, sol);
   const int N = static_cast<int>(rhs.size());
+  VectorXd r(N);
   for (int pass = 0; pass < 2; ++pass) {
-    VectorXd r = rhs;
+    // r = rhs - K sol on the stored upper triangle; column col's sum of K(row, col) sol[row] is kept in a
+    // register, and its diagonal (counted by both halves) is taken out once.
+    r = rhs;
     for (int col = 0; col < N; ++col) {
+      const double sc = sol[col];
+      double acc = 0.0;
       for (int k = col_ptr_[col]; k < col_ptr_[col + 1]; ++k) {
         const int row = row_idx_[k];
-        r[row] -= values_[k] * sol[col];
-        if (row != col) r[col] -= values_[k] * sol[row];
+        r[row] -= values_[k] * sc;
+        acc += values_[k] * sol[row];
       }
+      r[col] -= acc - values_[diag_pos_[col]] * sc;
     }
     if (r.lpNorm<Eigen::Infinity>() <= 1e-8 * std::max(1.0, rhs.lpNorm<Eigen::Infinity>())) break;
     VectorXd d;

@@ -15,9 +15,6 @@ KktSolver::KktSolver() : common_(new cholmod_common) {
   cholmod_start(common_);
   common_->print = 0;
   common_->error_handler = nullptr;
-  common_->nmethods = 1;
-  common_->method[0].ordering = CHOLMOD_AMD;
-  common_->postorder = 1;
 }
 
 KktSolver::~KktSolver() {
@@ -37,7 +34,7 @@ void KktSolver::setPattern(int n, const std::vector<int>& col_ptr, const std::ve
     }
   }
   n_ = n;
-  // 1. The fill-reducing order (AMD, postordered) of the given pattern.
+  // 1. The fill-reducing order (CHOLMOD's AMD) of the given pattern.
   {
     std::vector<int> p = col_ptr, i = row_idx;
     cholmod_sparse a;
@@ -52,11 +49,9 @@ void KktSolver::setPattern(int n, const std::vector<int>& col_ptr, const std::ve
     a.dtype = CHOLMOD_DOUBLE;
     a.sorted = 1;
     a.packed = 1;
-    cholmod_factor* f = cholmod_analyze(&a, common_);
-    if (!f || common_->status < CHOLMOD_OK) throw std::runtime_error("refine: CHOLMOD could not analyse the KKT pattern");
-    const int* perm = static_cast<const int*>(f->Perm);
-    perm_.assign(perm, perm + n_);
-    cholmod_free_factor(&f, common_);
+    perm_.resize(n_);
+    if (!cholmod_amd(&a, nullptr, 0, perm_.data(), common_) || common_->status < CHOLMOD_OK)
+      throw std::runtime_error("refine: CHOLMOD could not order the KKT pattern");
   }
   // 2. The pattern permuted once: entry (r, c) of the upper triangle goes to (pinv r, pinv c), stored in
   //    the upper triangle again (counting sort by column, then rows sorted within each column).

@@ -1,7 +1,7 @@
 #pragma once
 /// @file kkt_solver.hpp
 /// Sparse symmetric (quasi-definite) KKT factorisation LDL^T without pivoting, on a pattern analysed
-/// once: CHOLMOD's AMD order (postordered), then the elimination tree and the pattern of every row of L
+/// once: CHOLMOD's AMD order, then the elimination tree and the pattern of every row of L
 /// in that order. A factorisation only scatters the values and runs the numeric up-looking LDL^T along
 /// the stored row patterns (no per-call symbolic work); it reports the inertia (the number of negative
 /// pivots of D, which by Sylvester's law equals the number of negative eigenvalues).

@@ -1,0 +1,124 @@
+// The KKT factorisation (LDL^T on a stored symbolic analysis) against dense linear algebra: solutions
+// against a dense LU, the reported inertia against a dense eigen-decomposition, failures and bad input.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+#include <stdexcept>
+
+#include "kkt_solver.hpp"
+
+namespace {
+using g2t::refine::detail::KktSolver;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+struct Upper {
+  std::vector<int> col_ptr, row_idx;
+  std::vector<double> values;
+};
+
+/// The upper triangle of a dense symmetric matrix, entries with |a| > 0 or on the diagonal.
+Upper upperOf(const MatrixXd& K) {
+  Upper u;
+  u.col_ptr.push_back(0);
+  for (int c = 0; c < K.cols(); ++c) {
+    for (int r = 0; r <= c; ++r) {
+      if (K(r, c) != 0.0 || r == c) {
+        u.row_idx.push_back(r);
+        u.values.push_back(K(r, c));
+      }
+    }
+    u.col_ptr.push_back(static_cast<int>(u.row_idx.size()));
+  }
+  return u;
+}
+
+/// [H J^T; J -dc I] with a sparse random H (shifted by `shift` on its diagonal) and J, structured like a
+/// transcription's KKT matrix: chains of coupled variables and constraints on a few of them. The dual
+/// regularisation is 1e-4, not the solver's 1e-9: without pivoting, a constraint row ordered before its
+/// variables has the pivot -dc, and the element growth makes the error of the solve ~ eps / dc (1e-7 at
+/// 1e-9 here, with CHOLMOD's LDL^T as well), which the interior point's iterative refinement removes.
+MatrixXd kktMatrix(int n, int m, double shift, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  std::uniform_int_distribution<int> col(0, n - 1);
+  MatrixXd K = MatrixXd::Zero(n + m, n + m);
+  for (int i = 0; i < n; ++i) {
+    K(i, i) = 3.0 + U(rng) + shift;
+    if (i + 1 < n) K(i, i + 1) = K(i + 1, i) = U(rng);
+    if (i + 5 < n && i % 3 == 0) K(i, i + 5) = K(i + 5, i) = U(rng);
+  }
+  for (int r = 0; r < m; ++r) {
+    for (int e = 0; e < 3; ++e) {
+      const int c = col(rng);
+      K(n + r, c) = K(c, n + r) = U(rng);
+    }
+    K(n + r, n + r) = -1e-4;
+  }
+  return K;
+}
+
+int negativeEigenvalues(const MatrixXd& K) {
+  const VectorXd ev = Eigen::SelfAdjointEigenSolver<MatrixXd>(K).eigenvalues();
+  return static_cast<int>((ev.array() < 0.0).count());
+}
+
+TEST(RefineKktSolver, SolvesQuasiDefiniteSystemsAndCountsTheirNegativeEigenvalues) {
+  const int n = 60, m = 25;
+  const MatrixXd K = kktMatrix(n, m, 0.0, 7);
+  const Upper u = upperOf(K);
+  KktSolver s;
+  s.setPattern(n + m, u.col_ptr, u.row_idx);
+  int negative = -1;
+  ASSERT_TRUE(s.factor(u.values, &negative));
+  EXPECT_EQ(negative, m);
+  EXPECT_EQ(negative, negativeEigenvalues(K));
+  std::mt19937 rng(3);
+  std::normal_distribution<double> N;
+  VectorXd b(n + m), x;
+  for (int i = 0; i < b.size(); ++i) b[i] = N(rng);
+  s.solve(b, x);
+  const VectorXd ref = K.fullPivLu().solve(b);
+  EXPECT_LT((x - ref).lpNorm<Eigen::Infinity>(), 1e-9 * (1.0 + ref.lpNorm<Eigen::Infinity>()));
+  EXPECT_LT((K * x - b).lpNorm<Eigen::Infinity>(), 1e-9);
+}
+
+TEST(RefineKktSolver, RefactorisesNewValuesOnTheSamePatternWithTheInertiaOfEach) {
+  const int n = 40, m = 12;
+  KktSolver s;
+  const Upper u0 = upperOf(kktMatrix(n, m, 0.0, 11));
+  s.setPattern(n + m, u0.col_ptr, u0.row_idx);
+  // Same pattern (same seed), the Hessian shifted so that some of its eigenvalues are negative.
+  for (double shift : {0.0, -3.5, -2.5, 5.0}) {
+    const MatrixXd K = kktMatrix(n, m, shift, 11);
+    const Upper u = upperOf(K);
+    ASSERT_EQ(u.row_idx, u0.row_idx);
+    int negative = -1;
+    ASSERT_TRUE(s.factor(u.values, &negative)) << "shift " << shift;
+    EXPECT_EQ(negative, negativeEigenvalues(K)) << "shift " << shift;
+    VectorXd b = VectorXd::LinSpaced(n + m, -1.0, 2.0), x;
+    s.solve(b, x);
+    EXPECT_LT((K * x - b).lpNorm<Eigen::Infinity>(), 1e-9 * (1.0 + x.lpNorm<Eigen::Infinity>())) << "shift " << shift;
+  }
+}
+
+TEST(RefineKktSolver, AZeroPivotFailsTheFactorisation) {
+  MatrixXd K = kktMatrix(10, 3, 0.0, 5);
+  K.row(4).setZero();
+  K.col(4).setZero();
+  const Upper u = upperOf(K);
+  KktSolver s;
+  s.setPattern(13, u.col_ptr, u.row_idx);
+  int negative = -1;
+  EXPECT_FALSE(s.factor(u.values, &negative));
+}
+
+TEST(RefineKktSolver, MalformedPatternsAreRefused) {
+  KktSolver s;
+  EXPECT_THROW(s.setPattern(2, {0, 1, 3}, {0, 2, 1}), std::invalid_argument);  // row 2 outside the upper triangle
+  EXPECT_THROW(s.setPattern(2, {0, 1, 3}, {0, 1, 0}), std::invalid_argument);  // unsorted rows
+  EXPECT_THROW(s.setPattern(2, {0, 1}, {0}), std::invalid_argument);           // too few column pointers
+}
+
+}  // namespace

@@ -126,15 +126,18 @@ void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
     // r = rhs - K sol on the stored upper triangle; column col's sum of K(row, col) sol[row] is kept in a
     // register, and its diagonal (counted by both halves) is taken out once.
     r = rhs;
-    for (int col = 0; col < N; ++col) {
-      const double sc = sol[col];
+    double* rp = r.data();
+    const double* xp = sol.data();
+    const double* v = values_.data();
+    const int* ri = row_idx_.data();
+    for (int col = 0, k = 0; col < N; ++col) {
+      const double sc = xp[col];
       double acc = 0.0;
-      for (int k = col_ptr_[col]; k < col_ptr_[col + 1]; ++k) {
-        const int row = row_idx_[k];
-        r[row] -= values_[k] * sc;
-        acc += values_[k] * sol[row];
+      for (const int end = col_ptr_[col + 1]; k < end; ++k) {
+        rp[ri[k]] -= v[k] * sc;
+        acc += v[k] * xp[ri[k]];
       }
-      r[col] -= acc - values_[diag_pos_[col]] * sc;
+      rp[col] -= acc - v[diag_pos_[col]] * sc;
     }
     if (r.lpNorm<Eigen::Infinity>() <= 1e-8 * std::max(1.0, rhs.lpNorm<Eigen::Infinity>())) break;
     VectorXd d;
@@ -205,7 +208,8 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       break;
     }
     sl = slacks(x, s);
-    const VectorXd grad_lag = g + jacT(y) - zl + zu;
+    const VectorXd jty = jacT(y);  // J^T y, used by the dual infeasibility and the step's right-hand side
+    const VectorXd grad_lag = g + jty - zl + zu;
     res.primal_inf = c.lpNorm<Eigen::Infinity>();
     res.dual_inf = grad_lag.lpNorm<Eigen::Infinity>();
     const double zsum = zl.lpNorm<1>() + zu.lpNorm<1>() + y.lpNorm<1>();
@@ -294,7 +298,7 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       if (std::isfinite(s.xl[i])) bgrad[i] -= mu / sl.sl[i];
       if (std::isfinite(s.xu[i])) bgrad[i] += mu / sl.su[i];
     }
-    rhs.head(s.n) = -(bgrad + jacT(y));
+    rhs.head(s.n) = -(bgrad + jty);
     rhs.tail(s.m) = -c;
     solveRefined(rhs, sol);
     t_solve += cpuNow() - t0;

@@ -126,7 +126,7 @@ void KktSolver::analyse() {
     }
   }
   l_val_.assign(l_row_.size(), 0.0);
-  d_.assign(n_, 0.0);
+  d_inv_.assign(n_, 0.0);
   work_ = Eigen::VectorXd::Zero(n_);
 }
 
@@ -146,7 +146,7 @@ bool KktSolver::factor(const std::vector<double>& values, int* negative) {
       const double yj = x[j];
       x[j] = 0.0;
       for (int p = l_ptr_[j]; p < pk; ++p) x[li[p]] -= lx[p] * yj;
-      const double l = yj / d_[j];
+      const double l = yj * d_inv_[j];
       lx[pk] = l;
       d -= l * yj;
     }
@@ -154,7 +154,7 @@ bool KktSolver::factor(const std::vector<double>& values, int* negative) {
       for (int t = r_ptr_[k]; t < r_ptr_[k + 1]; ++t) x[r_col_[t]] = 0.0;
       return false;
     }
-    d_[k] = d;
+    d_inv_[k] = 1.0 / d;
     if (d < 0.0) ++neg;
   }
   *negative = neg;
@@ -170,7 +170,7 @@ void KktSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
     const double yj = y[j];
     for (int p = l_ptr_[j]; p < l_ptr_[j + 1]; ++p) y[l_row_[p]] -= l_val_[p] * yj;
   }
-  for (int j = 0; j < n_; ++j) y[j] /= d_[j];
+  for (int j = 0; j < n_; ++j) y[j] *= d_inv_[j];
   for (int j = n_ - 1; j >= 0; --j) {  // L^T z = D^-1 y
     double s = y[j];
     for (int p = l_ptr_[j]; p < l_ptr_[j + 1]; ++p) s -= l_val_[p] * y[l_row_[p]];

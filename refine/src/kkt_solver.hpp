@@ -40,9 +40,9 @@ class KktSolver {
   std::vector<int> col_ptr_, row_idx_;  ///< permuted pattern (upper triangle)
   std::vector<int> target_;            ///< where each given entry lands in the permuted pattern
   std::vector<double> values_;
-  // L (unit lower, by columns, rows ascending) and D of the permuted matrix.
+  // L (unit lower, by columns, rows ascending) and D^-1 of the permuted matrix.
   std::vector<int> l_ptr_, l_row_;
-  std::vector<double> l_val_, d_;
+  std::vector<double> l_val_, d_inv_;
   // Pattern of row k of L (columns ascending) and where each of its entries sits in l_row_ / l_val_.
   std::vector<int> r_ptr_, r_col_, r_pos_;
   Eigen::VectorXd work_;

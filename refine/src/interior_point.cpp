@@ -267,7 +267,11 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     // not Ipopt's third: on bench_refine's 63 refinements 6 % fewer factorisations (2696 -> 2536) for
     // 0.5 % more iterations (2078 -> 2089); a fifth or 1/1.5 gave more of one or the other.
     double dw = dw_needed ? std::max(1e-20, dw_last / 2.0) : 0.0;
-    const double dc = 1e-9;
+    // Dual regularisation -dc I (Ipopt's delta_c base value). Without pivoting, a constraint row ordered
+    // before its variables has the pivot -dc and the solve's error grows like eps / dc: 1e-8 rather than
+    // 1e-9 saves a quarter of the iterative-refinement solves (bench_refine's 63 refinements: 1963 ->
+    // 1953 iterations, the same costs); 1e-7 perturbs the steps (2060 iterations).
+    const double dc = 1e-8;
     bool factored = false;
     for (int attempt = 0; attempt < 40; ++attempt) {
       assemble(s, hess, jac, sigma, dw, dc);

@@ -49,8 +49,12 @@ template <int N> Jet<N> operator+(const Jet<N>& a, const Jet<N>& b) {
   for (int q = 0; q < Jet<N>::kPacked; ++q) r.H[q] = a.H[q] + b.H[q];
   return r;
 }
-template <int N> Jet<N> operator-(const Jet<N>& a) { return chain(a, -a.v, -1.0, 0.0); }
-template <int N> Jet<N> operator-(const Jet<N>& a, const Jet<N>& b) { return a + (-b); }
+template <int N> Jet<N> operator-(const Jet<N>& a, const Jet<N>& b) {
+  Jet<N> r(a.v - b.v, typename Jet<N>::Uninit{});
+  for (int i = 0; i < N; ++i) r.g[i] = a.g[i] - b.g[i];
+  for (int q = 0; q < Jet<N>::kPacked; ++q) r.H[q] = a.H[q] - b.H[q];
+  return r;
+}
 template <int N> Jet<N> operator*(const Jet<N>& a, const Jet<N>& b) {
   Jet<N> r(a.v * b.v, typename Jet<N>::Uninit{});
   for (int i = 0; i < N; ++i) r.g[i] = a.g[i] * b.v + a.v * b.g[i];
@@ -58,9 +62,20 @@ template <int N> Jet<N> operator*(const Jet<N>& a, const Jet<N>& b) {
     for (int k = i; k < N; ++k, ++q) r.H[q] = a.H[q] * b.v + a.v * b.H[q] + a.g[i] * b.g[k] + b.g[i] * a.g[k];
   return r;
 }
-template <int N> Jet<N> operator*(double s, const Jet<N>& a) { return chain(a, s * a.v, s, 0.0); }
+// Linear operations directly (chain() with f'' = 0 would spend the products of the gradients on zero).
+template <int N> Jet<N> operator*(double s, const Jet<N>& a) {
+  Jet<N> r(s * a.v, typename Jet<N>::Uninit{});
+  for (int i = 0; i < N; ++i) r.g[i] = s * a.g[i];
+  for (int q = 0; q < Jet<N>::kPacked; ++q) r.H[q] = s * a.H[q];
+  return r;
+}
 template <int N> Jet<N> operator*(const Jet<N>& a, double s) { return s * a; }
-template <int N> Jet<N> operator+(const Jet<N>& a, double s) { return chain(a, a.v + s, 1.0, 0.0); }
+template <int N> Jet<N> operator-(const Jet<N>& a) { return -1.0 * a; }
+template <int N> Jet<N> operator+(const Jet<N>& a, double s) {
+  Jet<N> r = a;
+  r.v += s;
+  return r;
+}
 template <int N> Jet<N> operator+(double s, const Jet<N>& a) { return a + s; }
 template <int N> Jet<N> operator-(const Jet<N>& a, double s) { return a + (-s); }
 template <int N> Jet<N> operator-(double s, const Jet<N>& a) { return (-a) + s; }

@@ -1,6 +1,6 @@
 # g2t_refine: optimal-control refinement of lattice plans (off-lattice start, exact goal). A sparse
-# interior-point method whose KKT systems are factored by SuiteSparse CHOLMOD. Links g2t::runtime and
-# CHOLMOD only (not the factory, not Ipopt); vehicle software that does not refine keeps the runtime's
+# interior-point method whose KKT systems are factored by LDL^T on SuiteSparse CHOLMOD's AMD order. Links
+# g2t::runtime and CHOLMOD only (not the factory, not Ipopt); vehicle software that does not refine keeps the runtime's
 # Eigen + HDF5. Users: find_package(g2t COMPONENTS refine), link g2t::refine.
 find_path(G2T_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(G2T_CHOLMOD_LIBRARY cholmod REQUIRED)

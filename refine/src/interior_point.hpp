@@ -3,7 +3,7 @@
 /// A compact primal-dual interior-point method (after Waechter & Biegler's Ipopt, simplified) for
 ///   min f(x)  s.t.  c(x) = 0,  xl <= x <= xu   (inequalities enter through bounded slack variables).
 /// Exact Lagrangian Hessian from the problem; each Newton step solves the sparse quasi-definite KKT
-/// system [W + Sigma + dw I, J^T; J, -dc I] with CHOLMOD LDL^T (kkt_solver.hpp), whose inertia drives the
+/// system [W + Sigma + dw I, J^T; J, -dc I] by LDL^T on an AMD order (kkt_solver.hpp), whose inertia drives the
 /// Hessian regularisation dw. Globalised by an l1 merit function with a non-monotone backtracking line
 /// search; monotone (Fiacco-McCormick) barrier decrease. The solver object is a workspace: it keeps the
 /// analysed KKT pattern between solves of problems with the same structure. Not thread-safe; one per thread.

@@ -5,7 +5,8 @@
 /// driving directions. The OCP (dynamics of eq. 1 with alpha' = omega, omega' = u; the bounds of eq. 4;
 /// omega = 0 at switches and at the goal; corridor constraints keeping every body in obstacle-free boxes)
 /// is transcribed by Hermite-Simpson collocation and solved by a sparse primal-dual interior-point method
-/// whose KKT systems are factored with SuiteSparse CHOLMOD. Theory and parameters: refine/README.md.
+/// whose KKT systems are factored by LDL^T on SuiteSparse CHOLMOD's AMD order. Theory and parameters:
+/// refine/README.md.
 ///
 /// A refined path is returned only if it converged, re-simulates (RK4 of its own controls from the
 /// exact start) to the goal within the tolerances, respects every bound and is collision-free with the

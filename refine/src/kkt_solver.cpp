@@ -131,6 +131,9 @@ void KktSolver::analyse() {
 }
 
 bool KktSolver::factor(const std::vector<double>& values, int* negative) {
+  if (values.size() != target_.size())
+    throw std::invalid_argument("refine: KKT factorisation: " + std::to_string(values.size()) + " values for a pattern of " +
+                                std::to_string(target_.size()) + " entries");
   for (std::size_t k = 0; k < values.size(); ++k) values_[target_[k]] = values[k];
   // Up-looking LDL^T: row k solves L(0:k, 0:k) D l_k = A(0:k, k) along its stored pattern.
   double* x = work_.data();
@@ -162,8 +165,9 @@ bool KktSolver::factor(const std::vector<double>& values, int* negative) {
 }
 
 void KktSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
-  if (b.size() != n_) throw std::invalid_argument("refine: KKT solve: right-hand side of size " + std::to_string(b.size()) +
-                                                  ", matrix of size " + std::to_string(n_));
+  if (b.size() != n_)
+    throw std::invalid_argument("refine: KKT solve: right-hand side of size " + std::to_string(b.size()) +
+                                ", matrix of size " + std::to_string(n_));
   double* y = work_.data();
   for (int k = 0; k < n_; ++k) y[k] = b[perm_[k]];
   for (int j = 0; j < n_; ++j) {  // L y = P b

@@ -26,9 +26,11 @@ class KktSolver {
   /// pattern, std::runtime_error when CHOLMOD cannot order it.
   void setPattern(int n, const std::vector<int>& col_ptr, const std::vector<int>& row_idx);
   /// Factorises the matrix with these values (same order as row_idx). Returns false on a zero or
-  /// non-finite pivot; else `negative` = number of negative pivots.
+  /// non-finite pivot; else `negative` = number of negative pivots. Throws std::invalid_argument when
+  /// the number of values is not the pattern's.
   bool factor(const std::vector<double>& values, int* negative);
-  /// Solves with the last factorisation, which must have succeeded: x = K^-1 b.
+  /// Solves with the last factorisation, which must have succeeded: x = K^-1 b. Throws
+  /// std::invalid_argument when b's size is not n.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x);
 
  private:

@@ -119,6 +119,13 @@ TEST(RefineKktSolver, MalformedPatternsAreRefused) {
   EXPECT_THROW(s.setPattern(2, {0, 1, 3}, {0, 2, 1}), std::invalid_argument);  // row 2 outside the upper triangle
   EXPECT_THROW(s.setPattern(2, {0, 1, 3}, {0, 1, 0}), std::invalid_argument);  // unsorted rows
   EXPECT_THROW(s.setPattern(2, {0, 1}, {0}), std::invalid_argument);           // too few column pointers
+  s.setPattern(2, {0, 1, 3}, {0, 0, 1});
+  int negative = -1;
+  EXPECT_THROW(s.factor({1.0, 2.0}, &negative), std::invalid_argument);  // 2 values for 3 entries
+  ASSERT_TRUE(s.factor({4.0, 1.0, -2.0}, &negative));
+  EXPECT_EQ(negative, 1);
+  VectorXd x;
+  EXPECT_THROW(s.solve(VectorXd::Ones(3), x), std::invalid_argument);  // right-hand side of the wrong size
 }
 
 }  // namespace

@@ -269,8 +269,9 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     double dw = dw_needed ? std::max(1e-20, dw_last / 2.0) : 0.0;
     // Dual regularisation -dc I (Ipopt's delta_c base value). Without pivoting, a constraint row ordered
     // before its variables has the pivot -dc and the solve's error grows like eps / dc: 1e-8 rather than
-    // 1e-9 saves a quarter of the iterative-refinement solves (bench_refine's 63 refinements: 1963 ->
-    // 1953 iterations, the same costs); 1e-7 perturbs the steps (2060 iterations).
+    // 1e-9 saves a quarter of the iterative-refinement solves at the same iteration medians and costs
+    // (bench_refine, 63 refinements, seeds 1 / 2 / 3: 1963 / 2053 / 2874 -> 1953 / 2350 / 2700 iterations,
+    // the changes all in a few slow parking-lot cases, both ways); 1e-7 perturbs the steps (seed 1: 2060).
     const double dc = 1e-8;
     bool factored = false;
     for (int attempt = 0; attempt < 40; ++attempt) {

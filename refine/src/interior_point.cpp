@@ -70,16 +70,23 @@ double fractionToBoundary(const VectorXd& dist, const VectorXd& step_towards, do
 
 void InteriorPoint::buildPattern(const NlpStructure& s) {
   const int N = s.n + s.m;
-  std::vector<std::vector<int>> cols(N);
-  for (std::size_t k = 0; k < s.hess_row.size(); ++k) cols[s.hess_col[k]].push_back(s.hess_row[k]);
-  for (std::size_t k = 0; k < s.jac_row.size(); ++k) cols[s.n + s.jac_row[k]].push_back(s.jac_col[k]);
-  for (int i = 0; i < N; ++i) cols[i].push_back(i);
+  // Entries by column (counting sort: Hessian, Jacobian transposed, diagonal), then sorted and made unique.
+  std::vector<int> start(N + 1, 0);
+  for (int c : s.hess_col) ++start[c + 1];
+  for (int r : s.jac_row) ++start[s.n + r + 1];
+  for (int i = 0; i < N; ++i) ++start[i + 1];
+  for (int i = 0; i < N; ++i) start[i + 1] += start[i];
+  std::vector<int> rows(start[N]), next(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < s.hess_row.size(); ++k) rows[next[s.hess_col[k]]++] = s.hess_row[k];
+  for (std::size_t k = 0; k < s.jac_row.size(); ++k) rows[next[s.n + s.jac_row[k]]++] = s.jac_col[k];
+  for (int i = 0; i < N; ++i) rows[next[i]++] = i;
   col_ptr_.assign(1, 0);
   row_idx_.clear();
-  for (auto& c : cols) {
-    std::sort(c.begin(), c.end());
-    c.erase(std::unique(c.begin(), c.end()), c.end());
-    row_idx_.insert(row_idx_.end(), c.begin(), c.end());
+  row_idx_.reserve(rows.size());
+  for (int i = 0; i < N; ++i) {
+    const auto b = rows.begin() + start[i], e = rows.begin() + start[i + 1];
+    std::sort(b, e);
+    row_idx_.insert(row_idx_.end(), b, std::unique(b, e));
     col_ptr_.push_back(static_cast<int>(row_idx_.size()));
   }
   hess_pos_.resize(s.hess_row.size());
@@ -114,14 +121,23 @@ void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
   // changed no iteration count on the benchmark's 63 refinements.)
   kkt_.solve(rhs, sol);
   const int N = static_cast<int>(rhs.size());
+  VectorXd r(N);
   for (int pass = 0; pass < 2; ++pass) {
-    VectorXd r = rhs;
-    for (int col = 0; col < N; ++col) {
-      for (int k = col_ptr_[col]; k < col_ptr_[col + 1]; ++k) {
-        const int row = row_idx_[k];
-        r[row] -= values_[k] * sol[col];
-        if (row != col) r[col] -= values_[k] * sol[row];
+    // r = rhs - K sol on the stored upper triangle; column col's sum of K(row, col) sol[row] is kept in a
+    // register, and its diagonal (counted by both halves) is taken out once.
+    r = rhs;
+    double* rp = r.data();
+    const double* xp = sol.data();
+    const double* v = values_.data();
+    const int* ri = row_idx_.data();
+    for (int col = 0, k = 0; col < N; ++col) {
+      const double sc = xp[col];
+      double acc = 0.0;
+      for (const int end = col_ptr_[col + 1]; k < end; ++k) {
+        rp[ri[k]] -= v[k] * sc;
+        acc += v[k] * xp[ri[k]];
       }
+      rp[col] -= acc - v[diag_pos_[col]] * sc;
     }
     if (r.lpNorm<Eigen::Infinity>() <= 1e-8 * std::max(1.0, rhs.lpNorm<Eigen::Infinity>())) break;
     VectorXd d;
@@ -192,7 +208,8 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       break;
     }
     sl = slacks(x, s);
-    const VectorXd grad_lag = g + jacT(y) - zl + zu;
+    const VectorXd jty = jacT(y);  // J^T y, used by the dual infeasibility and the step's right-hand side
+    const VectorXd grad_lag = g + jty - zl + zu;
     res.primal_inf = c.lpNorm<Eigen::Infinity>();
     res.dual_inf = grad_lag.lpNorm<Eigen::Infinity>();
     const double zsum = zl.lpNorm<1>() + zu.lpNorm<1>() + y.lpNorm<1>();
@@ -250,7 +267,12 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     // not Ipopt's third: on bench_refine's 63 refinements 6 % fewer factorisations (2696 -> 2536) for
     // 0.5 % more iterations (2078 -> 2089); a fifth or 1/1.5 gave more of one or the other.
     double dw = dw_needed ? std::max(1e-20, dw_last / 2.0) : 0.0;
-    const double dc = 1e-9;
+    // Dual regularisation -dc I (Ipopt's delta_c base value). Without pivoting, a constraint row ordered
+    // before its variables has the pivot -dc and the solve's error grows like eps / dc: 1e-8 rather than
+    // 1e-9 saves a quarter of the iterative-refinement solves at the same iteration medians and costs
+    // (bench_refine, 63 refinements, seeds 1 / 2 / 3: 1963 / 2053 / 2874 -> 1953 / 2350 / 2700 iterations,
+    // the changes all in a few slow parking-lot cases, both ways); 1e-7 perturbs the steps (seed 1: 2060).
+    const double dc = 1e-8;
     bool factored = false;
     for (int attempt = 0; attempt < 40; ++attempt) {
       assemble(s, hess, jac, sigma, dw, dc);
@@ -281,7 +303,7 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       if (std::isfinite(s.xl[i])) bgrad[i] -= mu / sl.sl[i];
       if (std::isfinite(s.xu[i])) bgrad[i] += mu / sl.su[i];
     }
-    rhs.head(s.n) = -(bgrad + jacT(y));
+    rhs.head(s.n) = -(bgrad + jty);
     rhs.tail(s.m) = -c;
     solveRefined(rhs, sol);
     t_solve += cpuNow() - t0;

@@ -216,6 +216,34 @@ void addCorridorRows(const model::VehicleParams& v, const detail::OccupancyRows&
   }
 }
 
+/// After a solve that did not converge: the points whose trailer axle ended within 10 % of the trust
+/// region's half-width of its bound. Every point within widen_m of truck travel (nominal times) of one
+/// gets twice the base half-width `trust_m`. Returns whether any point was widened.
+bool widenTrustRegion(const detail::Transcription& tr, const detail::IpmResult& ir, const Grid& g, double trust_m,
+                      bool trace, std::vector<double>& trust) {
+  const detail::OcpData& d = tr.data();
+  if (d.xy_ref.empty()) return false;
+  constexpr double widen_m = 5.0;
+  std::vector<int> held;
+  for (int p = 1; p < 2 * g.N; ++p) {
+    const int o = detail::Transcription::pointOffset(p);
+    for (int a = 0; a < 2; ++a) {
+      if (std::abs(ir.x[o + a] - d.xy_ref[2 * p + a]) > 0.9 * d.trust_m[p]) held.push_back(p);
+    }
+  }
+  bool any = false;
+  for (int p = 1; p < 2 * g.N; ++p) {
+    for (int q : held) {
+      if (std::abs(g.t_from_start[p] - g.t_from_start[q]) <= widen_m && trust[p] < 2.0 * trust_m) {
+        trust[p] = 2.0 * trust_m;
+        any = true;
+      }
+    }
+  }
+  if (trace) std::fprintf(stderr, "trust region: %zu point bounds held, widened %s\n", held.size(), any ? "yes" : "no");
+  return any;
+}
+
 /// What re-simulating the solution's controls gave.
 struct Simulation {
   std::vector<runtime::PathSample> path;
@@ -301,6 +329,11 @@ Refiner::Refiner(const schema::Library& lib, const RefineOptions& o)
   }
   if (!(o.w_omega >= 0.0 && o.w_u > 0.0)) throw std::invalid_argument("refine: w_omega must be >= 0 and w_u > 0");
   if (!(o.corridor_margin_m >= 0.0 && o.box_max_growth_m >= 0.0)) throw std::invalid_argument("refine: negative corridor margin or growth");
+  if (!(o.trust_region_m > 0.0)) throw std::invalid_argument("refine: trust_region_m = " + fmt(o.trust_region_m) + " must be positive");
+  if (!(o.trust_region_start_m >= 0.0))
+    throw std::invalid_argument("refine: trust_region_start_m = " + fmt(o.trust_region_start_m) + " must be >= 0");
+  if (!(o.trust_region_start_factor >= 1.0))
+    throw std::invalid_argument("refine: trust_region_start_factor = " + fmt(o.trust_region_start_factor) + " must be >= 1");
   if (o.lattice_candidates < 0) throw std::invalid_argument("refine: lattice_candidates = " + std::to_string(o.lattice_candidates) + " must be >= 0");
 }
 
@@ -394,7 +427,13 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
     d.beta3_bound = veh.limits.beta3_max - options_.joint_backoff_rad;
     d.beta2_bound = veh.limits.beta2_max - options_.joint_backoff_rad;
     for (int p = 0; p <= 2 * g.N; ++p) d.alpha_bound.push_back(alpha_bound_at_point(p) - options_.steering_backoff_rad);
-    d.trust_m = trust_m;
+    d.trust_m.assign(2 * g.N + 1, trust_m);
+    // Near the start the warm start's blended offset (heading, joint angles) can need more lateral room to
+    // be driven out than elsewhere (refine/README.md, "Trust region").
+    for (int p = 0; p <= 2 * g.N; ++p) {
+      if (g.t_from_start[p] < options_.trust_region_start_m) d.trust_m[p] = options_.trust_region_start_factor * trust_m;
+    }
+    bool widened = false;  // the trust region is widened at most once per grid
     for (int p = 0; p <= 2 * g.N; ++p) d.xy_ref.insert(d.xy_ref.end(), {warm[p][0], warm[p][1]});
     std::vector<double> extra(2 * g.N + 1, 0.0);
     VectorXd x_prev;  // solution of the previous (looser) solve
@@ -436,7 +475,7 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
         setConsistentSteering(segs, g, tr, s0, g0, veh.limits.u_max, x0);
       }
       tr.fillSlacks(x0);
-      if (round == 0) res.lattice_objective = tr.objective(x0, nullptr);
+      if (x_prev.size() == 0) res.lattice_objective = tr.objective(x0, nullptr);
       if (options_.trace) {
         VectorXd c0;
         tr.constraints(x0, c0, nullptr);
@@ -458,6 +497,23 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
           if (std::abs(c1[r]) > 1e-4) std::fprintf(stderr, "  row %d (of %d, N %d): %.3e\n", r, (int)c1.size(), g.N, c1[r]);
       }
       res.max_violation = ir.primal_inf;
+      const std::vector<double> trust_before = d.trust_m;
+      if (ir.status != detail::IpmStatus::kConverged && ir.status != detail::IpmStatus::kAcceptable && !widened &&
+          widenTrustRegion(tr, ir, g, trust_m, options_.trace, d.trust_m)) {
+        // Stopped with the trailer held at the trust region: re-solve from there with it widened where it
+        // held (once, not counted as a tightening), instead of the finer second attempt.
+        widened = true;
+        keepForResolve(ir, tr);
+        for (int p = 1; p < 2 * g.N; ++p) {
+          if (d.trust_m[p] == trust_before[p]) continue;
+          for (int a = 0; a < 2; ++a) {
+            const int v = detail::Transcription::pointOffset(p) + a;
+            duals_prev.zl[v] = duals_prev.zu[v] = 0.0;  // the bound moved: a cold multiplier
+          }
+        }
+        --round;
+        continue;
+      }
       if (ir.status != detail::IpmStatus::kConverged && ir.status != detail::IpmStatus::kAcceptable) {
         res.reason = std::string("the interior-point solver stopped: ") + detail::toString(ir.status) + " after " +
                      std::to_string(ir.iterations) + " iterations (constraint violation " + fmt(ir.primal_inf) + ")";

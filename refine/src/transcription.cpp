@@ -79,6 +79,8 @@ Transcription::Transcription(OcpData data) : d_(std::move(data)) {
     if (j + 1 < d_.segments.size()) switch_nodes_.push_back(N_);
   }
   if (static_cast<int>(d_.alpha_bound.size()) != 2 * N_ + 1) throw std::invalid_argument("refine: alpha bounds per point");
+  if (!d_.xy_ref.empty() && (static_cast<int>(d_.xy_ref.size()) != 2 * (2 * N_ + 1) || d_.trust_m.size() * 2 != d_.xy_ref.size()))
+    throw std::invalid_argument("refine: the trust region needs 2 references and 1 half-width per point");
   corners_at_.assign(2 * N_ + 1, {});
   for (std::size_t r = 0; r < d_.corners.size(); ++r) corners_at_.at(d_.corners[r].point).push_back(static_cast<int>(r));
   probeSparsity();
@@ -127,8 +129,8 @@ void Transcription::buildStructure() {
     s.xl[o + 6] = -L.omega_max, s.xu[o + 6] = L.omega_max;
     if (!d_.xy_ref.empty()) {
       for (int a = 0; a < 2; ++a) {
-        s.xl[o + a] = d_.xy_ref[2 * p + a] - d_.trust_m;
-        s.xu[o + a] = d_.xy_ref[2 * p + a] + d_.trust_m;
+        s.xl[o + a] = d_.xy_ref[2 * p + a] - d_.trust_m[p];
+        s.xu[o + a] = d_.xy_ref[2 * p + a] + d_.trust_m[p];
       }
     }
   }

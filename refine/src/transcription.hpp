@@ -49,10 +49,10 @@ struct OcpData {
   double w_omega = 1.0, w_u = 0.1;
   double beta3_bound = 1.5, beta2_bound = 1.5;  ///< |beta3|, |beta2| at the points, rad
   std::vector<CornerRow> corners;
-  /// Trust region: |x3 - x3_ref|, |y3 - y3_ref| <= trust_m at every free point (reference per point,
-  /// 2 entries each; empty = none).
+  /// Trust region: |x3 - x3_ref|, |y3 - y3_ref| <= trust_m[p] at every free point p (reference per
+  /// point, 2 entries each, and half-width per point, m; both empty = none).
   std::vector<double> xy_ref;
-  double trust_m = 0.0;
+  std::vector<double> trust_m;
 };
 
 class Transcription : public NlpProblem {

@@ -6,6 +6,7 @@
 // threads refining at once give the single-thread results.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <thread>
 
 #include "g2t/factory/build.hpp"
@@ -113,6 +114,28 @@ TEST(RefineTiny, InvalidStatesAreRefusedWithAReason) {
   const runtime::PlanResult r = planner.plan(grid, runtime::ContinuousState{20, 20, 0, 1.0}, runtime::ContinuousState{58, 64, M_PI / 2, 0});
   EXPECT_EQ(r.status, runtime::PlanStatus::kInvalidStart);
   EXPECT_FALSE(r.reason.empty());
+}
+
+TEST(RefineTiny, InvalidTrustRegionOptionsAreRefusedWithTheirName) {
+  const schema::Library& lib = tiny();
+  auto message = [&](const refine::RefineOptions& o) {
+    try {
+      refine::Refiner r(lib, o);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  refine::RefineOptions o;
+  o.trust_region_start_factor = 0.5;  // narrower near the start than elsewhere
+  EXPECT_NE(message(o).find("trust_region_start_factor = 0.5"), std::string::npos) << message(o);
+  o = {};
+  o.trust_region_start_m = -1.0;
+  EXPECT_NE(message(o).find("trust_region_start_m = -1"), std::string::npos) << message(o);
+  o = {};
+  o.trust_region_m = 0.0;
+  EXPECT_NE(message(o).find("trust_region_m = 0"), std::string::npos) << message(o);
+  EXPECT_EQ(message(refine::RefineOptions{}), "");
 }
 
 TEST(RefineTiny, TwoThreadsGiveTheSingleThreadResults) {

@@ -51,6 +51,12 @@ struct RefineOptions {
   /// the lattice path is far from optimal, more iterations. The second attempt (after a solve that did
   /// not converge) doubles it: a start far off the lattice path may need the room to rejoin it.
   double trust_region_m = 2.0;
+  /// Within this truck travel of the start the trust region is trust_region_start_factor times as wide:
+  /// the start offset blended out of the warm start (heading, joint angles) can need more lateral room
+  /// there. A solve that still stops with the trailer held at the trust region is re-solved once from
+  /// where it stopped with the region doubled within 5 m of every held point, before the second attempt.
+  double trust_region_start_m = 30.0;
+  double trust_region_start_factor = 1.5;
   /// A corridor row is added only where its corner starts within this distance of its box side (all
   /// rows near a failed footprint check). Smaller: a smaller KKT system, more re-solves.
   double corridor_activation_m = 0.75;

@@ -75,6 +75,9 @@ int main(int argc, char** argv) {
   refine::RefineOptions ro;
   ro.step_m = envNumber("G2T_REFINE_STEP", ro.step_m);
   ro.trust_region_m = envNumber("G2T_REFINE_TRUST", ro.trust_region_m);
+  ro.trust_region_start_m = envNumber("G2T_REFINE_TRUST_START", ro.trust_region_start_m);
+  ro.trust_region_start_factor = envNumber("G2T_REFINE_TRUST_START_FACTOR", ro.trust_region_start_factor);
+  ro.trust_region_widening = envNumber("G2T_REFINE_TRUST_WIDEN", ro.trust_region_widening ? 1 : 0) != 0;
   ro.steering_backoff_rad = envNumber("G2T_REFINE_STEERING_BACKOFF", ro.steering_backoff_rad);
   ro.max_iterations = static_cast<int>(envNumber("G2T_REFINE_MAX_ITERATIONS", ro.max_iterations));
   ro.lattice_candidates = static_cast<int>(envNumber("G2T_REFINE_CANDIDATES", ro.lattice_candidates));

@@ -498,7 +498,8 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
       }
       res.max_violation = ir.primal_inf;
       const std::vector<double> trust_before = d.trust_m;
-      if (ir.status != detail::IpmStatus::kConverged && ir.status != detail::IpmStatus::kAcceptable && !widened &&
+      if (ir.status != detail::IpmStatus::kConverged && ir.status != detail::IpmStatus::kAcceptable &&
+          options_.trust_region_widening && !widened &&
           widenTrustRegion(tr, ir, g, trust_m, options_.trace, d.trust_m)) {
         // Stopped with the trailer held at the trust region: re-solve from there with it widened where it
         // held (once, not counted as a tightening), instead of the finer second attempt.

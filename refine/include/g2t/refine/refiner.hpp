@@ -53,10 +53,13 @@ struct RefineOptions {
   double trust_region_m = 2.0;
   /// Within this truck travel of the start the trust region is trust_region_start_factor times as wide:
   /// the start offset blended out of the warm start (heading, joint angles) can need more lateral room
-  /// there. A solve that still stops with the trailer held at the trust region is re-solved once from
-  /// where it stopped with the region doubled within 5 m of every held point, before the second attempt.
+  /// there.
   double trust_region_start_m = 30.0;
   double trust_region_start_factor = 1.5;
+  /// A solve that stops (stalled, iteration limit) with the trailer held at the trust region is re-solved
+  /// once from where it stopped, with the region doubled within 5 m of every held point, before the
+  /// second attempt.
+  bool trust_region_widening = true;
   /// A corridor row is added only where its corner starts within this distance of its box side (all
   /// rows near a failed footprint check). Smaller: a smaller KKT system, more re-solves.
   double corridor_activation_m = 0.75;

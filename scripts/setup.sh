@@ -10,7 +10,7 @@ packages=(
   libtbb-dev                  # factory: task orchestration
   libhdf5-dev hdf5-tools      # schema/runtime: the primitive library format; h5dump for users
   zlib1g-dev                  # schema: CRC-32 of the library seal
-  libsuitesparse-dev          # refine: CHOLMOD factorises the refinement's sparse KKT systems
+  libsuitesparse-dev          # refine: SuiteSparse LDL + AMD factorise the refinement's sparse KKT systems
   libyaml-cpp-dev             # configs and scenario files
   libcli11-dev                # command-line programs
   nlohmann-json3-dev          # JSON output of plans and sweep indexes

@@ -1,26 +1,17 @@
 #include "kkt_solver.hpp"
 
-#include <cholmod.h>
+#include <amd.h>
+extern "C" {  // ldl.h (SuiteSparse 5) declares C functions without a C++ guard
+#include <ldl.h>
+}
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 namespace g2t::refine::detail {
-
-KktSolver::KktSolver() : common_(new cholmod_common) {
-  cholmod_start(common_);
-  common_->print = 0;
-  common_->error_handler = nullptr;
-}
-
-KktSolver::~KktSolver() {
-  cholmod_finish(common_);
-  delete common_;
-}
 
 void KktSolver::setPattern(int n, const std::vector<int>& col_ptr, const std::vector<int>& row_idx) {
   if (n < 0 || col_ptr.size() != static_cast<std::size_t>(n) + 1 || col_ptr[0] != 0 ||
@@ -34,27 +25,36 @@ void KktSolver::setPattern(int n, const std::vector<int>& col_ptr, const std::ve
     }
   }
   n_ = n;
-  // 1. The fill-reducing order (CHOLMOD's AMD) of the given pattern.
-  {
-    std::vector<int> p = col_ptr, i = row_idx;
-    cholmod_sparse a;
-    std::memset(&a, 0, sizeof a);
-    a.nrow = a.ncol = static_cast<size_t>(n_);
-    a.nzmax = i.size();
-    a.p = p.data();
-    a.i = i.data();
-    a.stype = 1;  // upper triangle stored
-    a.itype = CHOLMOD_INT;
-    a.xtype = CHOLMOD_PATTERN;
-    a.dtype = CHOLMOD_DOUBLE;
-    a.sorted = 1;
-    a.packed = 1;
-    perm_.resize(n_);
-    if (!cholmod_amd(&a, nullptr, 0, perm_.data(), common_) || common_->status < CHOLMOD_OK)
-      throw std::runtime_error("refine: CHOLMOD could not order the KKT pattern");
-  }
-  // 2. The pattern permuted once: entry (r, c) of the upper triangle goes to (pinv r, pinv c), stored in
-  //    the upper triangle again (counting sort by column, then rows sorted within each column).
+  order(col_ptr, row_idx);
+  permutePattern(col_ptr, row_idx);
+  // LDL's symbolic analysis of the permuted pattern (no permutation passed: it is applied already).
+  l_ptr_.assign(n_ + 1, 0);
+  parent_.assign(n_, -1);
+  l_nz_.assign(n_, 0);
+  flag_.assign(n_, 0);
+  ldl_symbolic(n_, col_ptr_.data(), row_idx_.data(), l_ptr_.data(), parent_.data(), l_nz_.data(), flag_.data(),
+               nullptr, nullptr);
+  l_row_.assign(l_ptr_[n_], 0);
+  l_val_.assign(l_ptr_[n_], 0.0);
+  d_.assign(n_, 0.0);
+  y_.assign(n_, 0.0);
+  work_.assign(n_, 0.0);
+  pattern_.assign(n_, 0);
+}
+
+void KktSolver::order(const std::vector<int>& col_ptr, const std::vector<int>& row_idx) {
+  perm_.resize(n_);
+  if (n_ == 0) return;
+  // AMD orders the pattern of A + A^T; the upper triangle (sorted, no duplicates) describes it.
+  const int status = amd_order(n_, col_ptr.data(), row_idx.data(), perm_.data(), nullptr, nullptr);
+  if (status != AMD_OK)
+    throw std::runtime_error("refine: AMD could not order the KKT pattern (n = " + std::to_string(n_) +
+                             ", status " + std::to_string(status) + ")");
+}
+
+void KktSolver::permutePattern(const std::vector<int>& col_ptr, const std::vector<int>& row_idx) {
+  // Entry (r, c) of the upper triangle goes to (pinv r, pinv c), stored in the upper triangle again
+  // (counting sort by column, then rows sorted within each column).
   std::vector<int> pinv(n_);
   for (int k = 0; k < n_; ++k) pinv[perm_[k]] = k;
   col_ptr_.assign(n_ + 1, 0);
@@ -79,55 +79,6 @@ void KktSolver::setPattern(int n, const std::vector<int>& col_ptr, const std::ve
     }
   }
   values_.assign(row_idx_.size(), 0.0);
-  analyse();
-}
-
-void KktSolver::analyse() {
-  // Elimination tree (Liu's algorithm with path compression) of the permuted pattern.
-  std::vector<int> parent(n_, -1), ancestor(n_, -1);
-  for (int k = 0; k < n_; ++k) {
-    for (int e = col_ptr_[k]; e < col_ptr_[k + 1]; ++e) {
-      for (int i = row_idx_[e]; i != -1 && i < k;) {
-        const int up = ancestor[i];
-        ancestor[i] = k;
-        if (up == -1) parent[i] = k;
-        i = up;
-      }
-    }
-  }
-  // Row k of L: the columns reached from the entries of A(:, k) walking up the tree towards k.
-  std::vector<int> flag(n_, -1), count(n_, 0);
-  r_ptr_.assign(1, 0);
-  r_col_.clear();
-  for (int k = 0; k < n_; ++k) {
-    flag[k] = k;
-    const std::size_t start = r_col_.size();
-    for (int e = col_ptr_[k]; e < col_ptr_[k + 1]; ++e) {
-      for (int i = row_idx_[e]; flag[i] != k; i = parent[i]) {
-        flag[i] = k;
-        r_col_.push_back(i);
-        ++count[i];
-      }
-    }
-    std::sort(r_col_.begin() + static_cast<std::ptrdiff_t>(start), r_col_.end());
-    r_ptr_.push_back(static_cast<int>(r_col_.size()));
-  }
-  // Columns of L: rows ascending, so that the entries above row k of column j come before L(k, j).
-  l_ptr_.assign(n_ + 1, 0);
-  for (int j = 0; j < n_; ++j) l_ptr_[j + 1] = l_ptr_[j] + count[j];
-  std::vector<int> fill(l_ptr_.begin(), l_ptr_.end() - 1);
-  l_row_.resize(r_col_.size());
-  r_pos_.resize(r_col_.size());
-  for (int k = 0; k < n_; ++k) {
-    for (int t = r_ptr_[k]; t < r_ptr_[k + 1]; ++t) {
-      const int p = fill[r_col_[t]]++;
-      l_row_[p] = k;
-      r_pos_[t] = p;
-    }
-  }
-  l_val_.assign(l_row_.size(), 0.0);
-  d_inv_.assign(n_, 0.0);
-  work_ = Eigen::VectorXd::Zero(n_);
 }
 
 bool KktSolver::factor(const std::vector<double>& values, int* negative) {
@@ -135,29 +86,14 @@ bool KktSolver::factor(const std::vector<double>& values, int* negative) {
     throw std::invalid_argument("refine: KKT factorisation: " + std::to_string(values.size()) + " values for a pattern of " +
                                 std::to_string(target_.size()) + " entries");
   for (std::size_t k = 0; k < values.size(); ++k) values_[target_[k]] = values[k];
-  // Up-looking LDL^T: row k solves L(0:k, 0:k) D l_k = A(0:k, k) along its stored pattern.
-  double* x = work_.data();
-  const int* li = l_row_.data();
-  double* lx = l_val_.data();
+  // ldl_numeric returns the first column with a zero pivot (n when there is none).
+  const int done = ldl_numeric(n_, col_ptr_.data(), row_idx_.data(), values_.data(), l_ptr_.data(), parent_.data(),
+                               l_nz_.data(), l_row_.data(), l_val_.data(), d_.data(), y_.data(), pattern_.data(),
+                               flag_.data(), nullptr, nullptr);
+  if (done < n_) return false;
   int neg = 0;
-  for (int k = 0; k < n_; ++k) {
-    for (int e = col_ptr_[k]; e < col_ptr_[k + 1]; ++e) x[row_idx_[e]] = values_[e];
-    double d = x[k];
-    x[k] = 0.0;
-    for (int t = r_ptr_[k]; t < r_ptr_[k + 1]; ++t) {
-      const int j = r_col_[t], pk = r_pos_[t];
-      const double yj = x[j];
-      x[j] = 0.0;
-      for (int p = l_ptr_[j]; p < pk; ++p) x[li[p]] -= lx[p] * yj;
-      const double l = yj * d_inv_[j];
-      lx[pk] = l;
-      d -= l * yj;
-    }
-    if (!(d != 0.0) || !std::isfinite(d)) {
-      for (int t = r_ptr_[k]; t < r_ptr_[k + 1]; ++t) x[r_col_[t]] = 0.0;
-      return false;
-    }
-    d_inv_[k] = 1.0 / d;
+  for (const double d : d_) {
+    if (!std::isfinite(d)) return false;
     if (d < 0.0) ++neg;
   }
   *negative = neg;
@@ -169,20 +105,13 @@ void KktSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
     throw std::invalid_argument("refine: KKT solve: right-hand side of size " + std::to_string(b.size()) +
                                 ", matrix of size " + std::to_string(n_));
   double* y = work_.data();
-  for (int k = 0; k < n_; ++k) y[k] = b[perm_[k]];
-  for (int j = 0; j < n_; ++j) {  // L y = P b
-    const double yj = y[j];
-    for (int p = l_ptr_[j]; p < l_ptr_[j + 1]; ++p) y[l_row_[p]] -= l_val_[p] * yj;
-  }
-  for (int j = 0; j < n_; ++j) y[j] *= d_inv_[j];
-  for (int j = n_ - 1; j >= 0; --j) {  // L^T z = D^-1 y
-    double s = y[j];
-    for (int p = l_ptr_[j]; p < l_ptr_[j + 1]; ++p) s -= l_val_[p] * y[l_row_[p]];
-    y[j] = s;
-  }
+  // y = P b (ldl_perm only reads b; its C interface is not const-qualified).
+  ldl_perm(n_, y, const_cast<double*>(b.data()), perm_.data());
+  ldl_lsolve(n_, y, l_ptr_.data(), l_row_.data(), l_val_.data());
+  ldl_dsolve(n_, y, d_.data());
+  ldl_ltsolve(n_, y, l_ptr_.data(), l_row_.data(), l_val_.data());
   x.resize(n_);
-  for (int k = 0; k < n_; ++k) x[perm_[k]] = y[k];
-  work_.setZero();
+  ldl_permt(n_, x.data(), y, perm_.data());
 }
 
 }  // namespace g2t::refine::detail

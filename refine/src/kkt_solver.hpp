@@ -1,53 +1,47 @@
 #pragma once
 /// @file kkt_solver.hpp
-/// Sparse symmetric (quasi-definite) KKT factorisation LDL^T without pivoting, on a pattern analysed
-/// once: CHOLMOD's AMD order, then the elimination tree and the pattern of every row of L
-/// in that order. A factorisation only scatters the values and runs the numeric up-looking LDL^T along
-/// the stored row patterns (no per-call symbolic work); it reports the inertia (the number of negative
-/// pivots of D, which by Sylvester's law equals the number of negative eigenvalues).
-/// One instance owns one cholmod_common (used by the analysis only): no global state, one solver per thread.
+/// Sparse symmetric (quasi-definite) KKT factorisation LDL^T without pivoting, by SuiteSparse: the pattern
+/// is analysed once (AMD's fill-reducing order, the pattern permuted into it, LDL's symbolic analysis:
+/// elimination tree and column counts of L); a factorisation only scatters the values and runs LDL's
+/// numeric factorisation, and reports the inertia (the number of negative pivots of D, which by
+/// Sylvester's law equals the number of negative eigenvalues). No global state: one solver per thread.
 
 #include <Eigen/Core>
 #include <vector>
-
-struct cholmod_common_struct;
 
 namespace g2t::refine::detail {
 
 class KktSolver {
  public:
-  KktSolver();
-  ~KktSolver();
+  KktSolver() = default;
   KktSolver(const KktSolver&) = delete;
   KktSolver& operator=(const KktSolver&) = delete;
 
   /// Sets the pattern (upper triangle, compressed columns, sorted rows) of
   /// an n x n matrix and analyses it. The arrays are copied. Throws std::invalid_argument on a malformed
-  /// pattern, std::runtime_error when CHOLMOD cannot order it.
+  /// pattern, std::runtime_error when AMD cannot order it.
   void setPattern(int n, const std::vector<int>& col_ptr, const std::vector<int>& row_idx);
   /// Factorises the matrix with these values (same order as row_idx). Returns false on a zero or
   /// non-finite pivot; else `negative` = number of negative pivots. Throws std::invalid_argument when
   /// the number of values is not the pattern's.
   bool factor(const std::vector<double>& values, int* negative);
-  /// Solves with the last factorisation, which must have succeeded: x = K^-1 b. Throws
+  /// Solves with the last factorisation, which must have succeeded: x = K^-1 b (x may be b). Throws
   /// std::invalid_argument when b's size is not n.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x);
 
  private:
-  void analyse();
+  void order(const std::vector<int>& col_ptr, const std::vector<int>& row_idx);
+  void permutePattern(const std::vector<int>& col_ptr, const std::vector<int>& row_idx);
 
-  cholmod_common_struct* common_ = nullptr;
   int n_ = 0;
   std::vector<int> perm_;              ///< fill-reducing order: row k of the permuted matrix is row perm_[k]
   std::vector<int> col_ptr_, row_idx_;  ///< permuted pattern (upper triangle)
   std::vector<int> target_;            ///< where each given entry lands in the permuted pattern
   std::vector<double> values_;
-  // L (unit lower, by columns, rows ascending) and D^-1 of the permuted matrix.
-  std::vector<int> l_ptr_, l_row_;
-  std::vector<double> l_val_, d_inv_;
-  // Pattern of row k of L (columns ascending) and where each of its entries sits in l_row_ / l_val_.
-  std::vector<int> r_ptr_, r_col_, r_pos_;
-  Eigen::VectorXd work_;
+  // LDL's arrays for the permuted matrix: symbolic (Lp, Parent, Lnz), L and D, workspace (Y, Pattern, Flag).
+  std::vector<int> l_ptr_, parent_, l_nz_, l_row_, pattern_, flag_;
+  std::vector<double> l_val_, d_, y_;
+  std::vector<double> work_;  ///< the solve's permuted right-hand side
 };
 
 }  // namespace g2t::refine::detail

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the build tree into a temporary prefix, builds tests/install/consumer against it with
 # find_package(g2t COMPONENTS io refine), checks that the runtime-only consumer links no factory, io or
-# refine dependency (Ipopt, TBB, yaml-cpp, CHOLMOD), that only the public headers are installed, and runs
+# refine dependency (Ipopt, TBB, yaml-cpp, SuiteSparse), that only the public headers are installed, and runs
 # the consumers on the tests' synthetic library: a scenario with an offset 0.1 m ROS map (written here) must give the status, cost
 # and primitive count that the build tree's lattice-plan prints for it, and two threads sharing one
 # context must both find the same plan; the refine consumer, from an off-lattice start to an off-grid
@@ -15,7 +15,7 @@ fail() { echo "check_install: $*" >&2; exit 1; }
 cmake --install "$build_dir" --prefix "$work/prefix" > /dev/null
 cmake -S "$src_dir/tests/install/consumer" -B "$work/build" -DCMAKE_PREFIX_PATH="$work/prefix" > /dev/null
 cmake --build "$work/build" > /dev/null
-if ldd "$work/build/consumer" | grep -Ei 'ipopt|tbb|yaml|mumps|cholmod'; then fail "the runtime pulled in a factory, io or refine dependency"; fi
+if ldd "$work/build/consumer" | grep -Ei 'ipopt|tbb|yaml|mumps|libldl|libamd\.|suitesparse'; then fail "the runtime pulled in a factory, io or refine dependency"; fi
 grep -Eiq 'ipopt|tbb|yaml' "$work/prefix/lib/cmake/g2t/g2tTargets.cmake" && fail "exported runtime targets mention factory or io dependencies"
 # The installed runtime headers are the public API only.
 installed="$(cd "$work/prefix/include/g2t/runtime" && ls | sort | xargs)"

@@ -1,8 +1,9 @@
-// The KKT factorisation (LDL^T on a stored symbolic analysis) against dense linear algebra: solutions
+// The KKT factorisation (SuiteSparse LDL on a stored symbolic analysis) against dense linear algebra: solutions
 // against a dense LU, the reported inertia against a dense eigen-decomposition, failures and bad input.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -38,7 +39,7 @@ Upper upperOf(const MatrixXd& K) {
 /// transcription's KKT matrix: chains of coupled variables and constraints on a few of them. The dual
 /// regularisation is 1e-4, not the solver's 1e-9: without pivoting, a constraint row ordered before its
 /// variables has the pivot -dc, and the element growth makes the error of the solve ~ eps / dc (1e-7 at
-/// 1e-9 here, with CHOLMOD's LDL^T as well), which the interior point's iterative refinement removes.
+/// 1e-9 here, with every LDL^T without pivoting), which the interior point's iterative refinement removes.
 MatrixXd kktMatrix(int n, int m, double shift, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
@@ -111,6 +112,19 @@ TEST(RefineKktSolver, AZeroPivotFailsTheFactorisation) {
   KktSolver s;
   s.setPattern(13, u.col_ptr, u.row_idx);
   int negative = -1;
+  EXPECT_FALSE(s.factor(u.values, &negative));
+}
+
+TEST(RefineKktSolver, ANonFinitePivotFailsTheFactorisation) {
+  const MatrixXd K = kktMatrix(10, 3, 0.0, 5);
+  Upper u = upperOf(K);
+  KktSolver s;
+  s.setPattern(13, u.col_ptr, u.row_idx);
+  int negative = -1;
+  ASSERT_TRUE(s.factor(u.values, &negative));
+  u.values[u.col_ptr[6] + 1] = std::numeric_limits<double>::quiet_NaN();  // an entry of column 6
+  EXPECT_FALSE(s.factor(u.values, &negative));
+  u.values[u.col_ptr[6] + 1] = std::numeric_limits<double>::infinity();
   EXPECT_FALSE(s.factor(u.values, &negative));
 }
 

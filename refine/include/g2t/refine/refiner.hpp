@@ -5,7 +5,7 @@
 /// driving directions. The OCP (dynamics of eq. 1 with alpha' = omega, omega' = u; the bounds of eq. 4;
 /// omega = 0 at switches and at the goal; corridor constraints keeping every body in obstacle-free boxes)
 /// is transcribed by Hermite-Simpson collocation and solved by a sparse primal-dual interior-point method
-/// whose KKT systems are factored by LDL^T on SuiteSparse CHOLMOD's AMD order. Theory and parameters:
+/// whose KKT systems are factored by SuiteSparse LDL (LDL^T on SuiteSparse AMD's order). Theory and parameters:
 /// refine/README.md.
 ///
 /// A refined path is returned only if it converged, re-simulates (RK4 of its own controls from the
@@ -14,7 +14,7 @@
 /// travel. Otherwise the status is kFailed with the reason, and the caller keeps the lattice plan.
 ///
 /// Units: m, rad, world frame of the map; "time" is truck travel (m). Thread safety: a Refiner is a
-/// workspace (solver buffers, CHOLMOD state); use one per thread. The Library must outlive it.
+/// workspace (solver and factorisation buffers); use one per thread. The Library must outlive it.
 
 #include <array>
 #include <memory>

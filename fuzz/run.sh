@@ -30,7 +30,7 @@ bash fuzz/seed.sh "$dir/seeds" "$seed_lib"
 # HDF5 itself mallocs whatever size a damaged header states (seen: 1 TB in H5C_protect) and handles the
 # failure; ASan would abort instead of returning NULL, so NULL is allowed (our code turns it into an error).
 export ASAN_OPTIONS=${ASAN_OPTIONS:-allocator_may_return_null=1}
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/fuzz/lsan.supp}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/cmake/lsan_libhdf5.supp}
 status=0
 for t in "${targets[@]}"; do
   exe=$dir/fuzz/fuzz_$t

@@ -5,6 +5,12 @@ include(GoogleTest)
 # g2t_add_test(NAME SOURCES a.cpp b.cpp LIBS lib1 lib2 [FIXTURES fixture...])
 # FIXTURES: ctest fixtures every test of the executable requires (FIXTURES_REQUIRED), e.g. a library built
 # once by a setup test, so that `ctest -R` subsets and `ctest -j` still run the setup first.
+# Under ASan, LeakSanitizer ignores the blocks libhdf5 itself leaks on damaged files (cmake/lsan_libhdf5.supp).
+set(G2T_TEST_PROPERTIES TIMEOUT 600)
+if(G2T_SANITIZE)
+  list(APPEND G2T_TEST_PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/cmake/lsan_libhdf5.supp")
+endif()
+
 function(g2t_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;FIXTURES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -13,9 +19,9 @@ function(g2t_add_test name)
     G2T_SOURCE_DIR="${PROJECT_SOURCE_DIR}" G2T_BINARY_DIR="${PROJECT_BINARY_DIR}")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)  # temp_dir.hpp
   if(T_FIXTURES)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED "${T_FIXTURES}")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${G2T_TEST_PROPERTIES} FIXTURES_REQUIRED "${T_FIXTURES}")
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${G2T_TEST_PROPERTIES})
   endif()
 endfunction()
 

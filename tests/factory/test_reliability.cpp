@@ -385,15 +385,20 @@ TEST(Faults, KilledSweepResumesToTheSameLibraries) {
   const fs::path ref = scratch("kill_sweep_ref");
   ASSERT_EQ(run(kExe + " sweep " + sweep + " -o " + ref.string() + " -j 2").rc, 3);  // point 3 fails by design
   // Killed at events of the run (no wall clock): as the first library's temporary is created, as the
-  // second one's is (the first complete), and as the index is written (every library complete).
+  // second one's is (the first complete), and as the index is written (every library complete). After the
+  // index only index.json and the exit remain, so that kill may come too late (seen in a loaded CI run): it
+  // need not find the sweep running, and the rerun must give the same libraries either way.
   struct Moment {
     const char* marker;
     int nth;
+    bool work_remains;  // solves are still to come after the event: the kill must find the sweep running
   };
-  int killed = 0;
-  for (const Moment& m : {Moment{".h5.tmp.", 1}, Moment{".h5.tmp.", 2}, Moment{"index.csv", 1}}) {
+  for (const Moment& m : {Moment{".h5.tmp.", 1, true}, Moment{".h5.tmp.", 2, true}, Moment{"index.csv", 1, false}}) {
     const fs::path d = scratch("kill_sweep");
-    killed += killOnEvent({kExe, "sweep", sweep, "-o", d.string(), "-j", "2"}, "", d, m.marker, m.nth);
+    const bool k = killOnEvent({kExe, "sweep", sweep, "-o", d.string(), "-j", "2"}, "", d, m.marker, m.nth);
+    if (m.work_remains) {
+      EXPECT_TRUE(k) << "the sweep ended before the kill at file #" << m.nth << " named *" << m.marker << "*";
+    }
     for (const auto& n : names(d)) {  // only complete libraries (verified) or temporaries
       if (n.find(".tmp.") != std::string::npos) continue;
       if (n.size() > 3 && n.substr(n.size() - 3) == ".h5") {
@@ -408,7 +413,6 @@ TEST(Faults, KilledSweepResumesToTheSameLibraries) {
       }
     }
   }
-  EXPECT_EQ(killed, 3);  // every event happens before the sweep ends
 }
 
 }  // namespace

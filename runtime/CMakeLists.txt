@@ -16,6 +16,7 @@ add_library(g2t_runtime
   src/axle_clearance.cpp
   src/heading_obstacle_bound.cpp
   src/staged_search.cpp
+  src/backward_reach.cpp
   src/informed_heuristic.cpp
   src/lateral_bound.cpp
   src/stored_bounds.cpp

@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "deadline.hpp"
+#include "backward_reach.hpp"
 
 namespace g2t::runtime::detail {
 
@@ -36,6 +37,13 @@ SearchResult stagedSearch(AStarSearch& search, InformedHeuristic& heuristic, con
   const auto t0 = std::chrono::steady_clock::now();
   const double left_s = time_budget_s - a.stats.time_s;
   const auto deadline = deadlineAfter(t0, left_s);
+  if (o.backward_reach_states > 0 &&
+      backwardReach(*heuristic.bounds().primitiveSet(), checker, start, goal, o.backward_reach_states, deadline) ==
+          BackwardReach::kSealed) {
+    a.status = PlanStatus::kNoPath;  // the goal's backward-reachable set ran out without the start
+    a.stats.time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return a;
+  }
   heuristic.prepareHeadingBound(checker, start, goal, deadline);
   const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   SearchLimits second = limits;

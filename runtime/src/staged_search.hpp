@@ -2,7 +2,9 @@
 /// @file staged_search.hpp
 /// (internal) The planner's search in two stages (issue 15): where the heading-aware obstacle bound fits
 /// the map (InformedHeuristic::headingBoundFits), A* with the heuristic as prepared; if it expands
-/// InformedHeuristicOptions::heading_obstacle_after states without finishing, the bound
+/// InformedHeuristicOptions::heading_obstacle_after states without finishing, first the goal's
+/// backward-reachable set is searched (backward_reach.hpp, at most backward_reach_states states): if it
+/// runs out without the start, the result is kNoPath (the first stage's stats); otherwise the bound
 /// (heading_obstacle_bound.hpp) is built for this (start, goal) and A* starts again with it. Elsewhere one
 /// plain A*.
 /// Both stages are optimal A* with admissible bounds, so the result is the one-stage result; the stats

@@ -3,6 +3,8 @@
 // g, the bound built for g (guided towards one start, with a full and a tiny node budget) never exceeds
 // the Dijkstra cost from s to g (also for s reached by a forward / backward motion), and is +infinity only where Dijkstra finds no way. The planner with the
 // bound forced on from the first expansion (heading_obstacle_after = 1) is covered by test_yard_bounds.
+// Also the staged search's other no_path proof, the goal's backward-reachable set (backward_reach.hpp),
+// against the same Dijkstra.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -11,6 +13,7 @@
 #include <random>
 
 #include "axle_clearance.hpp"
+#include "backward_reach.hpp"
 #include "g2t/runtime/collision_checker.hpp"
 #include "g2t/runtime/planner.hpp"
 #include "g2t/runtime/planner_access.hpp"
@@ -204,4 +207,93 @@ TEST(YardHeadingBound, RefusesMapWhoseCellsDoNotDivideTheLattice) {
   // The same map at 0.25 m cells is taken.
   const OccupancyGrid aligned(144, 72, 0.25, 0.0, 0.0, std::vector<uint8_t>(144 * 72, 0));
   EXPECT_TRUE(bound.compute(aligned, start, goal, 1000));
+}
+
+namespace {
+
+// backwardReach against the forward Dijkstra from three sources to six goals: with a budget above the
+// region's states it says kReached exactly where Dijkstra reaches the goal and kSealed elsewhere; with a
+// tiny budget it never claims kSealed for a reachable goal. Returns the numbers of reached and sealed pairs.
+std::pair<int, int> checkBackwardReach(const OccupancyGrid& grid, unsigned seed, Region from, Region to) {
+  PlannerOptions o;
+  o.limits.max_time_s = 1e9;
+  Planner planner(library(), o);
+  const CollisionChecker& checker = internal::Access::checkerFor(planner, grid);
+  const PrimitiveSet& set = internal::Access::primitives(planner);
+  const auto free = [&](const LatticeState& s, uint32_t m) { return checker.motionFree(s, m); };
+  const auto never = std::chrono::steady_clock::time_point::max();
+  std::mt19937 rng(seed);
+  int sealed = 0, reached = 0;
+  for (int si = 0; si < 3; ++si) {
+    const LatticeState source = freeState(rng, checker, from.x0, from.x1, from.y0, from.y1);
+    const auto dist = synth::dijkstraAll(set, source, free, 100000);
+    for (int gi = 0; gi < 6; ++gi) {
+      const LatticeState goal = freeState(rng, checker, to.x0, to.x1, to.y0, to.y1);
+      const bool reachable = dist.count({goal.x, goal.y, goal.heading, goal.alpha}) != 0 || source == goal;
+      std::size_t found = 0;
+      const detail::BackwardReach full = detail::backwardReach(set, checker, source, goal, 10'000'000, never, &found);
+      EXPECT_EQ(full, reachable ? detail::BackwardReach::kReached : detail::BackwardReach::kSealed)
+          << "seed " << seed << " source " << si << " goal " << gi << " (" << found << " states)";
+      if (full == detail::BackwardReach::kSealed) ++sealed;
+      if (full == detail::BackwardReach::kReached) ++reached;
+      const detail::BackwardReach tiny = detail::backwardReach(set, checker, source, goal, 3, never);
+      if (reachable) {
+        EXPECT_NE(tiny, detail::BackwardReach::kSealed) << "seed " << seed << " goal " << gi;
+      }
+    }
+  }
+  return {reached, sealed};
+}
+
+}  // namespace
+
+TEST(YardBackwardReach, AgreesWithDijkstraInCorridor) {
+  const auto [reached, sealed] = checkBackwardReach(corridor(), 7, {2, 16, 1, 23}, {2, 70, 1, 23});
+  EXPECT_GT(reached, 5);
+  EXPECT_EQ(reached + sealed, 18);
+}
+
+TEST(YardBackwardReach, SealsTheGoalRoomBehindTheTightCorner) {
+  EXPECT_EQ(checkBackwardReach(cornerRooms(), 5, {2, 26, 2, 38}, {46, 58, 30, 38}), std::make_pair(0, 18));
+}
+
+TEST(YardBackwardReach, PlannerDecidesSealedGoalAfterTheFirstStage) {
+  // A sealed corridor goal that the search without the check rejects only after more than the first
+  // stage's expansions (with the heading-aware bound and without); with the check, budget above the goal's
+  // backward-reachable set, the staged search decides no_path at the trigger.
+  const OccupancyGrid grid = corridor();
+  PlannerOptions o;
+  o.limits.max_time_s = 1e9;
+  o.informed.heading_obstacle_after = 50;
+  o.informed.backward_reach_states = 1'000'000;
+  PlannerOptions off = o;
+  off.informed.backward_reach_states = 0;
+  off.informed.heading_obstacle_nodes = 0;
+  PlannerOptions bound_only = o;
+  bound_only.informed.backward_reach_states = 0;
+  Planner planner(library(), o), plain(library(), off), with_bound(library(), bound_only);
+  const CollisionChecker& checker = internal::Access::checkerFor(planner, grid);
+  const PrimitiveSet& set = internal::Access::primitives(planner);
+  std::mt19937 rng(7);
+  int decided = 0;
+  for (int tried = 0; tried < 200 && decided == 0; ++tried) {
+    const LatticeState start = freeState(rng, checker, 2, 16, 1, 23), goal = freeState(rng, checker, 2, 70, 1, 23);
+    if (detail::backwardReach(set, checker, start, goal, 1'000'000, std::chrono::steady_clock::time_point::max()) !=
+        detail::BackwardReach::kSealed) {
+      continue;
+    }
+    const PlanResult p = plain.plan(grid, start, goal);
+    ASSERT_EQ(p.status, PlanStatus::kNoPath);
+    const PlanResult b = with_bound.plan(grid, start, goal);
+    ASSERT_EQ(b.status, PlanStatus::kNoPath);
+    // Decided without a long search, or by the heading-aware bound: not this check's case.
+    if (p.stats.expanded <= o.informed.heading_obstacle_after || b.stats.expanded <= o.informed.heading_obstacle_after) {
+      continue;
+    }
+    const PlanResult r = planner.plan(grid, start, goal);
+    EXPECT_EQ(r.status, PlanStatus::kNoPath);
+    EXPECT_EQ(r.stats.expanded, o.informed.heading_obstacle_after);
+    ++decided;
+  }
+  EXPECT_EQ(decided, 1) << "no sealed goal needed a search to be rejected";
 }

@@ -112,6 +112,13 @@ struct InformedHeuristicOptions {
   /// (there it does not finish within seconds; bench/README.md).
   std::size_t heading_obstacle_nodes = 400'000;
   std::size_t heading_obstacle_after = 4'000;
+  /// Where the heading-aware bound is built, before building it: the goal's backward-reachable set on the
+  /// real lattice (runtime/src/backward_reach.hpp), at most this many states, one collision check per
+  /// motion into each; if it runs out without the start, no_path. 0 turns it off. Trade-off: a goal in a
+  /// pocket the rig cannot leave is decided at once (corridor_12174127269486172579: 6 states, where the
+  /// forward search needed 64.6 k expansions), every other search past the trigger pays the budget
+  /// (1000 states: ~115 k collision checks, bench/README.md).
+  std::size_t backward_reach_states = 1'000;
 };
 
 /// What a PlanningContext is built with (all per library).

@@ -8,9 +8,13 @@
 //      distance to the goal, how many heuristic evaluations the search made there and which bound was the
 //      largest (the one that held those states' f) - where the search spends its effort and which bound
 //      is weak there.
-// Usage: yard_diagnose NAME [--library F] [--max-exp N] [--heading-nodes N]
+// --backward N: also the goal's backward-reachable set on the real lattice (runtime/src/backward_reach.hpp)
+// up to N states: sealed (a no_path proof), reached (the start is in it) or budget, states and CPU time.
+// Usage: yard_diagnose NAME [--library F] [--max-exp N] [--heading-nodes N] [--backward N]
 // Exit status: 0 done (whatever the plan's status), 2 bad arguments or input.
 #include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,6 +28,7 @@
 #include "g2t/runtime/lookup_heuristic.hpp"
 #include "g2t/runtime/planner.hpp"
 #include "g2t/runtime/planner_access.hpp"
+#include "backward_reach.hpp"
 #include "heading_obstacle_bound.hpp"
 #include "yard_generator.hpp"
 
@@ -35,7 +40,7 @@ namespace {
 
 [[noreturn]] void usage(const std::string& msg) {
   std::cerr << "yard_diagnose: " << msg << "\n"
-            << "usage: yard_diagnose NAME [--library F] [--max-exp N] [--heading-nodes N]\n"
+            << "usage: yard_diagnose NAME [--library F] [--max-exp N] [--heading-nodes N] [--backward N]\n"
                "  NAME: <class>_<seed> as bench_yards prints it, e.g. rect10_123456\n";
   std::exit(2);
 }
@@ -102,6 +107,7 @@ int main(int argc, char** argv) {
   const std::string name = argv[1];
   std::string library = "/work/libs/paper.h5";
   if (const char* e = std::getenv("G2T_LIBRARY"); e && *e) library = e;
+  double backward = 0;
   double max_exp = 200000, heading_nodes = static_cast<double>(runtime::InformedHeuristicOptions{}.heading_obstacle_nodes);
   for (int i = 2; i < argc; ++i) {
     const std::string f = argv[i];
@@ -111,6 +117,7 @@ int main(int argc, char** argv) {
     const double d = std::strtod(v.c_str(), &end);
     if (f == "--library") library = v;
     else if (f == "--max-exp" && !v.empty() && !*end && d >= 1 && d == std::floor(d) && d <= 1e12) max_exp = d;
+    else if (f == "--backward" && !v.empty() && !*end && d >= 1 && d == std::floor(d) && d <= 1e12) backward = d;
     else if (f == "--heading-nodes" && !v.empty() && !*end && d >= 0 && d == std::floor(d) && d <= 1e12) heading_nodes = d;
     else usage("bad argument " + f + " " + v + " (--library a file; --max-exp an integer >= 1, --heading-nodes >= 0)");
   }
@@ -153,6 +160,16 @@ int main(int argc, char** argv) {
 
   const auto& h = dynamic_cast<const InformedHeuristic&>(runtime::internal::Access::heuristic(planner));
   const runtime::CollisionChecker& checker = runtime::internal::Access::checkerFor(planner, y.grid);
+  if (backward > 0) {
+    const std::clock_t c0 = std::clock();
+    std::size_t found = 0;
+    const runtime::detail::BackwardReach br = runtime::detail::backwardReach(
+        runtime::internal::Access::primitives(planner), checker, start, goal, static_cast<std::size_t>(backward),
+        std::chrono::steady_clock::time_point::max(), &found);
+    const char* names[] = {"sealed", "reached", "budget"};
+    std::printf("backward reach (at most %.0f states): %s, %zu states, %.1f ms cpu\n", backward,
+                names[static_cast<int>(br)], found, 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC);
+  }
   std::unique_ptr<runtime::LookupTableHeuristic> table;
   if (lib.heuristic) table = std::make_unique<runtime::LookupTableHeuristic>(lib);
   const Probe probe{&h, table.get(), h.bounds().goalArrival(checker, goal)};

@@ -23,6 +23,16 @@ SearchResult stagedSearch(AStarSearch& search, InformedHeuristic& heuristic, con
                           const LatticeState& start, const LatticeState& goal, double time_budget_s) {
   const InformedHeuristicOptions& o = heuristic.bounds().options();
   const SearchLimits limits = search.limits();
+  if (o.backward_reach_first > 0 && heuristic.bounds().primitiveSet()) {
+    const auto t0 = std::chrono::steady_clock::now();
+    if (backwardReach(*heuristic.bounds().primitiveSet(), checker, start, goal, o.backward_reach_first,
+                      deadlineAfter(t0, time_budget_s)) == BackwardReach::kSealed) {
+      SearchResult r;
+      r.status = PlanStatus::kNoPath;  // the goal's backward-reachable set ran out without the start
+      r.stats.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return r;
+    }
+  }
   if (o.heading_obstacle_after == 0 || o.heading_obstacle_after >= limits.max_expansions ||
       !heuristic.headingBoundFits(checker)) {
     return search.search(checker, start, goal, time_budget_s);

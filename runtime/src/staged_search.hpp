@@ -1,6 +1,8 @@
 #pragma once
 /// @file staged_search.hpp
-/// (internal) The planner's search in two stages (issue 15): where the heading-aware obstacle bound fits
+/// (internal) The planner's search (issue 15). First, on every map, the goal's backward-reachable set
+/// (backward_reach.hpp, at most InformedHeuristicOptions::backward_reach_first states): if it runs out
+/// without the start, kNoPath with no expansions. Then in two stages: where the heading-aware obstacle bound fits
 /// the map (InformedHeuristic::headingBoundFits), A* with the heuristic as prepared; if it expands
 /// InformedHeuristicOptions::heading_obstacle_after states without finishing, first the goal's
 /// backward-reachable set is searched (backward_reach.hpp, at most backward_reach_states states): if it

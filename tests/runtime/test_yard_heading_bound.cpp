@@ -266,6 +266,7 @@ TEST(YardBackwardReach, PlannerDecidesSealedGoalAfterTheFirstStage) {
   o.limits.max_time_s = 1e9;
   o.informed.heading_obstacle_after = 50;
   o.informed.backward_reach_states = 1'000'000;
+  o.informed.backward_reach_first = 0;  // the check before the search: PlannerDecidesSealedGoalAtOnce
   PlannerOptions off = o;
   off.informed.backward_reach_states = 0;
   off.informed.heading_obstacle_nodes = 0;
@@ -296,4 +297,35 @@ TEST(YardBackwardReach, PlannerDecidesSealedGoalAfterTheFirstStage) {
     ++decided;
   }
   EXPECT_EQ(decided, 1) << "no sealed goal needed a search to be rejected";
+}
+
+TEST(YardBackwardReach, PlannerDecidesSealedGoalAtOnce) {
+  // The default planner checks the goal's backward-reachable set before searching: every sealed corridor
+  // pair whose set fits backward_reach_first is no_path with no expansion; the same pairs without the
+  // checks (and without the heading-aware bound) are no_path too, after a search.
+  const OccupancyGrid grid = corridor();
+  PlannerOptions o;
+  o.limits.max_time_s = 1e9;
+  PlannerOptions off = o;
+  off.informed.backward_reach_first = 0;
+  off.informed.backward_reach_states = 0;
+  off.informed.heading_obstacle_nodes = 0;
+  Planner planner(library(), o), plain(library(), off);
+  const CollisionChecker& checker = internal::Access::checkerFor(planner, grid);
+  const PrimitiveSet& set = internal::Access::primitives(planner);
+  std::mt19937 rng(7);
+  int at_once = 0;
+  for (int tried = 0; tried < 60; ++tried) {
+    const LatticeState start = freeState(rng, checker, 2, 16, 1, 23), goal = freeState(rng, checker, 2, 70, 1, 23);
+    std::size_t found = 0;
+    const detail::BackwardReach br = detail::backwardReach(set, checker, start, goal, o.informed.backward_reach_first,
+                                                           std::chrono::steady_clock::time_point::max(), &found);
+    const PlanResult r = planner.plan(grid, start, goal), p = plain.plan(grid, start, goal);
+    EXPECT_EQ(r.status, p.status) << "pair " << tried;
+    if (br != detail::BackwardReach::kSealed) continue;
+    EXPECT_EQ(r.status, PlanStatus::kNoPath);
+    EXPECT_EQ(r.stats.expanded, 0u);
+    if (p.stats.expanded > 0) ++at_once;
+  }
+  EXPECT_GT(at_once, 0) << "no sealed pair needed a search without the check";
 }

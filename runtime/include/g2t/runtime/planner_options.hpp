@@ -119,6 +119,11 @@ struct InformedHeuristicOptions {
   /// forward search needed 64.6 k expansions), every other search past the trigger pays the budget
   /// (1000 states: ~115 k collision checks, bench/README.md).
   std::size_t backward_reach_states = 1'000;
+  /// The same check before any search, on every map, with this budget (0: off): a goal in a small pocket
+  /// (rect20_4082648676019948853: 8 states, undecided by the search at 200 k expansions) is decided with
+  /// no expansion. The budget counts states found, each collected state costs ~115 collision checks once
+  /// taken up, so 256 cost about 0.1 ms of CPU per plan (bench/README.md, session 8).
+  std::size_t backward_reach_first = 256;
 };
 
 /// What a PlanningContext is built with (all per library).

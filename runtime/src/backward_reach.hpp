@@ -22,7 +22,8 @@ enum class BackwardReach {
   kBudget,   ///< stopped after max_states found states or at the deadline: undecided
 };
 
-/// The goal's backward-reachable set on `checker`'s map, at most `max_states` states (>= 1).
+/// The goal's backward-reachable set on `checker`'s map, at most `max_states` states (>= 1). Start and goal
+/// must be free (CollisionChecker::stateFree): a goal in collision is reported kSealed, not invalid.
 BackwardReach backwardReach(const PrimitiveSet& set, const CollisionChecker& checker, const LatticeState& start,
                             const LatticeState& goal, std::size_t max_states,
                             std::chrono::steady_clock::time_point deadline, std::size_t* found = nullptr);

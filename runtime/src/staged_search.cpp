@@ -23,9 +23,16 @@ SearchResult stagedSearch(AStarSearch& search, InformedHeuristic& heuristic, con
                           const LatticeState& start, const LatticeState& goal, double time_budget_s) {
   const InformedHeuristicOptions& o = heuristic.bounds().options();
   const SearchLimits limits = search.limits();
-  if (o.backward_reach_first > 0 && heuristic.bounds().primitiveSet()) {
+  // Only for a valid start and goal: the search itself throws for states outside the lattice and reports
+  // kInvalidStart / kInvalidGoal.
+  const PrimitiveSet* set = heuristic.bounds().primitiveSet();
+  const auto valid = [&](const LatticeState& s) {
+    return s.heading >= 0 && s.heading < set->headingCount() && s.alpha >= 0 && s.alpha < set->alphaCount() &&
+           checker.stateFree(s);
+  };
+  if (o.backward_reach_first > 0 && set && valid(start) && valid(goal)) {
     const auto t0 = std::chrono::steady_clock::now();
-    if (backwardReach(*heuristic.bounds().primitiveSet(), checker, start, goal, o.backward_reach_first,
+    if (backwardReach(*set, checker, start, goal, o.backward_reach_first,
                       deadlineAfter(t0, time_budget_s)) == BackwardReach::kSealed) {
       SearchResult r;
       r.status = PlanStatus::kNoPath;  // the goal's backward-reachable set ran out without the start

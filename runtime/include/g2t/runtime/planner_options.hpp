@@ -116,14 +116,14 @@ struct InformedHeuristicOptions {
   /// real lattice (runtime/src/backward_reach.hpp), at most this many states, one collision check per
   /// motion into each; if it runs out without the start, no_path. 0 turns it off. Trade-off: a goal in a
   /// pocket the rig cannot leave is decided at once (corridor_12174127269486172579: 6 states, where the
-  /// forward search needed 64.6 k expansions), every other search past the trigger pays the budget
-  /// (1000 states: ~115 k collision checks, bench/README.md).
+  /// forward search needed 64.6 k expansions), every other search past the trigger pays the budget (it
+  /// counts states found; each costs ~115 collision checks when taken up, a few ms in all; runtime/README.md).
   std::size_t backward_reach_states = 1'000;
   /// The same check before any search, on every map, with this budget (0: off): a goal in a small pocket
   /// (rect20_4082648676019948853: 8 states, undecided by the search at 200 k expansions) is decided with
-  /// no expansion. The budget counts states found, each collected state costs ~115 collision checks once
-  /// taken up, so 256 cost about 0.1 ms of CPU per plan (bench/README.md, session 8).
-  std::size_t backward_reach_first = 256;
+  /// no expansion. The budget counts states found (each costs ~115 collision checks when taken up, and in
+  /// open space yields ~100 new ones): a few hundred checks per plan (bench/README.md, session 8).
+  std::size_t backward_reach_first = 64;
 };
 
 /// What a PlanningContext is built with (all per library).

@@ -10,6 +10,10 @@ namespace g2t::runtime::detail {
 BackwardReach backwardReach(const PrimitiveSet& set, const CollisionChecker& checker, const LatticeState& start,
                             const LatticeState& goal, std::size_t max_states,
                             std::chrono::steady_clock::time_point deadline, std::size_t* found) {
+  if (start == goal) {
+    if (found) *found = 1;
+    return BackwardReach::kReached;
+  }
   const int alphas = set.alphaCount();
   const std::vector<Motion>& motions = set.motions();
   // Motions by end class, with their start (heading, alpha).

@@ -5,7 +5,7 @@
 /// start when CollisionChecker::motionFree accepts it - the same edge test the A* search applies. If that
 /// set is exhausted without containing the start, no plan exists (every plan's states are in it). Cost: per
 /// found state one collision check per motion into its (heading, alpha) (~115 for the paper library).
-/// Not thread-safe with respect to the checker's caller (read-only use of both arguments).
+/// Reads `set` and `checker` only: calls may run concurrently while neither changes.
 
 #include <chrono>
 #include <cstddef>
@@ -24,6 +24,7 @@ enum class BackwardReach {
 
 /// The goal's backward-reachable set on `checker`'s map, at most `max_states` states (>= 1). Start and goal
 /// must be free (CollisionChecker::stateFree): a goal in collision is reported kSealed, not invalid.
+/// start == goal is kReached.
 BackwardReach backwardReach(const PrimitiveSet& set, const CollisionChecker& checker, const LatticeState& start,
                             const LatticeState& goal, std::size_t max_states,
                             std::chrono::steady_clock::time_point deadline, std::size_t* found = nullptr);

@@ -240,6 +240,8 @@ std::pair<int, int> checkBackwardReach(const OccupancyGrid& grid, unsigned seed,
       if (reachable) {
         EXPECT_NE(tiny, detail::BackwardReach::kSealed) << "seed " << seed << " goal " << gi;
       }
+      EXPECT_EQ(detail::backwardReach(set, checker, goal, goal, 1, never), detail::BackwardReach::kReached)
+          << "the empty plan from the goal itself";
     }
   }
   return {reached, sealed};
@@ -325,6 +327,7 @@ TEST(YardBackwardReach, PlannerDecidesSealedGoalAtOnce) {
     if (br != detail::BackwardReach::kSealed) continue;
     EXPECT_EQ(r.status, PlanStatus::kNoPath);
     EXPECT_EQ(r.stats.expanded, 0u);
+    EXPECT_EQ(planner.plan(grid, goal, goal).status, PlanStatus::kFound) << "a sealed goal is its own plan";
     if (p.stats.expanded > 0) ++at_once;
   }
   EXPECT_GT(at_once, 0) << "no sealed pair needed a search without the check";

@@ -112,6 +112,18 @@ struct InformedHeuristicOptions {
   /// (there it does not finish within seconds; bench/README.md).
   std::size_t heading_obstacle_nodes = 400'000;
   std::size_t heading_obstacle_after = 4'000;
+  /// Where the heading-aware bound is built, before building it: the goal's backward-reachable set on the
+  /// real lattice (runtime/src/backward_reach.hpp), at most this many states, one collision check per
+  /// motion into each; if it runs out without the start, no_path. 0 turns it off. Trade-off: a goal in a
+  /// pocket the rig cannot leave is decided at once (corridor_12174127269486172579: 6 states, where the
+  /// forward search needed 64.6 k expansions), every other search past the trigger pays the budget (it
+  /// counts states found; each costs ~115 collision checks when taken up, a few ms in all; runtime/README.md).
+  std::size_t backward_reach_states = 1'000;
+  /// The same check before any search, on every map, with this budget (0: off): a goal in a small pocket
+  /// (rect20_4082648676019948853: 8 states, undecided by the search at 200 k expansions) is decided with
+  /// no expansion. The budget counts states found (each costs ~115 collision checks when taken up, and in
+  /// open space yields ~100 new ones): a few hundred checks per plan (bench/README.md, session 8).
+  std::size_t backward_reach_first = 64;
 };
 
 /// What a PlanningContext is built with (all per library).

@@ -18,13 +18,14 @@ if [ ! -f "$dir/CMakeCache.txt" ]; then
     -DG2T_BUILD_TESTS=OFF -DG2T_BUILD_BENCH=OFF > "$dir/configure.log"
 fi
 cmake --build "$dir" -j "$(nproc)" --target "${targets[@]/#/fuzz_}" > "$dir/build.log"
-# The library seed: a small library from the normal build if there is one (the README's test command).
+# The library seed: the smallest valid library (fuzz/seed_library.yaml), made by the normal build's factory
+# if there is one (the README's test command).
 seed_lib=""
 if [ -x build/factory/lattice-factory ]; then
-  seed_lib=$dir/seed_tiny.h5
-  # Rebuilt when the factory is newer (a seed in an older file format would only test its refusal).
-  [ "$seed_lib" -nt build/factory/lattice-factory ] ||
-    build/factory/lattice-factory build tests/data/tiny_factory.yaml -o "$seed_lib" -j 1 > /dev/null 2>&1
+  seed_lib=$dir/seed_library.h5
+  # Rebuilt when the factory or the config is newer (a seed in an older file format would only test its refusal).
+  { [ "$seed_lib" -nt build/factory/lattice-factory ] && [ "$seed_lib" -nt fuzz/seed_library.yaml ]; } ||
+    build/factory/lattice-factory build fuzz/seed_library.yaml -o "$seed_lib" -j 1 > /dev/null 2>&1
 fi
 bash fuzz/seed.sh "$dir/seeds" "$seed_lib"
 # HDF5 itself mallocs whatever size a damaged header states (seen: 1 TB in H5C_protect) and handles the
@@ -41,7 +42,7 @@ for t in "${targets[@]}"; do
   case " ${fuzzed[*]} " in *" $t "*) ;; *) echo "fuzz_$t: regressions only"; continue ;; esac
   mkdir -p "$dir/corpus/$t" "$dir/artifacts/$t"
   max_len=131072
-  case $t in library*) max_len=524288 ;; esac  # the seed library (~290 KB) whole: a cut one is only refused
+  case $t in library*) max_len=524288 ;; esac  # the seed library (~100 KB) whole, and room to grow: a cut one is only refused
   if "$exe" -seed=1 -max_total_time="$secs" -timeout=30 -rss_limit_mb=2048 -max_len="$max_len" \
        -artifact_prefix="$dir/artifacts/$t/" "$@" "$dir/corpus/$t" "$dir/seeds/$t" > "$dir/fuzz_$t.log" 2>&1; then
     echo "fuzz_$t: $(grep -E '^#[0-9]+' "$dir/fuzz_$t.log" | tail -1)"

@@ -54,9 +54,8 @@ SearchResult stagedSearch(AStarSearch& search, InformedHeuristic& heuristic, con
   const auto t0 = std::chrono::steady_clock::now();
   const double left_s = time_budget_s - a.stats.time_s;
   const auto deadline = deadlineAfter(t0, left_s);
-  if (o.backward_reach_states > 0 &&
-      backwardReach(*heuristic.bounds().primitiveSet(), checker, start, goal, o.backward_reach_states, deadline) ==
-          BackwardReach::kSealed) {
+  if (o.backward_reach_states > 0 && set &&
+      backwardReach(*set, checker, start, goal, o.backward_reach_states, deadline) == BackwardReach::kSealed) {
     a.status = PlanStatus::kNoPath;  // the goal's backward-reachable set ran out without the start
     a.stats.time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return a;

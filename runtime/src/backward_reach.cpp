@@ -16,17 +16,6 @@ BackwardReach backwardReach(const PrimitiveSet& set, const CollisionChecker& che
   }
   const int alphas = set.alphaCount();
   const std::vector<Motion>& motions = set.motions();
-  // Motions by end class, with their start (heading, alpha).
-  std::vector<std::vector<uint32_t>> into(static_cast<std::size_t>(set.headingCount()) * alphas);
-  std::vector<LatticeState> from_class(motions.size());
-  for (int h = 0; h < set.headingCount(); ++h) {
-    for (int a = 0; a < alphas; ++a) {
-      for (uint32_t m = set.motionsBegin(h, a); m < set.motionsEnd(h, a); ++m) {
-        into[static_cast<std::size_t>(motions[m].end_heading) * alphas + motions[m].end_alpha].push_back(m);
-        from_class[m] = {0, 0, static_cast<int16_t>(h), static_cast<int16_t>(a)};
-      }
-    }
-  }
   std::unordered_set<uint64_t> seen{packSearchState(goal, 0)};
   std::vector<LatticeState> todo{goal};
   BackwardReach result = BackwardReach::kSealed;
@@ -37,10 +26,11 @@ BackwardReach backwardReach(const PrimitiveSet& set, const CollisionChecker& che
       result = BackwardReach::kBudget;
       break;
     }
-    for (uint32_t m : into[static_cast<std::size_t>(v.heading) * alphas + v.alpha]) {
-      LatticeState p = from_class[m];
-      p.x = v.x - motions[m].dx;
-      p.y = v.y - motions[m].dy;
+    for (const uint32_t* it = set.intoBegin(v.heading, v.alpha); it != set.intoEnd(v.heading, v.alpha); ++it) {
+      const uint32_t m = *it;
+      const int from = set.startIndexOf(m);
+      const LatticeState p{v.x - motions[m].dx, v.y - motions[m].dy, static_cast<int16_t>(from / alphas),
+                           static_cast<int16_t>(from % alphas)};
       const uint64_t key = packSearchState(p, 0);
       if (seen.count(key) != 0 || !checker.motionFree(p, m)) continue;
       seen.insert(key);

@@ -71,12 +71,6 @@ HeadingObstacleBound::HeadingObstacleBound(const PrimitiveSet& set, const model:
     Member m;
   };
   switch_cost_ = floatDown(std::max(0.0, lib.cost.direction_switch_cost));
-  std::vector<int> from_class(motions.size());
-  for (int h = 0; h < headings_; ++h) {
-    for (int a = 0; a < alphas_; ++a) {
-      for (uint32_t m = set.motionsBegin(h, a); m < set.motionsEnd(h, a); ++m) from_class[m] = h * alphas_ + a;
-    }
-  }
   std::vector<Raw> raw;
   raw.reserve(motions.size());
   // The points themselves are made again per map (prepareOffsets), straight into map offsets: here only
@@ -94,7 +88,7 @@ HeadingObstacleBound::HeadingObstacleBound(const PrimitiveSet& set, const model:
     mem.corner_begin = mem.point_end;
     mem.corner_end = mem.corner_begin + static_cast<uint32_t>(corners.size() / 2);
     points = mem.corner_end;
-    raw.push_back({static_cast<int16_t>(m.end_heading * alphas_ + m.end_alpha), static_cast<int16_t>(from_class[mi]),
+    raw.push_back({static_cast<int16_t>(set.endIndexOf(m)), static_cast<int16_t>(set.startIndexOf(mi)),
                    m.dx, m.dy, static_cast<int8_t>(m.direction > 0 ? 0 : 1), mem});
   }
   points_ = points;

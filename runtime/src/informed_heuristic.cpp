@@ -141,8 +141,6 @@ DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int 
   const std::size_t values = static_cast<std::size_t>(k_) * starts_ * 3 * starts_ * 3;
   // Nodes: (start index, last direction 1 forward / 2 backward) = 2 * starts_, plus the source (none).
   const int nodes = 2 * starts_;
-  std::vector<int> end_start(motions.size());
-  for (std::size_t m = 0; m < motions.size(); ++m) end_start[m] = motions[m].end_heading * alphas_ + motions[m].end_alpha;
   using Item = std::pair<double, int>;
   for (int k = 0; k < k_; ++k) {
     const double ang = 2 * M_PI * k / k_;
@@ -187,7 +185,7 @@ DirectionalBound::DirectionalBound(const PrimitiveSet& set, int directions, int 
                ++m) {
             const int nd = motions[m].direction > 0 ? 1 : 2;
             const double c = base + w[m] + ((dir != 0 && dir != nd) ? sw : 0.0);
-            const int n = 2 * end_start[m] + (nd - 1);
+            const int n = 2 * set.endIndexOf(motions[m]) + (nd - 1);
             if (c < dist[n]) {
               dist[n] = c;
               open.push({c, n});

@@ -27,7 +27,19 @@ PrimitiveSet::PrimitiveSet(const schema::Library& lib, const ValidationTolerance
   for (int s = 0; s < starts; ++s) {
     offsets_[s + 1] = offsets_[s] + static_cast<uint32_t>(by_start[s].size());
     motions_.insert(motions_.end(), by_start[s].begin(), by_start[s].end());
+    start_of_.insert(start_of_.end(), by_start[s].size(), s);
   }
+  buildEndIndex();
+}
+
+void PrimitiveSet::buildEndIndex() {
+  const int starts = headings_ * alphas_;
+  into_offsets_.assign(static_cast<std::size_t>(starts) + 1, 0);
+  for (const Motion& m : motions_) ++into_offsets_[endIndexOf(m) + 1];
+  for (int s = 0; s < starts; ++s) into_offsets_[s + 1] += into_offsets_[s];
+  into_.resize(motions_.size());
+  std::vector<uint32_t> next(into_offsets_.begin(), into_offsets_.end() - 1);
+  for (uint32_t m = 0; m < motions_.size(); ++m) into_[next[endIndexOf(motions_[m])]++] = m;
 }
 
 }  // namespace g2t::runtime

@@ -120,3 +120,32 @@ TEST(PrimitiveSet, RejectsBadLattice) {
   lib.lattice.resolution_m = 0.0;
   expectRejected(lib, "resolution_m");
 }
+
+TEST(PrimitiveSet, IndexesEveryMotionByItsEndState) {
+  auto lib = synth::makeSyntheticLibrary();
+  lib.primitives[4].reduced_away = true;
+  const PrimitiveSet set(lib);
+  std::vector<int> listed(set.size(), 0);
+  for (int h = 0; h < set.headingCount(); ++h) {
+    for (int a = 0; a < set.alphaCount(); ++a) {
+      uint32_t previous = 0;
+      for (const uint32_t* it = set.intoBegin(h, a); it != set.intoEnd(h, a); ++it) {
+        ASSERT_LT(*it, set.size());
+        const Motion& mo = set.motions()[*it];
+        EXPECT_EQ(mo.end_heading, h);
+        EXPECT_EQ(mo.end_alpha, a);
+        EXPECT_EQ(set.endIndexOf(mo), set.startIndex(h, a));
+        if (it != set.intoBegin(h, a)) {
+          EXPECT_LT(previous, *it) << "not ascending";
+        }
+        previous = *it;
+        ++listed[*it];
+      }
+    }
+  }
+  for (std::size_t m = 0; m < set.size(); ++m) {
+    EXPECT_EQ(listed[m], 1) << "motion " << m;
+    const auto& p = lib.primitives[set.motions()[m].primitive];
+    EXPECT_EQ(set.startIndexOf(static_cast<uint32_t>(m)), set.startIndex(p.start_heading, p.start_alpha));
+  }
+}

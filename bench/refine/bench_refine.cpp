@@ -74,6 +74,7 @@ int main(int argc, char** argv) {
   runtime::Planner planner(lib);
   refine::RefineOptions ro;
   ro.step_m = envNumber("G2T_REFINE_STEP", ro.step_m);
+  ro.step_forward_m = envNumber("G2T_REFINE_STEP_FORWARD", ro.step_forward_m);
   ro.trust_region_m = envNumber("G2T_REFINE_TRUST", ro.trust_region_m);
   ro.trust_region_start_m = envNumber("G2T_REFINE_TRUST_START", ro.trust_region_start_m);
   ro.trust_region_start_factor = envNumber("G2T_REFINE_TRUST_START_FACTOR", ro.trust_region_start_factor);

@@ -62,12 +62,15 @@ struct Grid {
   std::vector<double> t_from_start, t_to_goal;
 };
 
-Grid makeGrid(const std::vector<detail::LatticeSegment>& segs, double step, double backward_factor) {
+// Collocation intervals of at most `step_backward` / `step_forward` m on backward / forward segments.
+Grid makeGrid(const std::vector<detail::LatticeSegment>& segs, double step_backward, double step_forward,
+              double backward_factor) {
   Grid g;
   double total = 0.0;
   for (const auto& s : segs) total += s.duration();
   for (const auto& s : segs) {
     detail::Segment d;
+    const double step = s.direction > 0 ? step_forward : step_backward;
     d.intervals = std::max(2, static_cast<int>(std::ceil(s.duration() / step)));
     const double h0 = s.duration() / d.intervals;
     d.v = s.direction;
@@ -320,6 +323,7 @@ void goalErrors(const StateArray& end, const StateArray& goal, double* pos, doub
 Refiner::Refiner(const schema::Library& lib, const RefineOptions& o)
     : lib_(&lib), options_(o), ws_(std::make_unique<Workspace>()) {
   const std::pair<const char*, double> positive[] = {{"step_m", o.step_m},
+                                                     {"step_forward_m", o.step_forward_m},
                                                      {"box_step_m", o.box_step_m},
                                                      {"check_step_m", o.check_step_m},
                                                      {"goal_tolerance_m", o.goal_tolerance_m},
@@ -384,7 +388,7 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
         first = res;
         res.iterations = first.iterations;
       }
-      if (solveOnGrid(segs, s0, g0, attempt == 0 ? options_.step_m : 0.7 * options_.step_m,
+      if (solveOnGrid(segs, s0, g0, attempt == 0 ? 1.0 : 0.7,
                       attempt == 0 ? options_.trust_region_m : 2.0 * options_.trust_region_m, res)) {
         return finish();
       }
@@ -400,14 +404,14 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
 }
 
 bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
-                          const std::array<double, 7>& s0, const std::array<double, 7>& g0, double step, double trust_m,
+                          const std::array<double, 7>& s0, const std::array<double, 7>& g0, double scale, double trust_m,
                           RefineResult& res) {
   const schema::Library& lib = *lib_;
   const model::VehicleParams& veh = lib.vehicle;
   const detail::OccupancyRows& rows = *ws_->rows;
   auto finish = [&]() { return res.status == RefineStatus::kRefined; };
   {
-    const Grid g = makeGrid(segs, step, lib.cost.backward_factor);
+    const Grid g = makeGrid(segs, scale * options_.step_m, scale * options_.step_forward_m, lib.cost.backward_factor);
     const std::vector<StateArray> warm = warmStates(segs, g, s0, g0, 15.0);
     const std::vector<StateArray> lattice = warmStates(segs, g, segs.front().x.front(), segs.back().x.back(), 15.0);
     auto alpha_bound_at_point = [&](int p) {

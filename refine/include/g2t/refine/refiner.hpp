@@ -37,6 +37,11 @@ struct RefineOptions {
   /// more freedom, but a larger KKT system; 0.75 m keeps the re-simulated goal error below 1e-4 m on
   /// the paper rig while a 60 m plan stays ~80 intervals.
   double step_m = 0.75;
+  /// Collocation interval on forward segments, m. Forward driving is stable (the trailers' errors decay),
+  /// so coarser intervals there keep the re-simulated goal error small: fewer variables, a smaller KKT
+  /// system per iteration; too coarse and the steering passes its bound between collocation points,
+  /// which costs a second attempt (bench/README.md, refinement).
+  double step_forward_m = 0.75;
   /// Weights of eq. (4)'s smoothness terms, added to the planner's cost (m): w_omega * int omega^2 and
   /// w_u * int u^2 over truck travel. Larger: smoother steering, less length saved.
   double w_omega = 1.0;
@@ -131,10 +136,11 @@ class Refiner {
 
  private:
   struct Workspace;
-  /// One solve (with corridor tightenings) on a collocation grid of `step` m; true when refined.
+  /// One solve (with corridor tightenings) on a collocation grid of `scale` x the options' steps; true when
+  /// refined.
   /// The map is the workspace's (set by refine()).
   bool solveOnGrid(const std::vector<detail::LatticeSegment>& segs, const std::array<double, 7>& s0,
-                   const std::array<double, 7>& g0, double step, double trust_m, RefineResult& res);
+                   const std::array<double, 7>& g0, double scale, double trust_m, RefineResult& res);
   const schema::Library* lib_;
   RefineOptions options_;
   std::unique_ptr<Workspace> ws_;

@@ -14,6 +14,7 @@ const char* toString(IpmStatus s) {
     case IpmStatus::kAcceptable: return "converged to the acceptable level";
     case IpmStatus::kIterationLimit: return "iteration limit";
     case IpmStatus::kStalled: return "no progress towards feasibility (stalled)";
+    case IpmStatus::kTimeLimit: return "time budget exhausted";
     case IpmStatus::kLineSearchFailed: return "line search failed";
     case IpmStatus::kFactorisationFailed: return "KKT factorisation failed";
     case IpmStatus::kNotFinite: return "non-finite values";
@@ -237,6 +238,10 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     }
     if (it >= o.max_iterations) {
       res.status = IpmStatus::kIterationLimit;
+      break;
+    }
+    if (std::chrono::steady_clock::now() > o.deadline) {
+      res.status = IpmStatus::kTimeLimit;
       break;
     }
     if (res.primal_inf < 0.5 * best_primal) {

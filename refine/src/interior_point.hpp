@@ -9,6 +9,7 @@
 /// analysed KKT pattern between solves of problems with the same structure. Not thread-safe; one per thread.
 
 #include <Eigen/Core>
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -62,10 +63,12 @@ struct IpmOptions {
   /// candidate then starts that much later. 0 disables it.
   int stall_iterations = 25;
   double stall_primal = 1e-4;
+  /// The solve stops (kTimeLimit) at the first iteration that begins after this moment (steady clock).
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   bool trace = false;              ///< one line per iteration on stderr (development)
 };
 
-enum class IpmStatus { kConverged, kAcceptable, kIterationLimit, kStalled, kLineSearchFailed, kFactorisationFailed, kNotFinite };
+enum class IpmStatus { kConverged, kAcceptable, kIterationLimit, kStalled, kLineSearchFailed, kFactorisationFailed, kNotFinite, kTimeLimit };
 const char* toString(IpmStatus s);
 
 struct IpmResult {

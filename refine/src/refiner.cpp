@@ -320,12 +320,29 @@ void goalErrors(const StateArray& end, const StateArray& goal, double* pos, doub
 }
 }  // namespace
 
+namespace {
+std::chrono::steady_clock::time_point deadlineAfter(double seconds) {
+  return std::chrono::steady_clock::now() +
+         std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(std::max(0.0, seconds)));
+}
+
+/// True once `deadline` has passed; res is then failed and its reason says so (once, after any earlier one).
+bool pastDeadline(std::chrono::steady_clock::time_point deadline, double budget_s, RefineResult& res) {
+  if (std::chrono::steady_clock::now() <= deadline) return false;
+  res.status = RefineStatus::kFailed;
+  const std::string why = "the time budget of " + fmt(budget_s) + " s (max_time_s) is exhausted";
+  if (res.reason.find(why) == std::string::npos) res.reason = res.reason.empty() ? why : res.reason + "; then " + why;
+  return true;
+}
+}  // namespace
+
 Refiner::Refiner(const schema::Library& lib, const RefineOptions& o)
     : lib_(&lib), options_(o), ws_(std::make_unique<Workspace>()) {
   const std::pair<const char*, double> positive[] = {{"step_m", o.step_m},
                                                      {"step_forward_m", o.step_forward_m},
                                                      {"box_step_m", o.box_step_m},
                                                      {"check_step_m", o.check_step_m},
+                                                     {"max_time_s", o.max_time_s},
                                                      {"goal_tolerance_m", o.goal_tolerance_m},
                                                      {"goal_tolerance_rad", o.goal_tolerance_rad}};
   for (const auto& [name, v] : positive) {
@@ -346,7 +363,14 @@ Refiner::~Refiner() = default;
 RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::VehicleState& start,
                              const runtime::GoalPose& goal, const std::vector<runtime::PlannedMotion>& motions,
                              double lattice_cost) {
+  return refine(grid, start, goal, motions, lattice_cost, deadlineAfter(options_.max_time_s));
+}
+
+RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::VehicleState& start,
+                             const runtime::GoalPose& goal, const std::vector<runtime::PlannedMotion>& motions,
+                             double lattice_cost, std::chrono::steady_clock::time_point deadline) {
   const auto t_begin = std::chrono::steady_clock::now();
+  deadline_ = deadline;
   const double cpu_begin = cpuMs();
   RefineResult res;
   res.status = RefineStatus::kFailed;
@@ -381,7 +405,7 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
       return res.reason = "the goal's footprint is in collision or outside the map", finish();
     }
     RefineResult first;
-    for (int attempt = 0; attempt < 2; ++attempt) {
+    for (int attempt = 0; attempt < 2 && !pastDeadline(deadline_, options_.max_time_s, res); ++attempt) {
       // A second attempt when the first does not converge or misses the goal: a finer discretisation (0.7 x
       // the step) and twice the trust region.
       if (attempt == 1) {
@@ -490,6 +514,7 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
       }
       detail::IpmOptions io;
       io.max_iterations = options_.max_iterations;
+      io.deadline = deadline_;
       io.trace = options_.trace;
       const detail::IpmResult ir = ws_->ipm.solve(tr, x0, io, x_prev.size() > 0 ? &duals_prev : nullptr);
       res.iterations += ir.iterations;
@@ -502,6 +527,10 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
       }
       res.max_violation = ir.primal_inf;
       const std::vector<double> trust_before = d.trust_m;
+      if (ir.status == detail::IpmStatus::kTimeLimit) {
+        pastDeadline(deadline_, options_.max_time_s, res);
+        return finish();
+      }
       if (ir.status != detail::IpmStatus::kConverged && ir.status != detail::IpmStatus::kAcceptable &&
           options_.trust_region_widening && !widened &&
           widenTrustRegion(tr, ir, g, trust_m, options_.trace, d.trust_m)) {
@@ -674,6 +703,7 @@ RefinedPlan planAndRefine(runtime::Planner& planner, Refiner* refiner, const run
   // nearest goal, then other goals with the nearest start. The first refined one is returned; if none
   // refines, the nearest-state lattice plan and its failed refinement are kept.
   const int n = refiner->options().lattice_candidates;
+  const auto deadline = deadlineAfter(refiner->options().max_time_s - out.refinement.time_ms / 1000.0);
   const runtime::LatticeState s_near = out.lattice.motions.front().from, g_near = out.lattice.motions.back().to;
   std::vector<std::pair<runtime::LatticeState, runtime::LatticeState>> tries;
   for (const auto& c : candidatesNear(lib, s_near, start.x3, start.y3, start.theta3, n)) tries.emplace_back(c, g_near);
@@ -681,9 +711,10 @@ RefinedPlan planAndRefine(runtime::Planner& planner, Refiner* refiner, const run
   int iterations = out.refinement.iterations;
   double time_ms = out.refinement.time_ms, cpu_ms = out.refinement.cpu_ms;
   for (const auto& [s, g] : tries) {
+    if (pastDeadline(deadline, refiner->options().max_time_s, out.refinement)) break;
     runtime::PlanResult lp = planner.plan(grid, s, g);
     if (lp.status != runtime::PlanStatus::kFound || lp.motions.empty()) continue;
-    RefineResult rr = refiner->refine(grid, start, goal, lp.motions, lp.cost);
+    RefineResult rr = refiner->refine(grid, start, goal, lp.motions, lp.cost, deadline);
     iterations += rr.iterations;
     time_ms += rr.time_ms;
     cpu_ms += rr.cpu_ms;

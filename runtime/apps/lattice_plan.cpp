@@ -1,5 +1,5 @@
 // lattice-plan: plans one scenario with one primitive library and writes the plan as JSON and SVG.
-//   lattice-plan --library LIB.h5 SCENARIO.scenario.yaml [--json OUT.json] [--svg OUT.svg] [--no-refine] [--margin M]
+//   lattice-plan --library LIB.h5 SCENARIO.scenario.yaml [--json OUT.json] [--svg OUT.svg] [--no-refine] [--refine-max-time S] [--margin M]
 // By default the lattice plan is refined (g2t::refine) to start exactly at the scenario's start state and
 // end exactly at its goal; --no-refine gives the lattice plan between the nearest lattice states.
 // Prints one summary line. Exit codes (also in --help and README.md): 0 plan found; 1 error (bad input,
@@ -90,6 +90,10 @@ int main(int argc, char** argv) {
   app.add_option("--max-time", max_time_s, "search time limit, s")->check(finite_positive);
   app.add_option("--max-expansions", max_expansions, "search expansion limit (1 .. 10^12)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1'000'000'000'000}));
+  double refine_max_time_s = g2t::refine::RefineOptions{}.max_time_s;
+  app.add_option("--refine-max-time", refine_max_time_s,
+                 "refinement time budget, s (all lattice candidates together); when it runs out the lattice plan is kept")
+      ->check(finite_positive);
   bool no_refine = false;
   app.add_flag("--no-refine", no_refine, "lattice plan only: no optimal-control refinement (start and goal snapped to the lattice)");
   app.add_option("--margin", margin_m, "safety margin, m: every body rectangle grown by it in the collision check")
@@ -134,7 +138,11 @@ int main(int argc, char** argv) {
     const g2t::runtime::VehicleState start = startState(sc.start, lib.vehicle, &start_problem);
     const g2t::runtime::GoalPose goal{sc.goal.x, sc.goal.y, sc.goal.heading, sc.goal.steering};
     std::unique_ptr<g2t::refine::Refiner> refiner;  // not constructed for --no-refine
-    if (!no_refine) refiner = std::make_unique<g2t::refine::Refiner>(lib);
+    if (!no_refine) {
+      g2t::refine::RefineOptions ro;
+      ro.max_time_s = refine_max_time_s;
+      refiner = std::make_unique<g2t::refine::Refiner>(lib, ro);
+    }
     g2t::refine::RefinedPlan p;
     if (!start_problem.empty()) {
       p.status = "invalid_start";

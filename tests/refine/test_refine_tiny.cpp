@@ -6,6 +6,8 @@
 // threads refining at once give the single-thread results.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <thread>
 
@@ -135,7 +137,39 @@ TEST(RefineTiny, InvalidTrustRegionOptionsAreRefusedWithTheirName) {
   o = {};
   o.trust_region_m = 0.0;
   EXPECT_NE(message(o).find("trust_region_m = 0"), std::string::npos) << message(o);
+  o = {};
+  o.max_time_s = 0.0;
+  EXPECT_NE(message(o).find("max_time_s = 0"), std::string::npos) << message(o);
+  o.max_time_s = std::nan("");
+  EXPECT_NE(message(o).find("max_time_s"), std::string::npos) << message(o);
+  o = {};
+  o.step_forward_m = -0.5;
+  EXPECT_NE(message(o).find("step_forward_m = -0.5"), std::string::npos) << message(o);
   EXPECT_EQ(message(refine::RefineOptions{}), "");
+}
+
+TEST(RefineTiny, AnExhaustedTimeBudgetKeepsTheLatticePlan) {
+  const schema::Library& lib = tiny();
+  const runtime::OccupancyGrid grid = yard();
+  runtime::Planner planner(lib, g2t::test::untimed());
+  refine::RefineOptions o;
+  o.max_time_s = 1e-9;  // over before the first iteration
+  refine::Refiner refiner(lib, o);
+  const runtime::VehicleState s = offStart(lib);
+  const refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, grid, s, kGoal);
+  ASSERT_EQ(p.status, "found") << p.reason;
+  EXPECT_EQ(p.refinement.status, refine::RefineStatus::kFailed);
+  EXPECT_NE(p.refinement.reason.find("time budget"), std::string::npos) << p.refinement.reason;
+  EXPECT_EQ(&p.path(), &p.lattice.path);
+  EXPECT_FALSE(p.lattice.path.empty());
+  EXPECT_GT(p.refinement.start_error_m, 0.1);  // the offsets that remain are reported
+  // A deadline given directly: one in the past fails the same way; the default budget refines.
+  refine::Refiner plain(lib);
+  const auto past = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  const refine::RefineResult late = plain.refine(grid, s, kGoal, p.lattice.motions, p.lattice.cost, past);
+  EXPECT_EQ(late.status, refine::RefineStatus::kFailed);
+  EXPECT_NE(late.reason.find("time budget"), std::string::npos) << late.reason;
+  EXPECT_EQ(plain.refine(grid, s, kGoal, p.lattice.motions, p.lattice.cost).status, refine::RefineStatus::kRefined);
 }
 
 TEST(RefineTiny, TwoThreadsGiveTheSingleThreadResults) {

@@ -17,6 +17,7 @@
 /// workspace (solver and factorisation buffers); use one per thread. The Library must outlive it.
 
 #include <array>
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -86,6 +87,11 @@ struct RefineOptions {
   /// as many goal states are searched and refined in turn. More: a higher success rate; each candidate
   /// tried costs one lattice search and one refinement, and only when the first one failed.
   int lattice_candidates = 4;
+  /// Wall-clock budget, s, of one refine() call, and of all refinements of one planAndRefine() call
+  /// together (every lattice candidate). When it runs out the refinement fails ("time budget") and the
+  /// lattice plan is the one to drive. On the paper scenarios a refinement takes 20-200 ms (bench/README.md);
+  /// a vehicle sets its planning cycle minus the lattice search.
+  double max_time_s = 1.0;
   /// Development: the solver's iterations, the CPU time of each step and the residuals on stderr.
   bool trace = false;
 };
@@ -131,6 +137,10 @@ class Refiner {
   RefineResult refine(const runtime::OccupancyGrid& grid, const runtime::VehicleState& start,
                       const runtime::GoalPose& goal, const std::vector<runtime::PlannedMotion>& motions,
                       double lattice_cost);
+  /// As above, but the budget ends at `deadline` (steady clock) instead of max_time_s from now.
+  RefineResult refine(const runtime::OccupancyGrid& grid, const runtime::VehicleState& start,
+                      const runtime::GoalPose& goal, const std::vector<runtime::PlannedMotion>& motions,
+                      double lattice_cost, std::chrono::steady_clock::time_point deadline);
 
   const RefineOptions& options() const { return options_; }
 
@@ -143,6 +153,7 @@ class Refiner {
                    const std::array<double, 7>& g0, double scale, double trust_m, RefineResult& res);
   const schema::Library* lib_;
   RefineOptions options_;
+  std::chrono::steady_clock::time_point deadline_;  ///< of the refine() call running
   std::unique_ptr<Workspace> ws_;
 };
 

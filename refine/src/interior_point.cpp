@@ -66,6 +66,39 @@ double fractionToBoundary(const VectorXd& dist, const VectorXd& step_towards, do
   }
   return a;
 }
+/// Rung r of the inertia-correction ladder used before any regularisation: 0, then 1e-4 x 100^(r - 1)
+/// (computed by the same repeated products as the upward search, so the values are identical).
+constexpr int kMaxRung = 13;  // 1e20
+double rungValue(int r) {
+  double d = r == 0 ? 0.0 : 1e-4;
+  for (int i = 1; i < r; ++i) d *= 100.0;
+  return d;
+}
+
+/// Smallest rung whose factorisation `factor_at` accepts, starting at `guess`: upwards while it fails;
+/// downwards while the rung below still succeeds, the last success kept in `kkt` (stash / restore;
+/// *restored tells that values assembled for a failed rung are left behind). The inertia (negative
+/// eigenvalues) does not increase with dw (Weyl), so this is the rung an upward search from 0 finds, with
+/// fewer factorisations when the guess is right. Returns -1 when no rung up to 1e20 succeeds.
+template <class FactorAt>
+int smallestRung(int guess, FactorAt& factor_at, KktSolver& kkt, bool* restored) {
+  *restored = false;
+  int r = std::clamp(guess, 0, kMaxRung);
+  if (!factor_at(rungValue(r))) {
+    while (++r <= kMaxRung)
+      if (factor_at(rungValue(r))) return r;
+    return -1;
+  }
+  for (; r > 0; --r) {
+    kkt.stash();
+    if (!factor_at(rungValue(r - 1))) {
+      kkt.restore();
+      *restored = true;
+      return r;
+    }
+  }
+  return r;
+}
 }  // namespace
 
 void InteriorPoint::buildPattern(const NlpStructure& s) {
@@ -120,6 +153,7 @@ void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
   // 1e-8 of the right-hand side. (Refining down to 1e-14 every time cost ~2 extra solves per step and
   // changed no iteration count on the benchmark's 63 refinements.)
   kkt_.solve(rhs, sol);
+  ++solves_;
   const int N = static_cast<int>(rhs.size());
   VectorXd r(N);
   for (int pass = 0; pass < 2; ++pass) {
@@ -142,6 +176,7 @@ void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
     if (r.lpNorm<Eigen::Infinity>() <= 1e-8 * std::max(1.0, rhs.lpNorm<Eigen::Infinity>())) break;
     VectorXd d;
     kkt_.solve(r, d);
+    ++solves_;
     sol += d;
   }
 }
@@ -198,6 +233,7 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
   };
   double t_eval = 0, t_hess = 0, t_fact = 0, t_solve = 0, t_ls = 0;
   int n_fact = 0;
+  solves_ = 0;
   for (int it = 0;; ++it) {
     double t0 = cpuNow();
     res.objective = problem.objective(x, &g);
@@ -266,28 +302,38 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     // factorisation less per iteration while the Hessian stays indefinite; Ipopt tries 0 first). Half,
     // not Ipopt's third: on bench_refine's 63 refinements 6 % fewer factorisations (2696 -> 2536) for
     // 0.5 % more iterations (2078 -> 2089); a fifth or 1/1.5 gave more of one or the other.
-    double dw = dw_needed ? std::max(1e-20, dw_last / 2.0) : 0.0;
+    double dw = dw_needed ? std::max(1e-20, dw_last / 2.0) : 0.0;  // (when dw_last > 0)
     // Dual regularisation -dc I (Ipopt's delta_c base value). Without pivoting, a constraint row ordered
     // before its variables has the pivot -dc and the solve's error grows like eps / dc: 1e-8 rather than
     // 1e-9 saves a quarter of the iterative-refinement solves at the same iteration medians and costs
     // (bench_refine, 63 refinements, seeds 1 / 2 / 3: 1963 / 2053 / 2874 -> 1953 / 2350 / 2700 iterations,
     // the changes all in a few slow parking-lot cases, both ways); 1e-7 perturbs the steps (seed 1: 2060).
     const double dc = 1e-8;
-    bool factored = false;
-    for (int attempt = 0; attempt < 40; ++attempt) {
-      assemble(s, hess, jac, sigma, dw, dc);
-      int neg = -1;
+    auto factorAt = [&](double d) {
+      assemble(s, hess, jac, sigma, d, dc);
       ++n_fact;
-      if (kkt_.factor(values_, &neg) && neg == s.m) {
-        factored = true;
-        break;
+      int neg = -1;
+      return kkt_.factor(values_, &neg) && neg == s.m;
+    };
+    const int fact_before = n_fact;
+    bool factored = false;
+    if (dw_last == 0.0) {
+      // No regularisation yet in this solve: the smallest rung of 0, 1e-4, 1e-2, ... (x100) that gives the
+      // inertia, searched from the rung the first iteration of the last solve of this kind needed.
+      const int guess = it == 0 ? first_rung_[warm != nullptr] : 0;
+      bool restored = false;
+      const int rung = smallestRung(guess, factorAt, kkt_, &restored);
+      factored = rung >= 0;
+      if (factored) {
+        dw = rungValue(rung);
+        if (it == 0) first_rung_[warm != nullptr] = rung;
+        if (restored) assemble(s, hess, jac, sigma, dw, dc);  // the residuals of solveRefined use values_
       }
-      if (dw == 0.0) {
-        dw = dw_last == 0.0 ? 1e-4 : std::max(1e-20, dw_last / 2.0);
-      } else {
-        dw *= (dw_last == 0.0 ? 100.0 : 8.0);
+    } else {
+      for (int attempt = 0; attempt < 40 && dw <= 1e20; ++attempt) {
+        if ((factored = factorAt(dw))) break;
+        dw = dw == 0.0 ? std::max(1e-20, dw_last / 2.0) : 8.0 * dw;
       }
-      if (dw > 1e20) break;
     }
     if (!factored) {
       res.status = IpmStatus::kFactorisationFailed;
@@ -408,8 +454,8 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
                    worst % s.n, bound_dist[worst], towards[worst]);
     }
     if (o.trace)
-      std::fprintf(stderr, "it %3d f %.6f pr %.2e du %.2e mu %.1e dw %.1e a %.2e amax %.2e az %.2e\n", it, res.objective,
-                   res.primal_inf, res.dual_inf / sd, mu, dw, alpha, alpha_max, alpha_z);
+      std::fprintf(stderr, "it %3d f %.6f pr %.2e du %.2e mu %.1e dw %.1e a %.2e amax %.2e az %.2e fact %d\n", it,
+                   res.objective, res.primal_inf, res.dual_inf / sd, mu, dw, alpha, alpha_max, alpha_z, n_fact - fact_before);
     x = x_trial;
     y += alpha * dy;
     zl += alpha_z * dzl;
@@ -421,8 +467,8 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     }
   }
   if (o.trace)
-    std::fprintf(stderr, "ipm cpu ms: eval %.1f hessian %.1f factor %.1f (%d) solve %.1f line search %.1f\n", t_eval, t_hess,
-                 t_fact, n_fact, t_solve, t_ls);
+    std::fprintf(stderr, "ipm cpu ms: eval %.1f hessian %.1f factor %.1f (%d) solve %.1f line search %.1f; %d solves\n", t_eval,
+                 t_hess, t_fact, n_fact, t_solve, t_ls, solves_);
   res.x = x;
   res.y = y;
   res.zl = zl;

@@ -108,6 +108,8 @@ class InteriorPoint {
   std::vector<double> values_;
   std::vector<int> key_jac_row_, key_jac_col_, key_hess_row_, key_hess_col_;
   int key_n_ = -1, key_m_ = -1;
+  int first_rung_[2] = {0, 0};  ///< inertia ladder rung the first iteration of the last cold / warm solve needed
+  int solves_ = 0;  ///< KKT solves (iterative refinement included) in the current solve, for the trace
 };
 
 }  // namespace g2t::refine::detail

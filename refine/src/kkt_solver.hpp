@@ -25,7 +25,14 @@ class KktSolver {
   /// non-finite pivot; else `negative` = number of negative pivots. Throws std::invalid_argument when
   /// the number of values is not the pattern's.
   bool factor(const std::vector<double>& values, int* negative);
-  /// Solves with the last factorisation, which must have succeeded: x = K^-1 b (x may be b). Throws
+  /// Keeps the current factorisation aside: the next factor() works in a second store, and restore()
+  /// makes the kept one current again (a failed trial then costs no re-factorisation). L's pattern is
+  /// the same for every factorisation; only L's values and D are stored twice.
+  void stash();
+  /// Makes the factorisation kept by the last stash() current (for solve()). Throws std::logic_error when
+  /// nothing is stashed.
+  void restore();
+  /// Solves with the current factorisation, which must have succeeded: x = K^-1 b (x may be b). Throws
   /// std::invalid_argument when b's size is not n.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x);
 
@@ -40,7 +47,9 @@ class KktSolver {
   std::vector<double> values_;
   // LDL's arrays for the permuted matrix: symbolic (Lp, Parent, Lnz), L and D, workspace (Y, Pattern, Flag).
   std::vector<int> l_ptr_, parent_, l_nz_, l_row_, pattern_, flag_;
-  std::vector<double> l_val_, d_, y_;
+  std::vector<double> l_val_[2], d_[2], y_;
+  int active_ = 0;    ///< store of the current factorisation
+  int stashed_ = -1;  ///< store kept by stash(), -1: none
   std::vector<double> work_;  ///< the solve's permuted right-hand side
 };
 

@@ -104,6 +104,37 @@ TEST(RefineKktSolver, RefactorisesNewValuesOnTheSamePatternWithTheInertiaOfEach)
   }
 }
 
+TEST(RefineKktSolver, AStashedFactorisationSurvivesATrialAndIsRestored) {
+  const int n = 30, m = 10;
+  const MatrixXd A = kktMatrix(n, m, 0.0, 21), B = kktMatrix(n, m, -3.0, 21);  // same pattern, B indefinite
+  const Upper ua = upperOf(A), ub = upperOf(B);
+  ASSERT_EQ(ua.row_idx, ub.row_idx);
+  KktSolver s;
+  s.setPattern(n + m, ua.col_ptr, ua.row_idx);
+  EXPECT_THROW(s.restore(), std::logic_error);  // nothing stashed
+  const VectorXd b = VectorXd::LinSpaced(n + m, 1.0, -1.0);
+  int negative = -1;
+  ASSERT_TRUE(s.factor(ua.values, &negative));
+  s.stash();
+  ASSERT_TRUE(s.factor(ub.values, &negative));  // the trial, in the second store
+  EXPECT_EQ(negative, negativeEigenvalues(B));
+  VectorXd x;
+  s.solve(b, x);
+  EXPECT_LT((B * x - b).lpNorm<Eigen::Infinity>(), 1e-9 * (1.0 + x.lpNorm<Eigen::Infinity>()));
+  s.restore();  // back to A without re-factorising
+  s.solve(b, x);
+  EXPECT_LT((A * x - b).lpNorm<Eigen::Infinity>(), 1e-9 * (1.0 + x.lpNorm<Eigen::Infinity>()));
+  EXPECT_THROW(s.restore(), std::logic_error);  // restore() consumes the stash
+  // A trial kept instead: stash A, factor B, stash B; the next factorisation overwrites A's store only.
+  s.stash();
+  ASSERT_TRUE(s.factor(ub.values, &negative));
+  s.stash();
+  ASSERT_TRUE(s.factor(ua.values, &negative));
+  s.restore();
+  s.solve(b, x);
+  EXPECT_LT((B * x - b).lpNorm<Eigen::Infinity>(), 1e-9 * (1.0 + x.lpNorm<Eigen::Infinity>()));
+}
+
 TEST(RefineKktSolver, AZeroPivotFailsTheFactorisation) {
   MatrixXd K = kktMatrix(10, 3, 0.0, 5);
   K.row(4).setZero();

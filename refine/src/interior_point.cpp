@@ -113,23 +113,23 @@ void InteriorPoint::buildPattern(const NlpStructure& s) {
   for (std::size_t k = 0; k < s.hess_row.size(); ++k) rows[next[s.hess_col[k]]++] = s.hess_row[k];
   for (std::size_t k = 0; k < s.jac_row.size(); ++k) rows[next[s.n + s.jac_row[k]]++] = s.jac_col[k];
   for (int i = 0; i < N; ++i) rows[next[i]++] = i;
-  col_ptr_.assign(1, 0);
-  row_idx_.clear();
-  row_idx_.reserve(rows.size());
+  std::vector<int> col_ptr(1, 0), row_idx;
+  row_idx.reserve(rows.size());
   for (int i = 0; i < N; ++i) {
     const auto b = rows.begin() + start[i], e = rows.begin() + start[i + 1];
     std::sort(b, e);
-    row_idx_.insert(row_idx_.end(), b, std::unique(b, e));
-    col_ptr_.push_back(static_cast<int>(row_idx_.size()));
+    row_idx.insert(row_idx.end(), b, std::unique(b, e));
+    col_ptr.push_back(static_cast<int>(row_idx.size()));
   }
+  kkt_.setPattern(N, col_ptr, row_idx);
+  // Source entries go straight to their slots in the solver's permuted store.
+  auto slotOf = [&](int row, int col) { return kkt_.slot(position(col_ptr, row_idx, row, col)); };
   hess_pos_.resize(s.hess_row.size());
-  for (std::size_t k = 0; k < s.hess_row.size(); ++k) hess_pos_[k] = position(col_ptr_, row_idx_, s.hess_row[k], s.hess_col[k]);
+  for (std::size_t k = 0; k < s.hess_row.size(); ++k) hess_pos_[k] = slotOf(s.hess_row[k], s.hess_col[k]);
   jac_pos_.resize(s.jac_row.size());
-  for (std::size_t k = 0; k < s.jac_row.size(); ++k) jac_pos_[k] = position(col_ptr_, row_idx_, s.jac_col[k], s.n + s.jac_row[k]);
+  for (std::size_t k = 0; k < s.jac_row.size(); ++k) jac_pos_[k] = slotOf(s.jac_col[k], s.n + s.jac_row[k]);
   diag_pos_.resize(N);
-  for (int i = 0; i < N; ++i) diag_pos_[i] = position(col_ptr_, row_idx_, i, i);
-  values_.assign(row_idx_.size(), 0.0);
-  kkt_.setPattern(N, col_ptr_, row_idx_);
+  for (int i = 0; i < N; ++i) diag_pos_[i] = slotOf(i, i);
   key_n_ = s.n;
   key_m_ = s.m;
   key_jac_row_ = s.jac_row;
@@ -140,11 +140,12 @@ void InteriorPoint::buildPattern(const NlpStructure& s) {
 
 void InteriorPoint::assemble(const NlpStructure& s, const std::vector<double>& hess, const std::vector<double>& jac,
                              const VectorXd& sigma, double dw, double dc) {
-  std::fill(values_.begin(), values_.end(), 0.0);
-  for (std::size_t k = 0; k < hess.size(); ++k) values_[hess_pos_[k]] += hess[k];
-  for (std::size_t k = 0; k < jac.size(); ++k) values_[jac_pos_[k]] += jac[k];
-  for (int i = 0; i < s.n; ++i) values_[diag_pos_[i]] += sigma[i] + dw;
-  for (int i = 0; i < s.m; ++i) values_[diag_pos_[s.n + i]] -= dc;
+  std::vector<double>& v = kkt_.values();
+  std::fill(v.begin(), v.end(), 0.0);
+  for (std::size_t k = 0; k < hess.size(); ++k) v[hess_pos_[k]] += hess[k];
+  for (std::size_t k = 0; k < jac.size(); ++k) v[jac_pos_[k]] += jac[k];
+  for (int i = 0; i < s.n; ++i) v[diag_pos_[i]] += sigma[i] + dw;
+  for (int i = 0; i < s.m; ++i) v[diag_pos_[s.n + i]] -= dc;
 }
 
 void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
@@ -157,22 +158,7 @@ void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
   const int N = static_cast<int>(rhs.size());
   VectorXd r(N);
   for (int pass = 0; pass < 2; ++pass) {
-    // r = rhs - K sol on the stored upper triangle; column col's sum of K(row, col) sol[row] is kept in a
-    // register, and its diagonal (counted by both halves) is taken out once.
-    r = rhs;
-    double* rp = r.data();
-    const double* xp = sol.data();
-    const double* v = values_.data();
-    const int* ri = row_idx_.data();
-    for (int col = 0, k = 0; col < N; ++col) {
-      const double sc = xp[col];
-      double acc = 0.0;
-      for (const int end = col_ptr_[col + 1]; k < end; ++k) {
-        rp[ri[k]] -= v[k] * sc;
-        acc += v[k] * xp[ri[k]];
-      }
-      rp[col] -= acc - v[diag_pos_[col]] * sc;
-    }
+    kkt_.residual(rhs, sol, r);
     if (r.lpNorm<Eigen::Infinity>() <= 1e-8 * std::max(1.0, rhs.lpNorm<Eigen::Infinity>())) break;
     VectorXd d;
     kkt_.solve(r, d);
@@ -301,7 +287,11 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     // After an iteration that needed a regularisation, start at half of it rather than at 0 (one
     // factorisation less per iteration while the Hessian stays indefinite; Ipopt tries 0 first). Half,
     // not Ipopt's third: on bench_refine's 63 refinements 6 % fewer factorisations (2696 -> 2536) for
-    // 0.5 % more iterations (2078 -> 2089); a fifth or 1/1.5 gave more of one or the other.
+    // 0.5 % more iterations (2078 -> 2089); a fifth or 1/1.5 gave more of one or the other. When that
+    // half fails, the next trial is 3x it (1.5 dw_last), not Ipopt's 8x: a smaller regularisation, fewer
+    // iterations (bench_refine seeds 1 / 2 / 3: 1800 / 2191 / 2627 -> 1695 / 1910 / 2003, factorisations
+    // 2382 / 2827 / 3351 -> 2311 / 2566 / 2671; 2x: 1704 / 1880 / 2101 iterations, 2400 / 2544 / 2858
+    // factorisations; 4x and 6x in between).
     double dw = dw_needed ? std::max(1e-20, dw_last / 2.0) : 0.0;  // (when dw_last > 0)
     // Dual regularisation -dc I (Ipopt's delta_c base value). Without pivoting, a constraint row ordered
     // before its variables has the pivot -dc and the solve's error grows like eps / dc: 1e-8 rather than
@@ -313,7 +303,7 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       assemble(s, hess, jac, sigma, d, dc);
       ++n_fact;
       int neg = -1;
-      return kkt_.factor(values_, &neg) && neg == s.m;
+      return kkt_.factor(&neg) && neg == s.m;
     };
     const int fact_before = n_fact;
     bool factored = false;
@@ -327,12 +317,14 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       if (factored) {
         dw = rungValue(rung);
         if (it == 0) first_rung_[warm != nullptr] = rung;
-        if (restored) assemble(s, hess, jac, sigma, dw, dc);  // the residuals of solveRefined use values_
+        if (restored) assemble(s, hess, jac, sigma, dw, dc);  // the residuals of solveRefined use the stored values
       }
     } else {
       for (int attempt = 0; attempt < 40 && dw <= 1e20; ++attempt) {
         if ((factored = factorAt(dw))) break;
-        dw = dw == 0.0 ? std::max(1e-20, dw_last / 2.0) : 8.0 * dw;
+        // A failed dw_last / 2 (the first trial) brackets the need in (dw_last / 2, ~dw_last]: 3x it, not 8x.
+        const double growth = attempt == 0 && dw > 0.0 ? 3.0 : 8.0;
+        dw = dw == 0.0 ? std::max(1e-20, dw_last / 2.0) : growth * dw;
       }
     }
     if (!factored) {

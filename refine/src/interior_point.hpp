@@ -102,10 +102,8 @@ class InteriorPoint {
                 const Eigen::VectorXd& sigma, double dw, double dc);
 
   KktSolver kkt_;
-  // KKT pattern (upper triangle, CSC) and where each source entry lands in it.
-  std::vector<int> col_ptr_, row_idx_;
+  // Where each source entry lands in the KKT solver's (permuted) value store.
   std::vector<int> hess_pos_, jac_pos_, diag_pos_;
-  std::vector<double> values_;
   std::vector<int> key_jac_row_, key_jac_col_, key_hess_row_, key_hess_col_;
   int key_n_ = -1, key_m_ = -1;
   int first_rung_[2] = {0, 0};  ///< inertia ladder rung the first iteration of the last cold / warm solve needed

@@ -43,19 +43,18 @@ void KktSolver::setPattern(int n, const std::vector<int>& col_ptr, const std::ve
   stashed_ = -1;
   y_.assign(n_, 0.0);
   work_.assign(n_, 0.0);
+  given_ptr_ = col_ptr;
+  given_row_ = row_idx;
   pattern_.assign(n_, 0);
 }
 
 void KktSolver::order(const std::vector<int>& col_ptr, const std::vector<int>& row_idx) {
   perm_.resize(n_);
   if (n_ == 0) return;
-  // AMD orders the pattern of A + A^T; the upper triangle (sorted, no duplicates) describes it. No row
-  // is treated as dense (AMD's default moves rows of more than 10 sqrt(n) entries, here the step lengths
-  // h_j of long segments, to the end unordered): 2-8 % fewer multiply-adds in the factorisation.
-  double control[AMD_CONTROL];
-  amd_defaults(control);
-  control[AMD_DENSE] = -1.0;
-  const int status = amd_order(n_, col_ptr.data(), row_idx.data(), perm_.data(), control, nullptr);
+  // AMD orders the pattern of A + A^T; the upper triangle (sorted, no duplicates) describes it. Its
+  // default dense-row treatment stays: without it (AMD_DENSE < 0) the factorisations need 2-8 % fewer
+  // multiply-adds, but AMD itself takes 3-11x longer (parking lot 1.1 -> 12.6 ms), more than it saves.
+  const int status = amd_order(n_, col_ptr.data(), row_idx.data(), perm_.data(), nullptr, nullptr);
   if (status != AMD_OK)
     throw std::runtime_error("refine: AMD could not order the KKT pattern (n = " + std::to_string(n_) +
                              ", status " + std::to_string(status) + ")");
@@ -95,6 +94,10 @@ bool KktSolver::factor(const std::vector<double>& values, int* negative) {
     throw std::invalid_argument("refine: KKT factorisation: " + std::to_string(values.size()) + " values for a pattern of " +
                                 std::to_string(target_.size()) + " entries");
   for (std::size_t k = 0; k < values.size(); ++k) values_[target_[k]] = values[k];
+  return factor(negative);
+}
+
+bool KktSolver::factor(int* negative) {
   // ldl_numeric returns the first column with a zero pivot (n when there is none).
   const int done = ldl_numeric(n_, col_ptr_.data(), row_idx_.data(), values_.data(), l_ptr_.data(), parent_.data(),
                                l_nz_.data(), l_row_.data(), l_val_[active_].data(), d_[active_].data(), y_.data(),
@@ -107,6 +110,32 @@ bool KktSolver::factor(const std::vector<double>& values, int* negative) {
   }
   *negative = neg;
   return true;
+}
+
+void KktSolver::residual(const Eigen::VectorXd& b, const Eigen::VectorXd& x, Eigen::VectorXd& r) {
+  if (b.size() != n_ || x.size() != n_)
+    throw std::invalid_argument("refine: KKT residual: vectors of size " + std::to_string(b.size()) + " and " +
+                                std::to_string(x.size()) + ", matrix of size " + std::to_string(n_));
+  // In the given pattern's order (the values through their slots): column c's products with x[c] go to
+  // the rows above, its rows' products with x are summed in a register for row c, and the diagonal
+  // (counted by both halves) is taken out once.
+  r = b;
+  double* rp = r.data();
+  const double* xp = x.data();
+  const double* v = values_.data();
+  const int* ri = given_row_.data();
+  const int* slot = target_.data();
+  for (int c = 0, k = 0; c < n_; ++c) {
+    const double sc = xp[c];
+    double acc = 0.0, diag = 0.0;
+    for (const int end = given_ptr_[c + 1]; k < end; ++k) {
+      const double a = v[slot[k]];
+      rp[ri[k]] -= a * sc;
+      acc += a * xp[ri[k]];
+      if (ri[k] == c) diag = a;
+    }
+    rp[c] -= acc - diag * sc;
+  }
 }
 
 void KktSolver::stash() {

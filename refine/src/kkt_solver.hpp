@@ -25,6 +25,14 @@ class KktSolver {
   /// non-finite pivot; else `negative` = number of negative pivots. Throws std::invalid_argument when
   /// the number of values is not the pattern's.
   bool factor(const std::vector<double>& values, int* negative);
+  /// The matrix's values in the solver's own (permuted) store, for assembling in place: entry k of the
+  /// given pattern is values()[slot(k)]. factor(negative) factorises what is stored there.
+  std::vector<double>& values() { return values_; }
+  int slot(int k) const { return target_[k]; }
+  bool factor(int* negative);
+  /// r = b - K x with the stored values (for iterative refinement). Throws std::invalid_argument on sizes
+  /// other than n.
+  void residual(const Eigen::VectorXd& b, const Eigen::VectorXd& x, Eigen::VectorXd& r);
   /// Keeps the current factorisation aside: the next factor() works in a second store, and restore()
   /// makes the kept one current again (a failed trial then costs no re-factorisation). L's pattern is
   /// the same for every factorisation; only L's values and D are stored twice.
@@ -51,6 +59,7 @@ class KktSolver {
   int active_ = 0;    ///< store of the current factorisation
   int stashed_ = -1;  ///< store kept by stash(), -1: none
   std::vector<double> work_;  ///< the solve's permuted right-hand side
+  std::vector<int> given_ptr_, given_row_;  ///< the pattern as given (residual())
 };
 
 }  // namespace g2t::refine::detail

@@ -135,6 +135,30 @@ TEST(RefineKktSolver, AStashedFactorisationSurvivesATrialAndIsRestored) {
   EXPECT_LT((B * x - b).lpNorm<Eigen::Infinity>(), 1e-9 * (1.0 + x.lpNorm<Eigen::Infinity>()));
 }
 
+TEST(RefineKktSolver, ValuesAssembledInPlaceFactorAndGiveTheDenseResidual) {
+  const int n = 35, m = 12;
+  const MatrixXd K = kktMatrix(n, m, -1.0, 17);
+  const Upper u = upperOf(K);
+  KktSolver s;
+  s.setPattern(n + m, u.col_ptr, u.row_idx);
+  // Assembled through the slots, in two halves that sum to each value (as a Hessian plus a diagonal).
+  std::vector<double>& v = s.values();
+  std::fill(v.begin(), v.end(), 0.0);
+  for (std::size_t k = 0; k < u.values.size(); ++k) v[s.slot(static_cast<int>(k))] += 0.25 * u.values[k];
+  for (std::size_t k = 0; k < u.values.size(); ++k) v[s.slot(static_cast<int>(k))] += 0.75 * u.values[k];
+  int negative = -1;
+  ASSERT_TRUE(s.factor(&negative));
+  EXPECT_EQ(negative, negativeEigenvalues(K));
+  const VectorXd b = VectorXd::LinSpaced(n + m, -2.0, 1.0);
+  VectorXd x, r;
+  s.solve(b, x);
+  EXPECT_LT((K * x - b).lpNorm<Eigen::Infinity>(), 1e-9 * (1.0 + x.lpNorm<Eigen::Infinity>()));
+  const VectorXd z = VectorXd::LinSpaced(n + m, 3.0, -1.0);  // any vector: r = b - K z
+  s.residual(b, z, r);
+  EXPECT_LT((r - (b - K * z)).lpNorm<Eigen::Infinity>(), 1e-12 * (1.0 + r.lpNorm<Eigen::Infinity>()));
+  EXPECT_THROW(s.residual(b, VectorXd::Ones(3), r), std::invalid_argument);
+}
+
 TEST(RefineKktSolver, AZeroPivotFailsTheFactorisation) {
   MatrixXd K = kktMatrix(10, 3, 0.0, 5);
   K.row(4).setZero();

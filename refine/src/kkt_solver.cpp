@@ -52,12 +52,47 @@ void KktSolver::order(const std::vector<int>& col_ptr, const std::vector<int>& r
   perm_.resize(n_);
   if (n_ == 0) return;
   // AMD orders the pattern of A + A^T; the upper triangle (sorted, no duplicates) describes it. Its
-  // default dense-row treatment stays: without it (AMD_DENSE < 0) the factorisations need 2-8 % fewer
-  // multiply-adds, but AMD itself takes 3-11x longer (parking lot 1.1 -> 12.6 ms), more than it saves.
-  const int status = amd_order(n_, col_ptr.data(), row_idx.data(), perm_.data(), nullptr, nullptr);
+  // default dense-row treatment stays (AMD_DENSE < 0 took AMD 3-11x longer, parking lot 1.1 -> 12.6 ms,
+  // more than its better placement of the dense rows saved); the placement is done below instead.
+  double info[AMD_INFO];
+  const int status = amd_order(n_, col_ptr.data(), row_idx.data(), perm_.data(), nullptr, info);
   if (status != AMD_OK)
     throw std::runtime_error("refine: AMD could not order the KKT pattern (n = " + std::to_string(n_) +
                              ", status " + std::to_string(status) + ")");
+  if (info[AMD_NDENSE] > 0) placeDenseAfterNeighbours(col_ptr, row_idx);
+}
+
+void KktSolver::placeDenseAfterNeighbours(const std::vector<int>& col_ptr, const std::vector<int>& row_idx) {
+  // AMD orders dense nodes (more than max(16, 10 sqrt(n)) neighbours in A + A^T) last. A dense node
+  // eliminated right after the last of its other neighbours leaves the columns after that out of its
+  // row of L: a step length h_j then adds fill within its own segment only (sum of squared column
+  // counts of L, reverse parking 454 k -> 428 k, open area 413 k -> 383 k; one dense node: unchanged).
+  std::vector<int> degree(n_, 0);
+  for (int c = 0; c < n_; ++c)
+    for (int k = col_ptr[c]; k < col_ptr[c + 1]; ++k)
+      if (row_idx[k] != c) ++degree[c], ++degree[row_idx[k]];
+  const double dense = std::max(16.0, 10.0 * std::sqrt(static_cast<double>(n_)));
+  std::vector<int> pos(n_);
+  for (int k = 0; k < n_; ++k) pos[perm_[k]] = k;
+  std::vector<int> last(n_, -1);  // per dense node: the position of its last non-dense neighbour
+  for (int c = 0; c < n_; ++c) {
+    for (int k = col_ptr[c]; k < col_ptr[c + 1]; ++k) {
+      const int r = row_idx[k];
+      if (r == c || (degree[r] > dense) == (degree[c] > dense)) continue;
+      const int d = degree[r] > dense ? r : c;
+      last[d] = std::max(last[d], pos[r + c - d]);
+    }
+  }
+  std::vector<std::vector<int>> after(n_ + 1);  // dense nodes to place after position k - 1
+  std::vector<int> placed;
+  placed.reserve(n_);
+  for (int k = 0; k < n_; ++k)
+    if (degree[perm_[k]] > dense) after[last[perm_[k]] + 1].push_back(perm_[k]);
+  for (int k = 0; k <= n_; ++k) {
+    placed.insert(placed.end(), after[k].begin(), after[k].end());
+    if (k < n_ && degree[perm_[k]] <= dense) placed.push_back(perm_[k]);
+  }
+  perm_ = std::move(placed);
 }
 
 void KktSolver::permutePattern(const std::vector<int>& col_ptr, const std::vector<int>& row_idx) {

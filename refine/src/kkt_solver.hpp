@@ -1,7 +1,8 @@
 #pragma once
 /// @file kkt_solver.hpp
 /// Sparse symmetric (quasi-definite) KKT factorisation LDL^T without pivoting, by SuiteSparse: the pattern
-/// is analysed once (AMD's fill-reducing order, the pattern permuted into it, LDL's symbolic analysis:
+/// is analysed once (AMD's fill-reducing order with its dense nodes each moved to right after its last
+/// neighbour, the pattern permuted into it, LDL's symbolic analysis:
 /// elimination tree and column counts of L); a factorisation only scatters the values and runs LDL's
 /// numeric factorisation, and reports the inertia (the number of negative pivots of D, which by
 /// Sylvester's law equals the number of negative eigenvalues). No global state: one solver per thread.
@@ -46,6 +47,7 @@ class KktSolver {
 
  private:
   void order(const std::vector<int>& col_ptr, const std::vector<int>& row_idx);
+  void placeDenseAfterNeighbours(const std::vector<int>& col_ptr, const std::vector<int>& row_idx);
   void permutePattern(const std::vector<int>& col_ptr, const std::vector<int>& row_idx);
 
   int n_ = 0;

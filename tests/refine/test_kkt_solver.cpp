@@ -159,6 +159,31 @@ TEST(RefineKktSolver, ValuesAssembledInPlaceFactorAndGiveTheDenseResidual) {
   EXPECT_THROW(s.residual(b, VectorXd::Ones(3), r), std::invalid_argument);
 }
 
+TEST(RefineKktSolver, DenseBorderVariablesAreOrderedAndSolvedCorrectly) {
+  // Two border variables coupled to 260 primal variables each (more than AMD's dense threshold
+  // max(16, 10 sqrt(n)) = 228 here), like the step lengths of two long segments: AMD orders them last and
+  // the solver moves each to right after its last neighbour; solution and inertia must not change.
+  const int n = 420, m = 100;
+  MatrixXd K = kktMatrix(n, m, -0.5, 29);
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> U(-0.3, 0.3);
+  const int b1 = n - 2, b2 = n - 1;
+  for (int i = 0; i < 260; ++i) K(i, b1) = K(b1, i) = U(rng);
+  for (int i = n - 262; i < n - 2; ++i) K(i, b2) = K(b2, i) = U(rng);
+  K(b1, b1) = K(b2, b2) = 50.0;
+  const Upper u = upperOf(K);
+  KktSolver s;
+  s.setPattern(n + m, u.col_ptr, u.row_idx);
+  int negative = -1;
+  ASSERT_TRUE(s.factor(u.values, &negative));
+  EXPECT_EQ(negative, negativeEigenvalues(K));
+  const VectorXd b = VectorXd::LinSpaced(n + m, -1.0, 1.0);
+  VectorXd x;
+  s.solve(b, x);
+  const VectorXd ref = K.fullPivLu().solve(b);
+  EXPECT_LT((x - ref).lpNorm<Eigen::Infinity>(), 1e-8 * (1.0 + ref.lpNorm<Eigen::Infinity>()));
+}
+
 TEST(RefineKktSolver, AZeroPivotFailsTheFactorisation) {
   MatrixXd K = kktMatrix(10, 3, 0.0, 5);
   K.row(4).setZero();

@@ -6,7 +6,9 @@
 /// system [W + Sigma + dw I, J^T; J, -dc I] by LDL^T on an AMD order (kkt_solver.hpp), whose inertia drives the
 /// Hessian regularisation dw. Globalised by an l1 merit function with a non-monotone backtracking line
 /// search; monotone (Fiacco-McCormick) barrier decrease. The solver object is a workspace: it keeps the
-/// analysed KKT pattern between solves of problems with the same structure. Not thread-safe; one per thread.
+/// analysed KKT pattern between solves of problems with the same structure, and the regularisation the
+/// last solves' first iterations needed (a starting guess: it changes the number of factorisations, not
+/// the result). Not thread-safe; one per thread.
 
 #include <Eigen/Core>
 #include <string>

@@ -60,8 +60,7 @@ class KktSolver {
   std::vector<double> l_val_[2], d_[2], y_;
   int active_ = 0;    ///< store of the current factorisation
   int stashed_ = -1;  ///< store kept by stash(), -1: none
-  std::vector<double> work_;  ///< the solve's permuted right-hand side
-  std::vector<int> given_ptr_, given_row_;  ///< the pattern as given (residual())
+  std::vector<double> work_, work2_;  ///< permuted vectors of solve() and residual()
 };
 
 }  // namespace g2t::refine::detail

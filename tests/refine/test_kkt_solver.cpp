@@ -7,10 +7,15 @@
 #include <random>
 #include <stdexcept>
 
+#include "interior_point.hpp"
 #include "kkt_solver.hpp"
 
 namespace {
 using g2t::refine::detail::KktSolver;
+using g2t::refine::detail::InteriorPoint;
+using g2t::refine::detail::IpmResult;
+using g2t::refine::detail::NlpProblem;
+using g2t::refine::detail::NlpStructure;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
@@ -220,6 +225,66 @@ TEST(RefineKktSolver, MalformedPatternsAreRefused) {
   EXPECT_EQ(negative, 1);
   VectorXd x;
   EXPECT_THROW(s.solve(VectorXd::Ones(3), x), std::invalid_argument);  // right-hand side of the wrong size
+}
+
+/// A small nonconvex problem whose Hessian is indefinite at the start, so that the interior point needs
+/// an inertia correction in its first iteration: min sum_i (x_i^4 / 2 - w x_i^2) + x_0 x_1
+/// s.t. x_0 + x_1 + x_2 = 1, x_0 x_2 = 0.1, -2 <= x <= 2.
+class Quartic : public NlpProblem {
+ public:
+  explicit Quartic(double w) : w_(w) {
+    s_.n = 3;
+    s_.m = 2;
+    s_.jac_row = {0, 0, 0, 1, 1};
+    s_.jac_col = {0, 1, 2, 0, 2};
+    s_.hess_row = {0, 1, 2, 0, 0};
+    s_.hess_col = {0, 1, 2, 1, 2};
+    s_.xl = VectorXd::Constant(3, -2.0);
+    s_.xu = VectorXd::Constant(3, 2.0);
+  }
+  const NlpStructure& structure() const override { return s_; }
+  double objective(const VectorXd& x, VectorXd* grad) override {
+    if (grad) {
+      *grad = (2.0 * x.array().cube() - 2.0 * w_ * x.array()).matrix();
+      (*grad)[0] += x[1];
+      (*grad)[1] += x[0];
+    }
+    return (0.5 * x.array().pow(4) - w_ * x.array().square()).sum() + x[0] * x[1];
+  }
+  void constraints(const VectorXd& x, VectorXd& c, std::vector<double>* jac) override {
+    c.resize(2);
+    c << x.sum() - 1.0, x[0] * x[2] - 0.1;
+    if (jac) *jac = {1.0, 1.0, 1.0, x[2], x[0]};
+  }
+  void hessian(const VectorXd& x, const VectorXd& y, std::vector<double>& v) override {
+    v = {6.0 * x[0] * x[0] - 2.0 * w_, 6.0 * x[1] * x[1] - 2.0 * w_, 6.0 * x[2] * x[2] - 2.0 * w_, 1.0, y[1]};
+  }
+
+ private:
+  double w_;
+  NlpStructure s_;
+};
+
+TEST(RefineInteriorPoint, TheRememberedRegularisationRungChangesNoResult) {
+  // The workspace remembers the inertia-correction rung its first iteration needed and starts the next
+  // solve's search there; the search goes down while the rung below works, so a solve must give the
+  // same iterates (bit for bit) in a fresh workspace and after other solves that needed other rungs.
+  const VectorXd x0 = (VectorXd(3) << 0.1, 0.2, 0.3).finished();
+  for (double w : {0.05, 3.0, 300.0}) {
+    Quartic p(w);
+    InteriorPoint fresh;
+    const IpmResult ref = fresh.solve(p, x0);
+    for (double other : {0.05, 3.0, 300.0}) {
+      InteriorPoint used;
+      Quartic q(other);
+      used.solve(q, x0);  // sets the remembered rung
+      const IpmResult r = used.solve(p, x0);
+      EXPECT_EQ(r.iterations, ref.iterations) << "w " << w << " after " << other;
+      EXPECT_EQ(r.status, ref.status) << "w " << w << " after " << other;
+      EXPECT_TRUE(r.x == ref.x) << "w " << w << " after " << other;
+      EXPECT_TRUE(r.y == ref.y) << "w " << w << " after " << other;
+    }
+  }
 }
 
 }  // namespace

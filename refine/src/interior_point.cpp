@@ -67,6 +67,39 @@ double fractionToBoundary(const VectorXd& dist, const VectorXd& step_towards, do
   }
   return a;
 }
+/// Rung r of the inertia-correction ladder used before any regularisation: 0, then 1e-4 x 100^(r - 1)
+/// (computed by the same repeated products as the upward search, so the values are identical).
+constexpr int kMaxRung = 13;  // 1e20
+double rungValue(int r) {
+  double d = r == 0 ? 0.0 : 1e-4;
+  for (int i = 1; i < r; ++i) d *= 100.0;
+  return d;
+}
+
+/// Smallest rung whose factorisation `factor_at` accepts, starting at `guess`: upwards while it fails;
+/// downwards while the rung below still succeeds, the last success kept in `kkt` (stash / restore;
+/// *restored tells that values assembled for a failed rung are left behind). The inertia (negative
+/// eigenvalues) does not increase with dw (Weyl), so this is the rung an upward search from 0 finds, with
+/// fewer factorisations when the guess is right. Returns -1 when no rung up to 1e20 succeeds.
+template <class FactorAt>
+int smallestRung(int guess, FactorAt& factor_at, KktSolver& kkt, bool* restored) {
+  *restored = false;
+  int r = std::clamp(guess, 0, kMaxRung);
+  if (!factor_at(rungValue(r))) {
+    while (++r <= kMaxRung)
+      if (factor_at(rungValue(r))) return r;
+    return -1;
+  }
+  for (; r > 0; --r) {
+    kkt.stash();
+    if (!factor_at(rungValue(r - 1))) {
+      kkt.restore();
+      *restored = true;
+      return r;
+    }
+  }
+  return r;
+}
 }  // namespace
 
 void InteriorPoint::buildPattern(const NlpStructure& s) {
@@ -81,23 +114,23 @@ void InteriorPoint::buildPattern(const NlpStructure& s) {
   for (std::size_t k = 0; k < s.hess_row.size(); ++k) rows[next[s.hess_col[k]]++] = s.hess_row[k];
   for (std::size_t k = 0; k < s.jac_row.size(); ++k) rows[next[s.n + s.jac_row[k]]++] = s.jac_col[k];
   for (int i = 0; i < N; ++i) rows[next[i]++] = i;
-  col_ptr_.assign(1, 0);
-  row_idx_.clear();
-  row_idx_.reserve(rows.size());
+  std::vector<int> col_ptr(1, 0), row_idx;
+  row_idx.reserve(rows.size());
   for (int i = 0; i < N; ++i) {
     const auto b = rows.begin() + start[i], e = rows.begin() + start[i + 1];
     std::sort(b, e);
-    row_idx_.insert(row_idx_.end(), b, std::unique(b, e));
-    col_ptr_.push_back(static_cast<int>(row_idx_.size()));
+    row_idx.insert(row_idx.end(), b, std::unique(b, e));
+    col_ptr.push_back(static_cast<int>(row_idx.size()));
   }
+  kkt_.setPattern(N, col_ptr, row_idx);
+  // Source entries go straight to their slots in the solver's permuted store.
+  auto slotOf = [&](int row, int col) { return kkt_.slot(position(col_ptr, row_idx, row, col)); };
   hess_pos_.resize(s.hess_row.size());
-  for (std::size_t k = 0; k < s.hess_row.size(); ++k) hess_pos_[k] = position(col_ptr_, row_idx_, s.hess_row[k], s.hess_col[k]);
+  for (std::size_t k = 0; k < s.hess_row.size(); ++k) hess_pos_[k] = slotOf(s.hess_row[k], s.hess_col[k]);
   jac_pos_.resize(s.jac_row.size());
-  for (std::size_t k = 0; k < s.jac_row.size(); ++k) jac_pos_[k] = position(col_ptr_, row_idx_, s.jac_col[k], s.n + s.jac_row[k]);
+  for (std::size_t k = 0; k < s.jac_row.size(); ++k) jac_pos_[k] = slotOf(s.jac_col[k], s.n + s.jac_row[k]);
   diag_pos_.resize(N);
-  for (int i = 0; i < N; ++i) diag_pos_[i] = position(col_ptr_, row_idx_, i, i);
-  values_.assign(row_idx_.size(), 0.0);
-  kkt_.setPattern(N, col_ptr_, row_idx_);
+  for (int i = 0; i < N; ++i) diag_pos_[i] = slotOf(i, i);
   key_n_ = s.n;
   key_m_ = s.m;
   key_jac_row_ = s.jac_row;
@@ -108,11 +141,12 @@ void InteriorPoint::buildPattern(const NlpStructure& s) {
 
 void InteriorPoint::assemble(const NlpStructure& s, const std::vector<double>& hess, const std::vector<double>& jac,
                              const VectorXd& sigma, double dw, double dc) {
-  std::fill(values_.begin(), values_.end(), 0.0);
-  for (std::size_t k = 0; k < hess.size(); ++k) values_[hess_pos_[k]] += hess[k];
-  for (std::size_t k = 0; k < jac.size(); ++k) values_[jac_pos_[k]] += jac[k];
-  for (int i = 0; i < s.n; ++i) values_[diag_pos_[i]] += sigma[i] + dw;
-  for (int i = 0; i < s.m; ++i) values_[diag_pos_[s.n + i]] -= dc;
+  std::vector<double>& v = kkt_.values();
+  std::fill(v.begin(), v.end(), 0.0);
+  for (std::size_t k = 0; k < hess.size(); ++k) v[hess_pos_[k]] += hess[k];
+  for (std::size_t k = 0; k < jac.size(); ++k) v[jac_pos_[k]] += jac[k];
+  for (int i = 0; i < s.n; ++i) v[diag_pos_[i]] += sigma[i] + dw;
+  for (int i = 0; i < s.m; ++i) v[diag_pos_[s.n + i]] -= dc;
 }
 
 void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
@@ -121,28 +155,15 @@ void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
   // 1e-8 of the right-hand side. (Refining down to 1e-14 every time cost ~2 extra solves per step and
   // changed no iteration count on the benchmark's 63 refinements.)
   kkt_.solve(rhs, sol);
+  ++solves_;
   const int N = static_cast<int>(rhs.size());
   VectorXd r(N);
   for (int pass = 0; pass < 2; ++pass) {
-    // r = rhs - K sol on the stored upper triangle; column col's sum of K(row, col) sol[row] is kept in a
-    // register, and its diagonal (counted by both halves) is taken out once.
-    r = rhs;
-    double* rp = r.data();
-    const double* xp = sol.data();
-    const double* v = values_.data();
-    const int* ri = row_idx_.data();
-    for (int col = 0, k = 0; col < N; ++col) {
-      const double sc = xp[col];
-      double acc = 0.0;
-      for (const int end = col_ptr_[col + 1]; k < end; ++k) {
-        rp[ri[k]] -= v[k] * sc;
-        acc += v[k] * xp[ri[k]];
-      }
-      rp[col] -= acc - v[diag_pos_[col]] * sc;
-    }
+    kkt_.residual(rhs, sol, r);
     if (r.lpNorm<Eigen::Infinity>() <= 1e-8 * std::max(1.0, rhs.lpNorm<Eigen::Infinity>())) break;
     VectorXd d;
     kkt_.solve(r, d);
+    ++solves_;
     sol += d;
   }
 }
@@ -199,6 +220,7 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
   };
   double t_eval = 0, t_hess = 0, t_fact = 0, t_solve = 0, t_ls = 0;
   int n_fact = 0;
+  solves_ = 0;
   for (int it = 0;; ++it) {
     double t0 = cpuNow();
     res.objective = problem.objective(x, &g);
@@ -270,29 +292,45 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     // After an iteration that needed a regularisation, start at half of it rather than at 0 (one
     // factorisation less per iteration while the Hessian stays indefinite; Ipopt tries 0 first). Half,
     // not Ipopt's third: on bench_refine's 63 refinements 6 % fewer factorisations (2696 -> 2536) for
-    // 0.5 % more iterations (2078 -> 2089); a fifth or 1/1.5 gave more of one or the other.
-    double dw = dw_needed ? std::max(1e-20, dw_last / 2.0) : 0.0;
+    // 0.5 % more iterations (2078 -> 2089); a fifth or 1/1.5 gave more of one or the other. When that
+    // half fails, the next trial is 3x it (1.5 dw_last), not Ipopt's 8x: a smaller regularisation, fewer
+    // iterations (bench_refine seeds 1 / 2 / 3: 1800 / 2191 / 2627 -> 1695 / 1910 / 2003, factorisations
+    // 2382 / 2827 / 3351 -> 2311 / 2566 / 2671; 2x: 1704 / 1880 / 2101 iterations, 2400 / 2544 / 2858
+    // factorisations; 4x and 6x in between).
+    double dw = dw_needed ? std::max(1e-20, dw_last / 2.0) : 0.0;  // (when dw_last > 0)
     // Dual regularisation -dc I (Ipopt's delta_c base value). Without pivoting, a constraint row ordered
     // before its variables has the pivot -dc and the solve's error grows like eps / dc: 1e-8 rather than
     // 1e-9 saves a quarter of the iterative-refinement solves at the same iteration medians and costs
     // (bench_refine, 63 refinements, seeds 1 / 2 / 3: 1963 / 2053 / 2874 -> 1953 / 2350 / 2700 iterations,
     // the changes all in a few slow parking-lot cases, both ways); 1e-7 perturbs the steps (seed 1: 2060).
     const double dc = 1e-8;
-    bool factored = false;
-    for (int attempt = 0; attempt < 40; ++attempt) {
-      assemble(s, hess, jac, sigma, dw, dc);
-      int neg = -1;
+    auto factorAt = [&](double d) {
+      assemble(s, hess, jac, sigma, d, dc);
       ++n_fact;
-      if (kkt_.factor(values_, &neg) && neg == s.m) {
-        factored = true;
-        break;
+      int neg = -1;
+      return kkt_.factor(&neg) && neg == s.m;
+    };
+    const int fact_before = n_fact;
+    bool factored = false;
+    if (dw_last == 0.0) {
+      // No regularisation yet in this solve: the smallest rung of 0, 1e-4, 1e-2, ... (x100) that gives the
+      // inertia, searched from the rung the first iteration of the last solve of this kind needed.
+      const int guess = it == 0 ? first_rung_[warm != nullptr] : 0;
+      bool restored = false;
+      const int rung = smallestRung(guess, factorAt, kkt_, &restored);
+      factored = rung >= 0;
+      if (factored) {
+        dw = rungValue(rung);
+        if (it == 0) first_rung_[warm != nullptr] = rung;
+        if (restored) assemble(s, hess, jac, sigma, dw, dc);  // the residuals of solveRefined use the stored values
       }
-      if (dw == 0.0) {
-        dw = dw_last == 0.0 ? 1e-4 : std::max(1e-20, dw_last / 2.0);
-      } else {
-        dw *= (dw_last == 0.0 ? 100.0 : 8.0);
+    } else {
+      for (int attempt = 0; attempt < 40 && dw <= 1e20; ++attempt) {
+        if ((factored = factorAt(dw))) break;
+        // A failed dw_last / 2 (the first trial) brackets the need in (dw_last / 2, ~dw_last]: 3x it, not 8x.
+        const double growth = attempt == 0 && dw > 0.0 ? 3.0 : 8.0;
+        dw = dw == 0.0 ? std::max(1e-20, dw_last / 2.0) : growth * dw;
       }
-      if (dw > 1e20) break;
     }
     if (!factored) {
       res.status = IpmStatus::kFactorisationFailed;
@@ -413,8 +451,8 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
                    worst % s.n, bound_dist[worst], towards[worst]);
     }
     if (o.trace)
-      std::fprintf(stderr, "it %3d f %.6f pr %.2e du %.2e mu %.1e dw %.1e a %.2e amax %.2e az %.2e\n", it, res.objective,
-                   res.primal_inf, res.dual_inf / sd, mu, dw, alpha, alpha_max, alpha_z);
+      std::fprintf(stderr, "it %3d f %.6f pr %.2e du %.2e mu %.1e dw %.1e a %.2e amax %.2e az %.2e fact %d\n", it,
+                   res.objective, res.primal_inf, res.dual_inf / sd, mu, dw, alpha, alpha_max, alpha_z, n_fact - fact_before);
     x = x_trial;
     y += alpha * dy;
     zl += alpha_z * dzl;
@@ -426,8 +464,8 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     }
   }
   if (o.trace)
-    std::fprintf(stderr, "ipm cpu ms: eval %.1f hessian %.1f factor %.1f (%d) solve %.1f line search %.1f\n", t_eval, t_hess,
-                 t_fact, n_fact, t_solve, t_ls);
+    std::fprintf(stderr, "ipm cpu ms: eval %.1f hessian %.1f factor %.1f (%d) solve %.1f line search %.1f; %d solves\n", t_eval,
+                 t_hess, t_fact, n_fact, t_solve, t_ls, solves_);
   res.x = x;
   res.y = y;
   res.zl = zl;

@@ -6,7 +6,9 @@
 /// system [W + Sigma + dw I, J^T; J, -dc I] by LDL^T on an AMD order (kkt_solver.hpp), whose inertia drives the
 /// Hessian regularisation dw. Globalised by an l1 merit function with a non-monotone backtracking line
 /// search; monotone (Fiacco-McCormick) barrier decrease. The solver object is a workspace: it keeps the
-/// analysed KKT pattern between solves of problems with the same structure. Not thread-safe; one per thread.
+/// analysed KKT pattern between solves of problems with the same structure, and the regularisation the
+/// last solves' first iterations needed (a starting guess: it changes the number of factorisations, not
+/// the result). Not thread-safe; one per thread.
 
 #include <Eigen/Core>
 #include <chrono>
@@ -105,12 +107,12 @@ class InteriorPoint {
                 const Eigen::VectorXd& sigma, double dw, double dc);
 
   KktSolver kkt_;
-  // KKT pattern (upper triangle, CSC) and where each source entry lands in it.
-  std::vector<int> col_ptr_, row_idx_;
+  // Where each source entry lands in the KKT solver's (permuted) value store.
   std::vector<int> hess_pos_, jac_pos_, diag_pos_;
-  std::vector<double> values_;
   std::vector<int> key_jac_row_, key_jac_col_, key_hess_row_, key_hess_col_;
   int key_n_ = -1, key_m_ = -1;
+  int first_rung_[2] = {0, 0};  ///< inertia ladder rung the first iteration of the last cold / warm solve needed
+  int solves_ = 0;  ///< KKT solves (iterative refinement included) in the current solve, for the trace
 };
 
 }  // namespace g2t::refine::detail

@@ -70,6 +70,12 @@ template <int N> Jet<N> operator*(double s, const Jet<N>& a) {
   return r;
 }
 template <int N> Jet<N> operator*(const Jet<N>& a, double s) { return s * a; }
+/// r = r + s a in place (the same operations as the expression, without the temporaries).
+template <int N> void addScaled(Jet<N>& r, double s, const Jet<N>& a) {
+  r.v += s * a.v;
+  for (int i = 0; i < N; ++i) r.g[i] += s * a.g[i];
+  for (int q = 0; q < Jet<N>::kPacked; ++q) r.H[q] += s * a.H[q];
+}
 template <int N> Jet<N> operator-(const Jet<N>& a) { return -1.0 * a; }
 template <int N> Jet<N> operator+(const Jet<N>& a, double s) {
   Jet<N> r = a;
@@ -98,6 +104,12 @@ template <int N> Jet<N> sin(const Jet<N>& a) {
 template <int N> Jet<N> cos(const Jet<N>& a) {
   const double s = std::sin(a.v), c = std::cos(a.v);
   return chain(a, c, -s, -c);
+}
+/// sin and cos with one evaluation of each (model::sinCos finds it by argument-dependent lookup).
+template <int N> void sinCos(const Jet<N>& a, Jet<N>* s, Jet<N>* c) {
+  const double sv = std::sin(a.v), cv = std::cos(a.v);
+  *s = chain(a, sv, cv, -sv);
+  *c = chain(a, cv, -sv, -cv);
 }
 template <int N> Jet<N> tan(const Jet<N>& a) {
   const double t = std::tan(a.v), d1 = 1.0 + t * t;

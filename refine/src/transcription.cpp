@@ -2,6 +2,7 @@
 
 #include <unsupported/Eigen/AutoDiff>
 
+#include <cstring>
 #include <stdexcept>
 
 #include "g2t/model/body_poses.hpp"
@@ -13,8 +14,8 @@ namespace g2t::refine::detail {
 namespace {
 using Eigen::VectorXd;
 using AD6 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 6, 1>>;
-using AD7 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 7, 1>>;
 using AD5 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 5, 1>>;
+using AD4 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 4, 1>>;
 
 /// Trailer axle speed per unit truck speed, signed (eq. 1a-b without |.|; positive inside the bounds).
 template <typename T> T trailerSpeedSigned(const model::Geometry& g, const T& beta3, const T& beta2, const T& alpha) {
@@ -28,22 +29,6 @@ template <typename T> model::State<T> rates(const model::Geometry& g, const T* z
   model::State<T> x;
   x << T(0.0), T(0.0), z[0], z[1], z[2], z[3], z[4];
   return model::stateRate<T>(g, x, u, v);
-}
-
-/// The Lagrangian's part at one collocation point: h (w^T F + c phi) (+ h w_u u^2 at midpoints), with
-/// vars = (theta3, beta3, beta2, alpha, omega, u, h).
-template <typename T>
-T pointLagrangian(const model::Geometry& g, const T* vars, double v, const double* w, double c, double factor,
-                  double w_omega, double w_u_here) {
-  const model::State<T> F = rates<T>(g, vars, vars[5], v);
-  T sum = c * (factor * trailerSpeedSigned<T>(g, vars[1], vars[2], vars[3]) + w_omega * vars[4] * vars[4]) +
-          w_u_here * vars[5] * vars[5];
-  if (w) {
-    for (int i = 0; i < 7; ++i) {
-      if (w[i] != 0.0) sum = sum + w[i] * F(i);
-    }
-  }
-  return vars[6] * sum;
 }
 
 /// A body corner's coordinate in a box frame, pose = (x3, y3, theta3, beta3, beta2).
@@ -192,28 +177,83 @@ void Transcription::buildStructure() {
   }
 }
 
+namespace {
+/// Whether `cache` holds exactly the first `n` entries of x (bitwise: the cached values are those of x).
+bool holds(const VectorXd& cache, const VectorXd& x, int n) {
+  return cache.size() == n && std::memcmp(cache.data(), x.data(), sizeof(double) * n) == 0;
+}
+}  // namespace
+
+const std::vector<Transcription::PointValues>& Transcription::valuesAt(const VectorXd& x, bool derivatives) {
+  const int n = 15 * N_ + 7;
+  if (holds(derivatives ? grads_x_ : values_x_, x, n) || holds(grads_x_, x, n)) return values_;
+  values_.resize(2 * N_ + 1);
+  const model::Geometry& g = d_.vehicle.geometry;
+  for (int p = 0; p <= 2 * N_; ++p) {
+    const int o = pointOffset(p);
+    PointValues& pv = values_[p];
+    if (derivatives) {
+      AD4 z[4];
+      for (int a = 0; a < 4; ++a) z[a] = AD4(x[o + 2 + a], 4, a);
+      AD4 speed;
+      const model::Pose<AD4> pose(AD4(0.0), AD4(0.0), z[0], z[1], z[2]);
+      const model::Pose<AD4> f = model::poseRate<AD4>(g, pose, z[3], 1.0, &speed);
+      for (int i = 0; i < 5; ++i) {
+        pv.f[i] = f(i).value();
+        for (int a = 0; a < 4; ++a) pv.df[i][a] = f(i).derivatives()[a];
+      }
+      pv.speed = speed.value();
+      for (int a = 0; a < 4; ++a) pv.dspeed[a] = speed.derivatives()[a];
+    } else {
+      const model::Pose<double> pose(0.0, 0.0, x[o + 2], x[o + 3], x[o + 4]);
+      const model::Pose<double> f = model::poseRate<double>(g, pose, x[o + 5], 1.0, &pv.speed);
+      for (int i = 0; i < 5; ++i) pv.f[i] = f(i);
+    }
+  }
+  values_x_ = x.head(n);
+  if (derivatives) grads_x_ = values_x_;
+  else grads_x_.resize(0);
+  return values_;
+}
+
+const std::vector<Transcription::PointJets>& Transcription::jetsAt(const VectorXd& x) {
+  using J4 = Jet<4>;
+  const int n = 15 * N_ + 7;
+  if (holds(jets_x_, x, n)) return jets_;
+  jets_.resize(2 * N_ + 1);
+  for (int p = 0; p <= 2 * N_; ++p) {
+    const int o = pointOffset(p);
+    J4 z[4];
+    for (int a = 0; a < 4; ++a) z[a] = J4::variable(x[o + 2 + a], a);
+    model::Pose<J4> pose;
+    pose << J4(0.0), J4(0.0), z[0], z[1], z[2];
+    const model::Pose<J4> f = model::poseRate<J4>(d_.vehicle.geometry, pose, z[3], 1.0, &jets_[p].speed);
+    for (int i = 0; i < 5; ++i) jets_[p].f[i] = f(i);
+  }
+  jets_x_ = x.head(n);
+  return jets_;
+}
+
 double Transcription::objective(const VectorXd& x, VectorXd* grad) {
+  // Per point: h (c (factor speed + w_omega omega^2) + w_u u^2 [midpoints]); its gradient from the speed's jet.
   double f = 0.0;
   if (grad) grad->setZero(s_.n);
-  const model::Geometry& g = d_.vehicle.geometry;
+  const std::vector<PointValues>& pv = valuesAt(x, grad != nullptr);
   for (int k = 0; k < N_; ++k) {
     const Segment& sg = d_.segments[seg_of_[k]];
-    const int oh = hOffset(seg_of_[k]);
+    const int oh = hOffset(seg_of_[k]), ou = uOffset(k);
+    const double h = x[oh], u = x[ou];
     for (int P = 0; P < 3; ++P) {
-      const int o = P == 0 ? 15 * k : P == 1 ? 15 * k + 7 : 15 * (k + 1);
-      const int idx[7] = {o + 2, o + 3, o + 4, o + 5, o + 6, uOffset(k), oh};
-      const double wu = P == 1 ? d_.w_u : 0.0;
-      if (grad) {
-        AD7 vars[7];
-        for (int a = 0; a < 7; ++a) vars[a] = AD7(x[idx[a]], 7, a);
-        const AD7 val = pointLagrangian<AD7>(g, vars, sg.v, nullptr, kSimpson[P], sg.factor, d_.w_omega, wu);
-        f += val.value();
-        for (int a = 0; a < 7; ++a) (*grad)[idx[a]] += val.derivatives()[a];
-      } else {
-        double vars[7];
-        for (int a = 0; a < 7; ++a) vars[a] = x[idx[a]];
-        f += pointLagrangian<double>(g, vars, sg.v, nullptr, kSimpson[P], sg.factor, d_.w_omega, wu);
-      }
+      const int p = 2 * k + P, o = pointOffset(p);
+      const double c = kSimpson[P], omega = x[o + 6], wu = P == 1 ? d_.w_u : 0.0;
+      const double sum = c * (sg.factor * pv[p].speed + d_.w_omega * omega * omega) + wu * u * u;
+      f += h * sum;
+      if (!grad) continue;
+      // (products in the order of forward AD through h * sum, which this replaced: same bits)
+      for (int a = 1; a < 4; ++a) (*grad)[o + 2 + a] += (c * (sg.factor * pv[p].dspeed[a])) * h;  // not on theta3
+      (*grad)[o + 6] += (c * (2.0 * (d_.w_omega * omega))) * h;
+      (*grad)[ou] += (2.0 * (wu * u)) * h;
+      (*grad)[oh] += sum;
     }
   }
   return f;
@@ -243,30 +283,24 @@ void Transcription::constraints(const VectorXd& x, VectorXd& c, std::vector<doub
     c[i] = x[i] - d_.start[i];
     put(1.0);
   }
-  const model::Geometry& g = d_.vehicle.geometry;
+  const std::vector<PointValues>& pv = valuesAt(x, jac != nullptr);
   for (int k = 0; k < N_; ++k) {
     const Segment& sg = d_.segments[seg_of_[k]];
     const int o[3] = {15 * k, 15 * k + 7, 15 * (k + 1)};
     const double h = x[hOffset(seg_of_[k])], u = x[uOffset(k)];
-    double F[3][7], dF[3][7][7] = {};  // dF[P][row][state column]; column 6 of the u derivative below
+    // F = stateRate(., u, v) = (v f, omega, u); dF[P][row][state column], dFu the u derivative.
+    double F[3][7], dF[3][7][7] = {};
     double dFu[3][7] = {};
     for (int P = 0; P < 3; ++P) {
-      if (jac) {
-        AD6 z[5];
-        for (int a = 0; a < 5; ++a) z[a] = AD6(x[o[P] + 2 + a], 6, a);
-        const AD6 ua(u, 6, 5);
-        const model::State<AD6> r = rates<AD6>(g, z, ua, sg.v);
-        for (int i = 0; i < 7; ++i) {
-          F[P][i] = r(i).value();
-          for (int a = 0; a < 5; ++a) dF[P][i][2 + a] = r(i).derivatives()[a];
-          dFu[P][i] = r(i).derivatives()[5];
-        }
-      } else {
-        double z[5];
-        for (int a = 0; a < 5; ++a) z[a] = x[o[P] + 2 + a];
-        const model::State<double> r = rates<double>(g, z, u, sg.v);
-        for (int i = 0; i < 7; ++i) F[P][i] = r(i);
-      }
+      const int p = 2 * k + P;
+      for (int i = 0; i < 5; ++i) F[P][i] = sg.v * pv[p].f[i];
+      F[P][5] = x[o[P] + 6];
+      F[P][6] = u;
+      if (!jac) continue;
+      for (int i = 0; i < 5; ++i)
+        for (int a = 0; a < 4; ++a) dF[P][i][2 + a] = sg.v * pv[p].df[i][a];
+      dF[P][5][6] = 1.0;
+      dFu[P][6] = 1.0;
     }
     const int rc = 7 + 14 * k, rm = rc + 7;
     for (int i = 0; i < 7; ++i) {
@@ -337,19 +371,7 @@ void Transcription::hessian(const VectorXd& x, const VectorXd& y, std::vector<do
   using J4 = Jet<4>;
   using J3 = Jet<3>;
   std::size_t q_ = 0;
-  const model::Geometry& g = d_.vehicle.geometry;
-  auto jetsAt = [&](int o, NodeJets* out) {
-    J4 z[4];
-    for (int a = 0; a < 4; ++a) z[a] = J4::variable(x[o + 2 + a], a);
-    model::Pose<J4> p;
-    p << J4(0.0), J4(0.0), z[0], z[1], z[2];
-    const model::Pose<J4> f = model::poseRate<J4>(g, p, z[3], 1.0);
-    for (int i = 0; i < 5; ++i) out->f[i] = f(i);
-    out->speed = trailerSpeedSigned<J4>(g, z[1], z[2], z[3]);
-  };
-  node_jets_.resize(N_ + 1);
-  for (int n = 0; n <= N_; ++n) jetsAt(15 * n, &node_jets_[n]);
-  NodeJets mid;
+  const std::vector<PointJets>& jets = jetsAt(x);
   for (int k = 0; k < N_; ++k) {
     const Segment& sg = d_.segments[seg_of_[k]];
     const int rc = 7 + 14 * k, rm = rc + 7;
@@ -364,13 +386,10 @@ void Transcription::hessian(const VectorXd& x, const VectorXd& y, std::vector<do
       // psi = h (q(theta3, beta3, beta2, alpha) + w5 omega + w6 u + c w_omega omega^2) + [mid] h w_u u^2 with
       // q = sum_{i<5} w_i F_i + c factor speed: only q is nonlinear, its jet has four variables.
       const int o = P == 0 ? 15 * k : P == 1 ? 15 * k + 7 : 15 * (k + 1);
-      if (P == 1) jetsAt(o, &mid);
-      const NodeJets& J = P == 0 ? node_jets_[k] : P == 1 ? mid : node_jets_[k + 1];
-      J4 F[5];
-      for (int i = 0; i < 5; ++i) F[i] = sg.v * J.f[i];
+      const PointJets& J = jets[2 * k + P];
+      // F_i = v f_i, and w (v f) = (w v) f exactly for v = +-1.
       J4 q = (kSimpson[P] * sg.factor) * J.speed;
-      for (int i = 2; i < 5; ++i) q = q + w[P][i] * F[i];
-      q = q + w[P][0] * F[0] + w[P][1] * F[1];
+      for (int i : {2, 3, 4, 0, 1}) addScaled(q, w[P][i] * sg.v, J.f[i]);
       const double c = kSimpson[P], omega = x[o + 6], wu = P == 1 ? d_.w_u : 0.0;
       double Hm[7][7] = {};
       for (int a = 0; a < 4; ++a) {

@@ -94,13 +94,27 @@ class Transcription : public NlpProblem {
   std::vector<int> seg_of_;
   std::vector<int> switch_nodes_;
   std::vector<std::vector<int>> corners_at_;  ///< corner rows per point
-  /// hessian(): per node, the second-order jets in (theta3, beta3, beta2, alpha) of the pose rate for
-  /// v = 1 and of the trailer speed (a node is shared by two intervals; F = v f exactly for v = +-1).
-  struct NodeJets {
+  /// Per collocation point (index as CornerRow::point), for v = +1 (F = v f exactly for v = +-1): the
+  /// pose rate f and the signed trailer speed, with their first derivatives in (theta3, beta3, beta2,
+  /// alpha) when `grads_x_` holds the states (Eigen AutoDiff: the same values bit for bit as per
+  /// interval before), and as second-order jets at the states of `jets_x_` (the Hessian's). Each is
+  /// evaluated once per x and shared by objective(), constraints() and hessian() (a node by both its
+  /// intervals).
+  struct PointValues {
+    std::array<double, 5> f{};
+    double speed = 0.0;
+    std::array<std::array<double, 4>, 5> df{};
+    std::array<double, 4> dspeed{};
+  };
+  struct PointJets {
     std::array<Jet<4>, 5> f;
     Jet<4> speed{0.0};
   };
-  std::vector<NodeJets> node_jets_;
+  const std::vector<PointValues>& valuesAt(const Eigen::VectorXd& x, bool derivatives);
+  const std::vector<PointJets>& jetsAt(const Eigen::VectorXd& x);
+  std::vector<PointValues> values_;
+  std::vector<PointJets> jets_;
+  Eigen::VectorXd values_x_, grads_x_, jets_x_;  ///< the states the caches hold (empty: none)
   int corner_row0_ = 0;
   NlpStructure s_;
 };

@@ -34,6 +34,15 @@ template <int N> struct Jet {
   }
 };
 
+/// a, a jet in variables 1..N, as a jet in variables 0..N (nothing on variable 0).
+template <int N> Jet<N + 1> liftFrom1(const Jet<N>& a) {
+  Jet<N + 1> r(a.v);
+  for (int i = 0; i < N; ++i) r.g[i + 1] = a.g[i];
+  for (int i = 0, q = 0; i < N; ++i)
+    for (int k = i; k < N; ++k, ++q) r.H[(i + 1) * (N + 1) - (i + 1) * i / 2 + (k - i)] = a.H[q];
+  return r;
+}
+
 /// f(a) with f' = d1, f'' = d2 at a.v.
 template <int N> Jet<N> chain(const Jet<N>& a, double value, double d1, double d2) {
   Jet<N> r(value, typename Jet<N>::Uninit{});
@@ -104,12 +113,6 @@ template <int N> Jet<N> sin(const Jet<N>& a) {
 template <int N> Jet<N> cos(const Jet<N>& a) {
   const double s = std::sin(a.v), c = std::cos(a.v);
   return chain(a, c, -s, -c);
-}
-/// sin and cos with one evaluation of each (model::sinCos finds it by argument-dependent lookup).
-template <int N> void sinCos(const Jet<N>& a, Jet<N>* s, Jet<N>* c) {
-  const double sv = std::sin(a.v), cv = std::cos(a.v);
-  *s = chain(a, sv, cv, -sv);
-  *c = chain(a, cv, -sv, -cv);
 }
 template <int N> Jet<N> tan(const Jet<N>& a) {
   const double t = std::tan(a.v), d1 = 1.0 + t * t;

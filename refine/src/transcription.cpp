@@ -218,17 +218,27 @@ const std::vector<Transcription::PointValues>& Transcription::valuesAt(const Vec
 
 const std::vector<Transcription::PointJets>& Transcription::jetsAt(const VectorXd& x) {
   using J4 = Jet<4>;
+  using J3 = Jet<3>;
   const int n = 15 * N_ + 7;
   if (holds(jets_x_, x, n)) return jets_;
   jets_.resize(2 * N_ + 1);
   for (int p = 0; p <= 2 * N_; ++p) {
+    // theta3 enters only x3' = speed cos(theta3) and y3' = speed sin(theta3): everything else is taken
+    // with jets in (beta3, beta2, alpha) and lifted; the products with cos / sin(theta3) in all four.
+    // The same operations as jets in all four minus those on zero entries: the same values.
     const int o = pointOffset(p);
-    J4 z[4];
-    for (int a = 0; a < 4; ++a) z[a] = J4::variable(x[o + 2 + a], a);
-    model::Pose<J4> pose;
-    pose << J4(0.0), J4(0.0), z[0], z[1], z[2];
-    const model::Pose<J4> f = model::poseRate<J4>(d_.vehicle.geometry, pose, z[3], 1.0, &jets_[p].speed);
-    for (int i = 0; i < 5; ++i) jets_[p].f[i] = f(i);
+    J3 z[3];
+    for (int a = 0; a < 3; ++a) z[a] = J3::variable(x[o + 3 + a], a);
+    model::Pose<J3> pose;
+    pose << J3(0.0), J3(0.0), J3(x[o + 2]), z[0], z[1];
+    J3 speed;
+    const model::Pose<J3> f = model::poseRate<J3>(d_.vehicle.geometry, pose, z[2], 1.0, &speed);
+    PointJets& pj = jets_[p];
+    pj.speed = liftFrom1(speed);
+    for (int i = 2; i < 5; ++i) pj.f[i] = liftFrom1(f(i));
+    const J4 th = J4::variable(x[o + 2], 0);
+    pj.f[0] = pj.speed * cos(th);
+    pj.f[1] = pj.speed * sin(th);
   }
   jets_x_ = x.head(n);
   return jets_;

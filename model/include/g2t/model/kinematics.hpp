@@ -23,38 +23,29 @@ constexpr int kStateDim = 7;  ///< size of the extended state
 template <typename T> using Pose = Eigen::Matrix<T, kPoseDim, 1>;
 template <typename T> using State = Eigen::Matrix<T, kStateDim, 1>;
 
-/// *s = sin(x), *c = cos(x). A scalar type (a jet) may overload it, found by argument-dependent lookup,
-/// to share the work of the two.
-template <typename T> void sinCos(const T& x, T* s, T* c) {
-  using std::cos;
-  using std::sin;
-  *s = sin(x);
-  *c = cos(x);
-}
-
 /// dp/dt of eq. (1) for steering angle alpha and speed v (+1 or -1). If `trailer_speed` is given, it
 /// gets the trailer axle's signed speed per unit v, cos(beta3) cos(beta2) (1 + M1/L1 tan(beta2) tan(alpha))
 /// (positive inside the joint bounds), computed on the way.
 template <typename T>
 Pose<T> poseRate(const Geometry& g, const Pose<T>& p, const T& alpha, double v, T* trailer_speed = nullptr) {
+  using std::cos;
+  using std::sin;
   using std::tan;
   const T theta3 = p(kTheta3), beta3 = p(kBeta3), beta2 = p(kBeta2);
   const T ta = tan(alpha);
   const T tb2 = tan(beta2);
-  T st3, ct3, sb3, cb3, sb2, cb2;
-  sinCos(theta3, &st3, &ct3);
-  sinCos(beta3, &sb3, &cb3);
-  sinCos(beta2, &sb2, &cb2);
+  const T cb2 = cos(beta2);
+  const T sb3 = sin(beta3);
   const double m = g.M1 / g.L1;
-  const T hitch = T(1.0) + m * tb2 * ta;  // (1 + M1/L1 tan(beta2) tan(alpha))
-  const T speed3 = cb3 * cb2 * hitch;     // trailer axle speed per unit v
+  const T hitch = T(1.0) + m * tb2 * ta;     // (1 + M1/L1 tan(beta2) tan(alpha))
+  const T speed3 = cos(beta3) * cb2 * hitch;  // trailer axle speed per unit v
   if (trailer_speed) *trailer_speed = speed3;
   Pose<T> d;
-  d(kX3) = v * speed3 * ct3;
-  d(kY3) = v * speed3 * st3;
+  d(kX3) = v * speed3 * cos(theta3);
+  d(kY3) = v * speed3 * sin(theta3);
   d(kTheta3) = v * sb3 * cb2 / g.L3 * hitch;
   d(kBeta3) = v * cb2 * ((tb2 - m * ta) / g.L2 - sb3 / g.L3 * hitch);
-  d(kBeta2) = v * (ta / g.L1 - sb2 / g.L2 + g.M1 / (g.L1 * g.L2) * cb2 * ta);
+  d(kBeta2) = v * (ta / g.L1 - sin(beta2) / g.L2 + g.M1 / (g.L1 * g.L2) * cb2 * ta);
   return d;
 }
 

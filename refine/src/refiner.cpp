@@ -257,9 +257,11 @@ struct Simulation {
   std::vector<double> collision_times; ///< truck-travel times of colliding samples
 };
 
+/// Samples and checks the path of `controls` from `start`: `states` holds the state after every RK4
+/// substep (check_step_m) of its integration, as correctByShooting's last pass gave them.
 Simulation simulate(const schema::Library& lib, const std::vector<ControlPiece>& controls, const StateArray& start,
-                    const RefineOptions& o, const std::function<double(double)>& alpha_bound,
-                    const detail::OccupancyRows& grid) {
+                    const std::vector<StateArray>& states, const RefineOptions& o,
+                    const std::function<double(double)>& alpha_bound, const detail::OccupancyRows& grid) {
   Simulation sim;
   const model::VehicleParams& veh = lib.vehicle;
   model::State<double> x;
@@ -287,6 +289,7 @@ Simulation simulate(const schema::Library& lib, const std::vector<ControlPiece>&
     if (!detail::poseFree(veh, x.head<5>(), grid)) sim.collision_times.push_back(t);
   };
   int dir_prev = 0;
+  std::size_t next = 0;  // into states
   for (const ControlPiece& c : controls) {
     if (c.direction != dir_prev) {
       if (dir_prev != 0) sim.cost += lib.cost.direction_switch_cost;
@@ -299,13 +302,15 @@ Simulation simulate(const schema::Library& lib, const std::vector<ControlPiece>&
     }
     const int n = std::max(1, static_cast<int>(std::ceil(c.duration_m / o.check_step_m)));
     const double h = c.duration_m / n;
-    const double u = c.u;
+    if (next + n > states.size()) throw std::logic_error("refine: fewer integrated states than the controls need");
     for (int i = 0; i < n; ++i) {
-      x = model::rk4Step(veh.geometry, x, t, h, c.direction, [u](double) { return u; });
+      for (int j = 0; j < 7; ++j) x[j] = states[next][j];
+      ++next;
       t += h;
       sample(c.direction);
     }
   }
+  if (next != states.size()) throw std::logic_error("refine: more integrated states than the controls need");
   for (int i = 0; i < 7; ++i) sim.end[i] = x[i];
   return sim;
 }
@@ -542,6 +547,7 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
         const int j = tr.segmentOf(k);
         controls.push_back({static_cast<int>(g.segments[j].v), ir.x[tr.hOffset(j)], ir.x[detail::Transcription::uOffset(k)]});
       }
+      std::vector<StateArray> states;  // the integration at the corrected controls, every check_step_m
       {  // remove the collocation's truncation error on the exact dynamics
         std::vector<detail::ShootingPiece> pieces;
         for (int k = 0; k < g.N; ++k) {
@@ -549,12 +555,13 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
           pieces.push_back({controls[k].direction, controls[k].duration_m, controls[k].u, sw});
         }
         double residual = 0.0;
-        const int steps = detail::correctByShooting(veh.geometry, s0, g0, options_.check_step_m, 8, 1e-8, pieces, &residual);
+        const int steps =
+            detail::correctByShooting(veh.geometry, s0, g0, options_.check_step_m, 8, 1e-8, pieces, &residual, &states);
         if (options_.trace) std::fprintf(stderr, "shooting: %d chord steps, residual %.1e\n", steps, residual);
         for (int k = 0; k < g.N; ++k) controls[k].u = pieces[k].u;
       }
       const double c_sim = cpuMs();
-      const Simulation sim = simulate(lib, controls, s0, options_, alpha_bound_at_time, rows);
+      const Simulation sim = simulate(lib, controls, s0, states, options_, alpha_bound_at_time, rows);
       if (options_.trace)
         std::fprintf(stderr, "cpu ms: boxes+setup %.1f ipm %.1f shooting %.1f simulate %.1f\n", c_ipm - c_boxes, c_post - c_ipm,
                      c_sim - c_post, cpuMs() - c_sim);

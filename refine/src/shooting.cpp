@@ -44,20 +44,25 @@ void integrateInterval(const model::Geometry& g, const Vec7& x0, const ShootingP
     (*B)[i] = x[i].derivatives()[7];
   }
 }
-/// One interval without sensitivities (the same RK4 steps as the refiner's final re-simulation).
-Vec7 integrateValue(const model::Geometry& g, const Vec7& x0, const ShootingPiece& p, double substep) {
+/// One interval without sensitivities (the same RK4 steps as the refiner's final re-simulation); appends
+/// the state after every substep to `states` if given.
+Vec7 integrateValue(const model::Geometry& g, const Vec7& x0, const ShootingPiece& p, double substep,
+                    std::vector<std::array<double, 7>>* states) {
   const int n = std::max(1, static_cast<int>(std::ceil(p.duration_m / substep)));
   const double h = p.duration_m / n;
   const double u = p.u;
   model::State<double> x = x0;
-  for (int s = 0; s < n; ++s) x = model::rk4Step(g, x, s * h, h, p.direction, [u](double) { return u; });
+  for (int s = 0; s < n; ++s) {
+    x = model::rk4Step(g, x, s * h, h, p.direction, [u](double) { return u; });
+    if (states) states->push_back({x[0], x[1], x[2], x[3], x[4], x[5], x[6]});
+  }
   return x;
 }
 }  // namespace
 
 int correctByShooting(const model::Geometry& g, const std::array<double, 7>& start, const std::array<double, 7>& goal,
                       double substep_m, int max_steps, double tolerance, std::vector<ShootingPiece>& pieces,
-                      double* residual) {
+                      double* residual, std::vector<std::array<double, 7>>* states) {
   const int N = static_cast<int>(pieces.size());
   std::vector<int> switch_at;  // piece index after which omega must vanish
   for (int k = 0; k < N; ++k)
@@ -82,8 +87,9 @@ int correctByShooting(const model::Geometry& g, const std::array<double, 7>& sta
     {
       Vec7 x = Eigen::Map<const Vec7>(start.data());
       int sw = 0;
+      if (states) states->clear();
       for (int k = 0; k < N; ++k) {
-        x = integrateValue(g, x, pieces[k], substep_m);
+        x = integrateValue(g, x, pieces[k], substep_m, states);
         if (pieces[k].switch_after) r[7 + sw++] = x[6];
       }
       for (int i = 0; i < 7; ++i) r[i] = x[i] - goal[i];

@@ -22,9 +22,11 @@ struct ShootingPiece {
 };
 
 /// Corrects `pieces[].u` in place. Returns the number of (chord) Gauss-Newton steps taken; `residual` gets the
-/// final largest end error (m or rad) including omega at the switches.
+/// final largest end error (m or rad) including omega at the switches. If `states` is given, it gets the
+/// state after every RK4 substep of the integration at the returned u (piece by piece; a piece of
+/// duration d has max(1, ceil(d / substep_m)) equal substeps), so that a re-simulation need not repeat it.
 int correctByShooting(const model::Geometry& g, const std::array<double, 7>& start, const std::array<double, 7>& goal,
                       double substep_m, int max_steps, double tolerance, std::vector<ShootingPiece>& pieces,
-                      double* residual);
+                      double* residual, std::vector<std::array<double, 7>>* states = nullptr);
 
 }  // namespace g2t::refine::detail

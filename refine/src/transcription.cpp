@@ -125,6 +125,13 @@ void Transcription::buildStructure() {
     s.xl[slackOffset(static_cast<int>(r))] = d_.corners[r].lo;
     s.xu[slackOffset(static_cast<int>(r))] = d_.corners[r].hi;
   }
+  for (int i = 0; i < 7; ++i) {
+    node_cols_[i].clear(), rate_cols_[i].clear();
+    for (int j = 0; j < 7; ++j) {
+      if (j == i || rate_dep_[i][j]) node_cols_[i].push_back(j);
+      if (rate_dep_[i][j]) rate_cols_[i].push_back(j);
+    }
+  }
   auto J = [&](int r, int c) { s.jac_row.push_back(r), s.jac_col.push_back(c); };
   for (int i = 0; i < 7; ++i) J(i, i);
   for (int k = 0; k < N_; ++k) {
@@ -145,6 +152,7 @@ void Transcription::buildStructure() {
       }
     }
   }
+  jac_per_interval_ = static_cast<int>(s.jac_row.size() - 7) / N_;
   for (int i = 0; i < 7; ++i) J(7 + 14 * N_ + i, 15 * N_ + i);
   for (std::size_t q = 0; q < switch_nodes_.size(); ++q) J(7 + 14 * N_ + 7 + static_cast<int>(q), 15 * switch_nodes_[q] + 6);
   for (std::size_t r = 0; r < d_.corners.size(); ++r) {
@@ -298,48 +306,20 @@ void Transcription::constraints(const VectorXd& x, VectorXd& c, std::vector<doub
     const Segment& sg = d_.segments[seg_of_[k]];
     const int o[3] = {15 * k, 15 * k + 7, 15 * (k + 1)};
     const double h = x[hOffset(seg_of_[k])], u = x[uOffset(k)];
-    // F = stateRate(., u, v) = (v f, omega, u); dF[P][row][state column], dFu the u derivative.
-    double F[3][7], dF[3][7][7] = {};
-    double dFu[3][7] = {};
+    // F = stateRate(., u, v) = (v f, omega, u).
+    double F[3][7];
     for (int P = 0; P < 3; ++P) {
-      const int p = 2 * k + P;
-      for (int i = 0; i < 5; ++i) F[P][i] = sg.v * pv[p].f[i];
+      for (int i = 0; i < 5; ++i) F[P][i] = sg.v * pv[2 * k + P].f[i];
       F[P][5] = x[o[P] + 6];
       F[P][6] = u;
-      if (!jac) continue;
-      for (int i = 0; i < 5; ++i)
-        for (int a = 0; a < 4; ++a) dF[P][i][2 + a] = sg.v * pv[p].df[i][a];
-      dF[P][5][6] = 1.0;
-      dFu[P][6] = 1.0;
     }
     const int rc = 7 + 14 * k, rm = rc + 7;
     for (int i = 0; i < 7; ++i) {
-      const double Fs = F[0][i] + 4.0 * F[1][i] + F[2][i];
+      const double Fs = F[0][i] + 4.0 * F[1][i] + F[2][i], Fd = F[0][i] - F[2][i];
       c[rc + i] = x[o[2] + i] - x[o[0] + i] - h / 6.0 * Fs;
-      if (jac) {  // the structure's order (buildStructure)
-        for (int j = 0; j < 7; ++j)
-          if (j == i || rate_dep_[i][j]) put((i == j ? -1.0 : 0.0) - h / 6.0 * dF[0][i][j]);
-        for (int j = 0; j < 7; ++j)
-          if (rate_dep_[i][j]) put(-4.0 * h / 6.0 * dF[1][i][j]);
-        for (int j = 0; j < 7; ++j)
-          if (j == i || rate_dep_[i][j]) put((i == j ? 1.0 : 0.0) - h / 6.0 * dF[2][i][j]);
-        if (rate_dep_u_[i]) put(-h / 6.0 * (dFu[0][i] + 4.0 * dFu[1][i] + dFu[2][i]));
-        put(-Fs / 6.0);
-      }
-    }
-    for (int i = 0; i < 7; ++i) {
-      const double Fd = F[0][i] - F[2][i];
       c[rm + i] = x[o[1] + i] - 0.5 * (x[o[0] + i] + x[o[2] + i]) - h / 8.0 * Fd;
-      if (jac) {
-        for (int j = 0; j < 7; ++j)
-          if (j == i || rate_dep_[i][j]) put((i == j ? -0.5 : 0.0) - h / 8.0 * dF[0][i][j]);
-        put(1.0);
-        for (int j = 0; j < 7; ++j)
-          if (j == i || rate_dep_[i][j]) put((i == j ? -0.5 : 0.0) + h / 8.0 * dF[2][i][j]);
-        if (rate_dep_u_[i]) put(-h / 8.0 * (dFu[0][i] - dFu[2][i]));
-        put(-Fd / 8.0);
-      }
     }
+    if (jac) putIntervalJacobian(k, sg.v, h, F, pv, jac->data() + q), q += jac_per_interval_;
   }
   const int rg = 7 + 14 * N_;
   for (int i = 0; i < 7; ++i) {
@@ -366,6 +346,40 @@ void Transcription::constraints(const VectorXd& x, VectorXd& c, std::vector<doub
       c[ri] = cornerCoordinate<double>(d_.vehicle, row, x[o], x[o + 1], x[o + 2], x[o + 3], x[o + 4]) -
               x[slackOffset(static_cast<int>(r))];
     }
+  }
+}
+
+void Transcription::putIntervalJacobian(int k, double v, double h, const double (*F)[7],
+                                        const std::vector<PointValues>& pv, double* out) const {
+  // dF[P][row][state column] = d stateRate / d state at point P (pose rows: v df; alpha' = omega);
+  // dFu: the u derivative (omega' = u). Written in the structure's order (buildStructure).
+  double dF[3][7][7], dFu[3][7];
+  for (int P = 0; P < 3; ++P) {
+    const PointValues& p = pv[2 * k + P];
+    for (int i = 0; i < 7; ++i) {
+      for (int j = 0; j < 7; ++j) dF[P][i][j] = 0.0;
+      dFu[P][i] = 0.0;
+    }
+    for (int i = 0; i < 5; ++i)
+      for (int a = 0; a < 4; ++a) dF[P][i][2 + a] = v * p.df[i][a];
+    dF[P][5][6] = 1.0;
+    dFu[P][6] = 1.0;
+  }
+  for (int i = 0; i < 7; ++i) {
+    const double Fs = F[0][i] + 4.0 * F[1][i] + F[2][i];
+    for (int j : node_cols_[i]) *out++ = (i == j ? -1.0 : 0.0) - h / 6.0 * dF[0][i][j];
+    for (int j : rate_cols_[i]) *out++ = -4.0 * h / 6.0 * dF[1][i][j];
+    for (int j : node_cols_[i]) *out++ = (i == j ? 1.0 : 0.0) - h / 6.0 * dF[2][i][j];
+    if (rate_dep_u_[i]) *out++ = -h / 6.0 * (dFu[0][i] + 4.0 * dFu[1][i] + dFu[2][i]);
+    *out++ = -Fs / 6.0;
+  }
+  for (int i = 0; i < 7; ++i) {
+    const double Fd = F[0][i] - F[2][i];
+    for (int j : node_cols_[i]) *out++ = (i == j ? -0.5 : 0.0) - h / 8.0 * dF[0][i][j];
+    *out++ = 1.0;
+    for (int j : node_cols_[i]) *out++ = (i == j ? -0.5 : 0.0) + h / 8.0 * dF[2][i][j];
+    if (rate_dep_u_[i]) *out++ = -h / 8.0 * (dFu[0][i] - dFu[2][i]);
+    *out++ = -Fd / 8.0;
   }
 }
 

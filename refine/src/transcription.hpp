@@ -90,6 +90,10 @@ class Transcription : public NlpProblem {
   std::array<std::array<bool, 7>, 7> rate_dep_{};
   std::array<bool, 7> rate_dep_u_{};
   std::array<std::array<bool, 5>, 3> corner_dep_{};
+  /// Per state-rate row i: the node columns of its defect rows (i itself and the states F_i depends on)
+  /// and the states F_i depends on; the Jacobian entries of one block of 7 defect rows.
+  std::array<std::vector<int>, 7> node_cols_, rate_cols_;
+  int jac_per_interval_ = 0;
   int N_ = 0;
   std::vector<int> seg_of_;
   std::vector<int> switch_nodes_;
@@ -115,6 +119,9 @@ class Transcription : public NlpProblem {
   std::vector<PointValues> values_;
   std::vector<PointJets> jets_;
   Eigen::VectorXd values_x_, grads_x_, jets_x_;  ///< the states the caches hold (empty: none)
+  /// Writes interval k's 14 defect rows of the Jacobian (structure order) to out.
+  void putIntervalJacobian(int k, double v, double h, const double (*F)[7], const std::vector<PointValues>& pv,
+                           double* out) const;
   int corner_row0_ = 0;
   NlpStructure s_;
 };

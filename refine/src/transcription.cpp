@@ -31,25 +31,50 @@ template <typename T> model::State<T> rates(const model::Geometry& g, const T* z
   return model::stateRate<T>(g, x, u, v);
 }
 
-/// A body corner's coordinate in a box frame, pose = (x3, y3, theta3, beta3, beta2).
-template <typename T>
-T cornerCoordinate(const model::VehicleParams& veh, const CornerRow& r, const T& x3, const T& y3, const T& th,
-                   const T& b3, const T& b2) {
+/// The three bodies' poses at one configuration, and their headings' cos / sin (each on first use): shared
+/// by the corner rows of one point.
+template <typename T> struct BodyFrames {
+  model::BodyPoses<T> b;
+  bool have[3] = {false, false, false};
+  T c[3], s[3];
+};
+
+/// A body corner's coordinate in a box frame, for the bodies' frames f at pose (x3, y3, theta3, beta3, beta2).
+template <typename T> T cornerCoordinate(const model::VehicleParams& veh, const CornerRow& r, BodyFrames<T>& f) {
   using std::cos;
   using std::sin;
-  const model::BodyPoses<T> b = model::bodyPoses<T>(veh.geometry, x3, y3, th, b3, b2);
   const model::BodyRect* rect[3] = {&veh.footprint.trailer, &veh.footprint.dolly, &veh.footprint.truck};
-  const model::Point<T>* origin[3] = {&b.trailer_axle, &b.dolly_axle, &b.truck_rear_axle};
-  const T* heading[3] = {&b.theta3, &b.theta2, &b.theta1};
+  const model::Point<T>* origin[3] = {&f.b.trailer_axle, &f.b.dolly_axle, &f.b.truck_rear_axle};
+  const T* heading[3] = {&f.b.theta3, &f.b.theta2, &f.b.theta1};
+  if (!f.have[r.body]) {
+    f.c[r.body] = cos(*heading[r.body]);
+    f.s[r.body] = sin(*heading[r.body]);
+    f.have[r.body] = true;
+  }
   const model::BodyRect& R = *rect[r.body];
   const double hw = 0.5 * R.width;
   const double lx = (r.corner == 1 || r.corner == 2) ? R.x_max : R.x_min;
   const double ly = (r.corner >= 2) ? hw : -hw;
-  const T c = cos(*heading[r.body]), s = sin(*heading[r.body]);
+  const T& c = f.c[r.body];
+  const T& s = f.s[r.body];
   const T wx = origin[r.body]->x + c * lx - s * ly - r.ox;
   const T wy = origin[r.body]->y + s * lx + c * ly - r.oy;
   const double cp = std::cos(r.psi), sp = std::sin(r.psi);
   return r.axis == 0 ? T(cp * wx + sp * wy) : T(-sp * wx + cp * wy);
+}
+
+template <typename T>
+BodyFrames<T> bodyFrames(const model::VehicleParams& veh, const T& x3, const T& y3, const T& th, const T& b3, const T& b2) {
+  BodyFrames<T> f;
+  f.b = model::bodyPoses<T>(veh.geometry, x3, y3, th, b3, b2);
+  return f;
+}
+
+template <typename T>
+T cornerCoordinate(const model::VehicleParams& veh, const CornerRow& r, const T& x3, const T& y3, const T& th,
+                   const T& b3, const T& b2) {
+  BodyFrames<T> f = bodyFrames<T>(veh, x3, y3, th, b3, b2);
+  return cornerCoordinate<T>(veh, r, f);
 }
 
 constexpr double kSimpson[3] = {1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0};
@@ -155,8 +180,10 @@ void Transcription::buildStructure() {
   jac_per_interval_ = static_cast<int>(s.jac_row.size() - 7) / N_;
   for (int i = 0; i < 7; ++i) J(7 + 14 * N_ + i, 15 * N_ + i);
   for (std::size_t q = 0; q < switch_nodes_.size(); ++q) J(7 + 14 * N_ + 7 + static_cast<int>(q), 15 * switch_nodes_[q] + 6);
+  corner_jac_pos_.resize(d_.corners.size());
   for (std::size_t r = 0; r < d_.corners.size(); ++r) {
     const int o = pointOffset(d_.corners[r].point);
+    corner_jac_pos_[r] = static_cast<int>(s.jac_row.size());
     for (int j = 0; j < 5; ++j)
       if (corner_dep_[d_.corners[r].body][j]) J(corner_row0_ + static_cast<int>(r), o + j);
     J(corner_row0_ + static_cast<int>(r), slackOffset(static_cast<int>(r)));
@@ -330,21 +357,26 @@ void Transcription::constraints(const VectorXd& x, VectorXd& c, std::vector<doub
     c[rg + 7 + static_cast<int>(w)] = x[15 * switch_nodes_[w] + 6];
     put(1.0);
   }
-  for (std::size_t r = 0; r < d_.corners.size(); ++r) {
-    const CornerRow& row = d_.corners[r];
-    const int o = pointOffset(row.point);
-    const int ri = corner_row0_ + static_cast<int>(r);
+  for (int p = 0; p <= 2 * N_; ++p) {  // corner rows, point by point (one set of body frames each)
+    if (corners_at_[p].empty()) continue;
+    const int o = pointOffset(p);
     if (jac) {
-      AD5 p[5];
-      for (int a = 0; a < 5; ++a) p[a] = AD5(x[o + a], 5, a);
-      const AD5 v = cornerCoordinate<AD5>(d_.vehicle, row, p[0], p[1], p[2], p[3], p[4]);
-      c[ri] = v.value() - x[slackOffset(static_cast<int>(r))];
-      for (int a = 0; a < 5; ++a)
-        if (corner_dep_[row.body][a]) put(v.derivatives()[a]);
-      put(-1.0);
+      AD5 z[5];
+      for (int a = 0; a < 5; ++a) z[a] = AD5(x[o + a], 5, a);
+      BodyFrames<AD5> f = bodyFrames<AD5>(d_.vehicle, z[0], z[1], z[2], z[3], z[4]);
+      for (int r : corners_at_[p]) {
+        const CornerRow& row = d_.corners[r];
+        const AD5 v = cornerCoordinate<AD5>(d_.vehicle, row, f);
+        c[corner_row0_ + r] = v.value() - x[slackOffset(r)];
+        double* out = jac->data() + corner_jac_pos_[r];
+        for (int a = 0; a < 5; ++a)
+          if (corner_dep_[row.body][a]) *out++ = v.derivatives()[a];
+        *out = -1.0;
+      }
     } else {
-      c[ri] = cornerCoordinate<double>(d_.vehicle, row, x[o], x[o + 1], x[o + 2], x[o + 3], x[o + 4]) -
-              x[slackOffset(static_cast<int>(r))];
+      BodyFrames<double> f = bodyFrames<double>(d_.vehicle, x[o], x[o + 1], x[o + 2], x[o + 3], x[o + 4]);
+      for (int r : corners_at_[p])
+        c[corner_row0_ + r] = cornerCoordinate<double>(d_.vehicle, d_.corners[r], f) - x[slackOffset(r)];
     }
   }
 }
@@ -438,10 +470,11 @@ void Transcription::hessian(const VectorXd& x, const VectorXd& y, std::vector<do
     const int o = pointOffset(p);
     J3 sum(0.0);
     const J3 th = J3::variable(x[o + 2], 0), b3 = J3::variable(x[o + 3], 1), b2 = J3::variable(x[o + 4], 2);
+    BodyFrames<J3> f = bodyFrames<J3>(d_.vehicle, J3(x[o]), J3(x[o + 1]), th, b3, b2);
     for (int r : corners_at_[p]) {
       const double lam = y[corner_row0_ + r];
       if (lam == 0.0) continue;
-      sum = sum + lam * cornerCoordinate<J3>(d_.vehicle, d_.corners[r], J3(x[o]), J3(x[o + 1]), th, b3, b2);
+      sum = sum + lam * cornerCoordinate<J3>(d_.vehicle, d_.corners[r], f);
     }
     for (int a = 0; a < 3; ++a)
       for (int b = a; b < 3; ++b) values[q_++] = sum.hess(a, b);

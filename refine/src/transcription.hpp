@@ -94,6 +94,7 @@ class Transcription : public NlpProblem {
   /// and the states F_i depends on; the Jacobian entries of one block of 7 defect rows.
   std::array<std::vector<int>, 7> node_cols_, rate_cols_;
   int jac_per_interval_ = 0;
+  std::vector<int> corner_jac_pos_;  ///< first Jacobian entry of each corner row
   int N_ = 0;
   std::vector<int> seg_of_;
   std::vector<int> switch_nodes_;

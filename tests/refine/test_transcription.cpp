@@ -104,4 +104,44 @@ TEST(RefineTranscription, ObjectiveGradientMatchesFiniteDifferences) {
   }
 }
 
+// objective(), constraints() and hessian() share per-point evaluations cached by x: whatever was evaluated
+// before (another x, values only at the same x), each must return exactly what a fresh problem returns.
+TEST(RefineTranscription, SharedPointEvaluationsNeverGoStale) {
+  struct Eval {
+    double f = 0.0;
+    VectorXd g, c, cv;
+    std::vector<double> jac, hess;
+  };
+  auto eval = [](Transcription& t, const VectorXd& x, const VectorXd& y, bool values_first) {
+    Eval e;
+    e.jac.resize(t.structure().jac_row.size());
+    e.hess.resize(t.structure().hess_row.size());
+    if (values_first) {  // as after a line search that accepted x
+      t.objective(x, nullptr);
+      t.constraints(x, e.cv, nullptr);
+    }
+    e.f = t.objective(x, &e.g);
+    t.constraints(x, e.c, &e.jac);
+    t.hessian(x, y, e.hess);
+    t.constraints(x, e.cv, nullptr);
+    return e;
+  };
+  Transcription used(smallProblem());
+  const VectorXd x1 = randomPoint(used, 5), x2 = randomPoint(used, 6);
+  VectorXd y = VectorXd::Constant(used.structure().m, 0.3);
+  for (bool values_first : {false, true}) {
+    for (const VectorXd* x : {&x1, &x2, &x1}) {
+      Transcription fresh(smallProblem());
+      const Eval a = eval(used, *x, y, values_first), b = eval(fresh, *x, y, false);
+      EXPECT_EQ(a.f, b.f);
+      EXPECT_EQ(a.g, b.g);
+      EXPECT_EQ(a.c, b.c);
+      EXPECT_EQ(a.cv, b.c);
+      EXPECT_EQ(a.jac, b.jac);
+      EXPECT_EQ(a.hess, b.hess);
+    }
+    y = -y;
+  }
+}
+
 }  // namespace

@@ -14,7 +14,8 @@
 /// w_u h u_k^2. Exact gradients, Jacobians and Lagrangian Hessian (jet.hpp, Eigen AutoDiff). The
 /// Jacobian and Hessian structures hold only the model's structural non-zeros (which state rate depends
 /// on which state, which body on which pose component: probed by forward AD at generic points), so
-/// that the KKT matrix carries no explicit zeros into the factorisation.
+/// that the KKT matrix carries no explicit zeros into the factorisation. The evaluations share per-point
+/// caches (keyed by x): one Transcription per thread.
 
 #include <array>
 #include <vector>

@@ -34,6 +34,15 @@ template <int N> struct Jet {
   }
 };
 
+/// a, a jet in variables 1..N, as a jet in variables 0..N (nothing on variable 0).
+template <int N> Jet<N + 1> liftFrom1(const Jet<N>& a) {
+  Jet<N + 1> r(a.v);
+  for (int i = 0; i < N; ++i) r.g[i + 1] = a.g[i];
+  for (int i = 0, q = 0; i < N; ++i)
+    for (int k = i; k < N; ++k, ++q) r.H[(i + 1) * (N + 1) - (i + 1) * i / 2 + (k - i)] = a.H[q];
+  return r;
+}
+
 /// f(a) with f' = d1, f'' = d2 at a.v.
 template <int N> Jet<N> chain(const Jet<N>& a, double value, double d1, double d2) {
   Jet<N> r(value, typename Jet<N>::Uninit{});
@@ -70,6 +79,12 @@ template <int N> Jet<N> operator*(double s, const Jet<N>& a) {
   return r;
 }
 template <int N> Jet<N> operator*(const Jet<N>& a, double s) { return s * a; }
+/// r = r + s a in place (the same operations as the expression, without the temporaries).
+template <int N> void addScaled(Jet<N>& r, double s, const Jet<N>& a) {
+  r.v += s * a.v;
+  for (int i = 0; i < N; ++i) r.g[i] += s * a.g[i];
+  for (int q = 0; q < Jet<N>::kPacked; ++q) r.H[q] += s * a.H[q];
+}
 template <int N> Jet<N> operator-(const Jet<N>& a) { return -1.0 * a; }
 template <int N> Jet<N> operator+(const Jet<N>& a, double s) {
   Jet<N> r = a;

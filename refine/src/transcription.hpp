@@ -14,7 +14,8 @@
 /// w_u h u_k^2. Exact gradients, Jacobians and Lagrangian Hessian (jet.hpp, Eigen AutoDiff). The
 /// Jacobian and Hessian structures hold only the model's structural non-zeros (which state rate depends
 /// on which state, which body on which pose component: probed by forward AD at generic points), so
-/// that the KKT matrix carries no explicit zeros into the factorisation.
+/// that the KKT matrix carries no explicit zeros into the factorisation. The evaluations share per-point
+/// caches (keyed by x): one Transcription per thread.
 
 #include <array>
 #include <vector>
@@ -90,17 +91,39 @@ class Transcription : public NlpProblem {
   std::array<std::array<bool, 7>, 7> rate_dep_{};
   std::array<bool, 7> rate_dep_u_{};
   std::array<std::array<bool, 5>, 3> corner_dep_{};
+  /// Per state-rate row i: the node columns of its defect rows (i itself and the states F_i depends on)
+  /// and the states F_i depends on; the Jacobian entries of one block of 7 defect rows.
+  std::array<std::vector<int>, 7> node_cols_, rate_cols_;
+  int jac_per_interval_ = 0;
+  std::vector<int> corner_jac_pos_;  ///< first Jacobian entry of each corner row
   int N_ = 0;
   std::vector<int> seg_of_;
   std::vector<int> switch_nodes_;
   std::vector<std::vector<int>> corners_at_;  ///< corner rows per point
-  /// hessian(): per node, the second-order jets in (theta3, beta3, beta2, alpha) of the pose rate for
-  /// v = 1 and of the trailer speed (a node is shared by two intervals; F = v f exactly for v = +-1).
-  struct NodeJets {
+  /// Per collocation point (index as CornerRow::point), for v = +1 (F = v f exactly for v = +-1): the
+  /// pose rate f and the signed trailer speed, with their first derivatives in (theta3, beta3, beta2,
+  /// alpha) when `grads_x_` holds the states (Eigen AutoDiff: the same values bit for bit as per
+  /// interval before), and as second-order jets at the states of `jets_x_` (the Hessian's). Each is
+  /// evaluated once per x and shared by objective(), constraints() and hessian() (a node by both its
+  /// intervals).
+  struct PointValues {
+    std::array<double, 5> f{};
+    double speed = 0.0;
+    std::array<std::array<double, 4>, 5> df{};
+    std::array<double, 4> dspeed{};
+  };
+  struct PointJets {
     std::array<Jet<4>, 5> f;
     Jet<4> speed{0.0};
   };
-  std::vector<NodeJets> node_jets_;
+  const std::vector<PointValues>& valuesAt(const Eigen::VectorXd& x, bool derivatives);
+  const std::vector<PointJets>& jetsAt(const Eigen::VectorXd& x);
+  std::vector<PointValues> values_;
+  std::vector<PointJets> jets_;
+  Eigen::VectorXd values_x_, grads_x_, jets_x_;  ///< the states the caches hold (empty: none)
+  /// Writes interval k's 14 defect rows of the Jacobian (structure order) to out.
+  void putIntervalJacobian(int k, double v, double h, const double (*F)[7], const std::vector<PointValues>& pv,
+                           double* out) const;
   int corner_row0_ = 0;
   NlpStructure s_;
 };

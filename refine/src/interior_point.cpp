@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <ctime>
 
 namespace g2t::refine::detail {
@@ -147,6 +149,10 @@ void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
 }
 
 IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const IpmOptions& o, const IpmWarmStart* warm) {
+  if (!(o.mu_init > 0.0) || !(o.mu_decrease > 0.0 && o.mu_decrease < 1.0)) {
+    throw std::invalid_argument("interior point: mu_init = " + std::to_string(o.mu_init) + " must be > 0 and mu_decrease = " +
+                                std::to_string(o.mu_decrease) + " in (0, 1)");
+  }
   const NlpStructure& s = problem.structure();
   if (s.n != key_n_ || s.m != key_m_ || s.jac_row != key_jac_row_ || s.jac_col != key_jac_col_ ||
       s.hess_row != key_hess_row_ || s.hess_col != key_hess_col_) {
@@ -247,10 +253,11 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       res.status = IpmStatus::kStalled;
       break;
     }
-    // Barrier update (possibly several times when the barrier problem is already solved).
+    // Barrier update (possibly several times when the barrier problem is already solved): linear, without
+    // Ipopt's superlinear mu^1.5 (refine/README.md, "Solver").
     while (mu > mu_min &&
            std::max({res.dual_inf / sd, res.primal_inf, complementarity(mu)}) <= 10.0 * mu) {
-      mu = std::max(mu_min, std::min(0.2 * mu, std::pow(mu, 1.5)));
+      mu = std::max(mu_min, o.mu_decrease * mu);
       filter.clear();
     }
     t0 = cpuNow();

@@ -45,7 +45,11 @@ struct IpmOptions {
   double tol_primal = 1e-6;    ///< ||c||_inf at convergence
   double tol_dual = 1e-4;      ///< scaled ||grad L||_inf at convergence
   double tol_compl = 1e-3;     ///< complementarity at convergence; the barrier's floor is a tenth of it
-  double mu_init = 1e-2;       ///< initial barrier (warm starts start close to a solution)
+  double mu_init = 3e-2;       ///< initial barrier of a solve without a dual warm start
+  /// Barrier decrease factor in (0, 1): mu <- max(tol_compl / 10, mu_decrease * mu) once the barrier
+  /// problem's error is at most 10 mu. Linear rather than Ipopt's min(0.2 mu, mu^1.5): smaller jumps of
+  /// the central path, which threw nearly feasible iterates back (refine/README.md, "Solver").
+  double mu_decrease = 0.2;
   double bound_push = 1e-3;    ///< initial point pushed this far (relative) inside its bounds
   /// Initial bound multipliers z = min(mu_init / slack, this): a warm start puts many variables within
   /// bound_push of a bound that is not active at the solution (clamped u, steering), and mu / slack would
@@ -91,7 +95,8 @@ struct IpmWarmStart {
 class InteriorPoint {
  public:
   /// Solves from x0 (pushed inside its bounds). Re-analyses the KKT pattern when the problem's
-  /// structure differs from the last one solved.
+  /// structure differs from the last one solved. Throws std::invalid_argument when mu_init <= 0 or
+  /// mu_decrease is not in (0, 1).
   IpmResult solve(NlpProblem& problem, const Eigen::VectorXd& x0, const IpmOptions& options = {},
                   const IpmWarmStart* warm = nullptr);
 

@@ -438,7 +438,7 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
     std::vector<double> extra(2 * g.N + 1, 0.0);
     VectorXd x_prev;  // solution of the previous (looser) solve
     // Its duals (leading rows and variables) and final barrier: a re-solve continues from where that
-    // solve ended instead of from a cold dual start (mu_0 = 1e-2, y = 0); bench_refine: the re-solved
+    // solve ended instead of from a cold dual start (mu_0 = IpmOptions::mu_init, y = 0); bench_refine: the re-solved
     // variants take 3-40 % fewer iterations (refine/README.md).
     detail::IpmWarmStart duals_prev;
     auto keepForResolve = [&](const detail::IpmResult& ir, const detail::Transcription& tr) {

@@ -216,6 +216,15 @@ void addCorridorRows(const model::VehicleParams& v, const detail::OccupancyRows&
   }
 }
 
+/// The trust region's half-width at truck travel t from the start: trust_m times the start factor within
+/// trust_region_start_m, falling linearly to trust_m over the next trust_region_start_taper_m.
+double trustHalfWidth(const RefineOptions& o, double trust_m, double t) {
+  const double past = t - o.trust_region_start_m;
+  if (past < 0.0) return o.trust_region_start_factor * trust_m;
+  if (past >= o.trust_region_start_taper_m) return trust_m;
+  return trust_m * (1.0 + (o.trust_region_start_factor - 1.0) * (1.0 - past / o.trust_region_start_taper_m));
+}
+
 /// After a solve that did not converge: the points whose trailer axle ended within 10 % of the trust
 /// region's half-width of its bound. Every point within widen_m of truck travel (nominal times) of one
 /// gets twice the base half-width `trust_m`. Returns whether any point was widened.
@@ -332,6 +341,8 @@ Refiner::Refiner(const schema::Library& lib, const RefineOptions& o)
   if (!(o.trust_region_m > 0.0)) throw std::invalid_argument("refine: trust_region_m = " + fmt(o.trust_region_m) + " must be positive");
   if (!(o.trust_region_start_m >= 0.0))
     throw std::invalid_argument("refine: trust_region_start_m = " + fmt(o.trust_region_start_m) + " must be >= 0");
+  if (!(o.trust_region_start_taper_m >= 0.0 && std::isfinite(o.trust_region_start_taper_m)))
+    throw std::invalid_argument("refine: trust_region_start_taper_m = " + fmt(o.trust_region_start_taper_m) + " must be finite and >= 0");
   if (!(o.trust_region_start_factor >= 1.0))
     throw std::invalid_argument("refine: trust_region_start_factor = " + fmt(o.trust_region_start_factor) + " must be >= 1");
   if (o.lattice_candidates < 0) throw std::invalid_argument("refine: lattice_candidates = " + std::to_string(o.lattice_candidates) + " must be >= 0");
@@ -427,12 +438,10 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
     d.beta3_bound = veh.limits.beta3_max - options_.joint_backoff_rad;
     d.beta2_bound = veh.limits.beta2_max - options_.joint_backoff_rad;
     for (int p = 0; p <= 2 * g.N; ++p) d.alpha_bound.push_back(alpha_bound_at_point(p) - options_.steering_backoff_rad);
-    d.trust_m.assign(2 * g.N + 1, trust_m);
     // Near the start the warm start's blended offset (heading, joint angles) can need more lateral room to
     // be driven out than elsewhere (refine/README.md, "Trust region").
-    for (int p = 0; p <= 2 * g.N; ++p) {
-      if (g.t_from_start[p] < options_.trust_region_start_m) d.trust_m[p] = options_.trust_region_start_factor * trust_m;
-    }
+    d.trust_m.resize(2 * g.N + 1);
+    for (int p = 0; p <= 2 * g.N; ++p) d.trust_m[p] = trustHalfWidth(options_, trust_m, g.t_from_start[p]);
     bool widened = false;  // the trust region is widened at most once per grid
     for (int p = 0; p <= 2 * g.N; ++p) d.xy_ref.insert(d.xy_ref.end(), {warm[p][0], warm[p][1]});
     std::vector<double> extra(2 * g.N + 1, 0.0);

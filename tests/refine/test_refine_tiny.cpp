@@ -133,6 +133,9 @@ TEST(RefineTiny, InvalidTrustRegionOptionsAreRefusedWithTheirName) {
   o.trust_region_start_m = -1.0;
   EXPECT_NE(message(o).find("trust_region_start_m = -1"), std::string::npos) << message(o);
   o = {};
+  o.trust_region_start_taper_m = -2.0;
+  EXPECT_NE(message(o).find("trust_region_start_taper_m = -2"), std::string::npos) << message(o);
+  o = {};
   o.trust_region_m = 0.0;
   EXPECT_NE(message(o).find("trust_region_m = 0"), std::string::npos) << message(o);
   EXPECT_EQ(message(refine::RefineOptions{}), "");

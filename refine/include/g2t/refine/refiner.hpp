@@ -54,9 +54,11 @@ struct RefineOptions {
   double trust_region_m = 2.0;
   /// Within this truck travel of the start the trust region is trust_region_start_factor times as wide:
   /// the start offset blended out of the warm start (heading, joint angles) can need more lateral room
-  /// there.
+  /// there. Over the next trust_region_start_taper_m metres the factor falls linearly to 1 (a step in
+  /// the region's width held solves at its corner). All >= 0; the factor >= 1.
   double trust_region_start_m = 30.0;
   double trust_region_start_factor = 1.5;
+  double trust_region_start_taper_m = 20.0;
   /// A solve that stops (stalled, iteration limit) with the trailer held at the trust region is re-solved
   /// once from where it stopped, with the region doubled within 5 m of every held point, before the
   /// second attempt.

@@ -335,7 +335,9 @@ void goalErrors(const StateArray& end, const StateArray& goal, double* pos, doub
 }  // namespace
 
 namespace {
+/// now + seconds; +inf (or more than a year) is no deadline.
 std::chrono::steady_clock::time_point deadlineAfter(double seconds) {
+  if (!(seconds < 3.2e7)) return std::chrono::steady_clock::time_point::max();
   return std::chrono::steady_clock::now() +
          std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(std::max(0.0, seconds)));
 }
@@ -356,7 +358,6 @@ Refiner::Refiner(const schema::Library& lib, const RefineOptions& o)
                                                      {"step_forward_m", o.step_forward_m},
                                                      {"box_step_m", o.box_step_m},
                                                      {"check_step_m", o.check_step_m},
-                                                     {"max_time_s", o.max_time_s},
                                                      {"goal_tolerance_m", o.goal_tolerance_m},
                                                      {"goal_tolerance_rad", o.goal_tolerance_rad}};
   for (const auto& [name, v] : positive) {
@@ -364,6 +365,7 @@ Refiner::Refiner(const schema::Library& lib, const RefineOptions& o)
   }
   if (!(o.w_omega >= 0.0 && o.w_u > 0.0)) throw std::invalid_argument("refine: w_omega must be >= 0 and w_u > 0");
   if (!(o.corridor_margin_m >= 0.0 && o.box_max_growth_m >= 0.0)) throw std::invalid_argument("refine: negative corridor margin or growth");
+  if (!(o.max_time_s > 0.0)) throw std::invalid_argument("refine: max_time_s = " + fmt(o.max_time_s) + " must be positive (+inf: no budget)");
   if (!(o.trust_region_m > 0.0)) throw std::invalid_argument("refine: trust_region_m = " + fmt(o.trust_region_m) + " must be positive");
   if (!(o.trust_region_start_m >= 0.0))
     throw std::invalid_argument("refine: trust_region_start_m = " + fmt(o.trust_region_start_m) + " must be >= 0");

@@ -46,7 +46,7 @@ case "$threads" in "status found cost "*) ;; *) fail "consumer found no plan: $t
 # The refine component: an off-lattice start and an off-grid goal, refined as lattice-plan refines them.
 printf 'name: wall_gap_off\nmap: map.yaml\nstart: {x: 4.13, y: 9.88, heading: 0.05, steering: 0}\ngoal: {x: 22.07, y: 10.06, heading: -0.03, steering: 0}\n' \
   > "$work/wall_gap_off.scenario.yaml"
-refined_ref="$("$lattice_plan" --library "$work/lib.h5" "$work/wall_gap_off.scenario.yaml")" || fail "lattice-plan failed: $refined_ref"
+refined_ref="$("$lattice_plan" --refine-max-time 1e9 --library "$work/lib.h5" "$work/wall_gap_off.scenario.yaml")" || fail "lattice-plan failed: $refined_ref"
 refined_ref="$(grep -m1 '^  refinement' <<<"$refined_ref")" || fail "lattice-plan printed no refinement line"
 refined="$("$work/build/consumer_refine" "$work/lib.h5" "$work/wall_gap_off.scenario.yaml")" || fail "consumer_refine failed: $refined"
 want_refined="$(sed -E 's/^  refinement ([a-z]+):.* cost ([0-9.]+) -> ([0-9.]+),.*/refinement \1 cost \2 -> \3/' <<<"$refined_ref")"

@@ -5,6 +5,7 @@
 // expectValidRefinedPlan, the one set of checks every refined plan in the tests must pass.
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,13 @@
 namespace g2t::refine::testing {
 
 using X = std::array<double, 7>;  // x3, y3, theta3, beta3, beta2, alpha, omega
+
+/// Refinement options without a wall-clock budget (max_time_s = +inf): a test's outcome depends only on its
+/// inputs, never on the machine's load (sanitizers, CI). Tests of the budget itself set it explicitly.
+inline RefineOptions untimed(RefineOptions o = {}) {
+  o.max_time_s = std::numeric_limits<double>::infinity();
+  return o;
+}
 
 /// Eq. (1a-e) of Ljungqvist et al. with alpha' = omega, omega' = u.
 inline X paperRates(const model::Geometry& g, const X& x, double u, double v) {

@@ -59,7 +59,7 @@ runtime::GoalPose goalOf(const io::ScenarioState& s) { return {s.x, s.y, s.headi
 TEST(RefinePaper, OffLatticeStartsReachTheExactGoal) {
   REQUIRE_PAPER();
   runtime::Planner planner(P->lib, g2t::test::untimed());
-  refine::Refiner refiner(P->lib);
+  refine::Refiner refiner(P->lib, refine::testing::untimed());
   struct Offset {
     double dx, dy, dth, db3, db2, dalpha;
   };
@@ -84,7 +84,7 @@ TEST(RefinePaper, OffLatticeStartsReachTheExactGoal) {
 TEST(RefinePaper, OffGridGoal) {
   REQUIRE_PAPER();
   runtime::Planner planner(P->lib, g2t::test::untimed());
-  refine::Refiner refiner(P->lib);
+  refine::Refiner refiner(P->lib, refine::testing::untimed());
   for (int i : {0, 2}) {
     const runtime::VehicleState s = startOf(P->lib, P->sc[i].start);
     runtime::GoalPose g = goalOf(P->sc[i].goal);
@@ -97,7 +97,7 @@ TEST(RefinePaper, OffGridGoal) {
 TEST(RefinePaper, OnTheLatticeTheObjectiveDoesNotIncrease) {
   REQUIRE_PAPER();
   runtime::Planner planner(P->lib, g2t::test::untimed());
-  refine::Refiner refiner(P->lib);
+  refine::Refiner refiner(P->lib, refine::testing::untimed());
   for (int i = 0; i < 3; ++i) {
     const runtime::VehicleState s = startOf(P->lib, P->sc[i].start);
     const runtime::GoalPose g = goalOf(P->sc[i].goal);
@@ -112,7 +112,7 @@ TEST(RefinePaper, OnTheLatticeTheObjectiveDoesNotIncrease) {
 TEST(RefinePaper, NoCollisionFreeRefinementKeepsTheLatticePlan) {
   REQUIRE_PAPER();
   runtime::Planner planner(P->lib, g2t::test::untimed());
-  refine::Refiner refiner(P->lib);
+  refine::Refiner refiner(P->lib, refine::testing::untimed());
   // Reverse parking with a post beside the slot: the lattice goal's trailer (x <= 61.3 m) is clear of it
   // (x >= 61.5 m), the exact goal 0.24 m to the right (it snaps back to x = 60 m) would overlap it.
   const runtime::OccupancyGrid& base = P->grid[1];
@@ -136,7 +136,7 @@ TEST(RefinePaper, TwoThreadsGiveTheSingleThreadResults) {
   REQUIRE_PAPER();
   auto run = [&](int i) {
     runtime::Planner planner(P->lib, g2t::test::untimed());
-    refine::Refiner refiner(P->lib);
+    refine::Refiner refiner(P->lib, refine::testing::untimed());
     runtime::VehicleState s = startOf(P->lib, P->sc[i].start);
     s.x3 += 0.2, s.beta3 += 0.05;
     return refine::planAndRefine(planner, &refiner, P->grid[i], s, goalOf(P->sc[i].goal));
@@ -165,9 +165,9 @@ TEST(RefinePaper, TwoThreadsGiveTheSingleThreadResults) {
 TEST(RefinePaper, LatticeCandidatesRescueANonConvergingStart) {
   REQUIRE_PAPER();
   runtime::Planner planner(P->lib, g2t::test::untimed());
-  refine::RefineOptions no_candidates;
+  refine::RefineOptions no_candidates = refine::testing::untimed();
   no_candidates.lattice_candidates = 0;
-  refine::Refiner nearest_only(P->lib, no_candidates), refiner(P->lib);
+  refine::Refiner nearest_only(P->lib, no_candidates), refiner(P->lib, refine::testing::untimed());
   runtime::VehicleState s = startOf(P->lib, P->sc[0].start);
   s.x3 += 0.23, s.y3 -= 0.31, s.theta3 += 0.19, s.beta3 += 0.15, s.beta2 -= 0.15, s.alpha += 0.05;
   const runtime::GoalPose g = goalOf(P->sc[0].goal);

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 
@@ -55,7 +56,7 @@ TEST(RefineTiny, OffLatticeStartToOffGridGoal) {
   const schema::Library& lib = tiny();
   const runtime::OccupancyGrid grid = yard();
   runtime::Planner planner(lib, g2t::test::untimed());
-  refine::Refiner refiner(lib);
+  refine::Refiner refiner(lib, refine::testing::untimed());
   const runtime::VehicleState s = offStart(lib);
   const refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, grid, s, kGoal);
   refine::testing::expectValidRefinedPlan(lib, grid, p, s, kGoal);
@@ -66,7 +67,7 @@ TEST(RefineTiny, OnTheLatticeTheObjectiveDoesNotIncrease) {
   const schema::Library& lib = tiny();
   const runtime::OccupancyGrid grid = yard();
   runtime::Planner planner(lib, g2t::test::untimed());
-  refine::Refiner refiner(lib);
+  refine::Refiner refiner(lib, refine::testing::untimed());
   const runtime::VehicleState s = runtime::equilibriumState(lib.vehicle.geometry, 20.0, 20.0, 0.0, 0.0);
   const runtime::GoalPose g{58.0, 64.0, M_PI / 2, 0.0};
   const refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, grid, s, g);
@@ -79,7 +80,7 @@ TEST(RefineTiny, NoCollisionFreeRefinementKeepsTheLatticePlan) {
   const schema::Library& lib = tiny();
   const runtime::OccupancyGrid grid = yard(true);
   runtime::Planner planner(lib, g2t::test::untimed());
-  refine::Refiner refiner(lib);
+  refine::Refiner refiner(lib, refine::testing::untimed());
   // The exact goal 0.24 m to the left snaps back to x = 58 m, whose trailer (x >= 56.7 m) is clear of the
   // block (x < 56.5 m); the exact goal's trailer (x >= 56.46 m) overlaps it.
   const runtime::GoalPose g{57.76, 64.0, M_PI / 2, 0.0};
@@ -96,7 +97,7 @@ TEST(RefineTiny, InvalidStatesAreRefusedWithAReason) {
   const schema::Library& lib = tiny();
   const runtime::OccupancyGrid grid = yard();
   runtime::Planner planner(lib, g2t::test::untimed());
-  refine::Refiner refiner(lib);
+  refine::Refiner refiner(lib, refine::testing::untimed());
   runtime::VehicleState s = offStart(lib);
   s.alpha = 1.0;
   refine::RefinedPlan p = refine::planAndRefine(planner, &refiner, grid, s, kGoal);
@@ -145,6 +146,8 @@ TEST(RefineTiny, InvalidTrustRegionOptionsAreRefusedWithTheirName) {
   EXPECT_NE(message(o).find("max_time_s = 0"), std::string::npos) << message(o);
   o.max_time_s = std::nan("");
   EXPECT_NE(message(o).find("max_time_s"), std::string::npos) << message(o);
+  o.max_time_s = std::numeric_limits<double>::infinity();  // no budget
+  EXPECT_EQ(message(o), "");
   o = {};
   o.step_forward_m = -0.5;
   EXPECT_NE(message(o).find("step_forward_m = -0.5"), std::string::npos) << message(o);
@@ -166,8 +169,8 @@ TEST(RefineTiny, AnExhaustedTimeBudgetKeepsTheLatticePlan) {
   EXPECT_EQ(&p.path(), &p.lattice.path);
   EXPECT_FALSE(p.lattice.path.empty());
   EXPECT_GT(p.refinement.start_error_m, 0.1);  // the offsets that remain are reported
-  // A deadline given directly: one in the past fails the same way; the default budget refines.
-  refine::Refiner plain(lib);
+  // A deadline given directly: one in the past fails the same way; without a budget it refines.
+  refine::Refiner plain(lib, refine::testing::untimed());
   const auto past = std::chrono::steady_clock::now() - std::chrono::seconds(1);
   const refine::RefineResult late = plain.refine(grid, s, kGoal, p.lattice.motions, p.lattice.cost, past);
   EXPECT_EQ(late.status, refine::RefineStatus::kFailed);
@@ -180,7 +183,7 @@ TEST(RefineTiny, TwoThreadsGiveTheSingleThreadResults) {
   const runtime::OccupancyGrid grid = yard();
   auto run = [&](double dy) {
     runtime::Planner planner(lib, g2t::test::untimed());
-    refine::Refiner refiner(lib);
+    refine::Refiner refiner(lib, refine::testing::untimed());
     runtime::VehicleState s = offStart(lib);
     s.y3 += dy;
     return refine::planAndRefine(planner, &refiner, grid, s, kGoal);

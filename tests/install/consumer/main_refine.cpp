@@ -19,7 +19,9 @@ int main(int argc, char** argv) {
     g2t::runtime::PlannerOptions untimed;  // the printed plan must not depend on the machine's load
     untimed.limits.max_time_s = std::numeric_limits<double>::infinity();
     g2t::runtime::Planner planner(lib, untimed);
-    g2t::refine::Refiner refiner(lib);
+    g2t::refine::RefineOptions untimed_refine;  // nor the refinement
+    untimed_refine.max_time_s = std::numeric_limits<double>::infinity();
+    g2t::refine::Refiner refiner(lib, untimed_refine);
     const g2t::runtime::VehicleState start =
         g2t::runtime::equilibriumState(lib.vehicle.geometry, sc.start.x, sc.start.y, sc.start.heading, sc.start.steering);
     const g2t::runtime::GoalPose goal{sc.goal.x, sc.goal.y, sc.goal.heading, sc.goal.steering};

@@ -92,7 +92,7 @@ struct RefineOptions {
   /// Wall-clock budget, s, of one refine() call, and of all refinements of one planAndRefine() call
   /// together (every lattice candidate). When it runs out the refinement fails ("time budget") and the
   /// lattice plan is the one to drive. On the paper scenarios a refinement takes 20-200 ms (bench/README.md);
-  /// a vehicle sets its planning cycle minus the lattice search.
+  /// a vehicle sets its planning cycle minus the lattice search. +infinity: no budget.
   double max_time_s = 1.0;
   /// Development: the solver's iterations, the CPU time of each step and the residuals on stderr.
   bool trace = false;

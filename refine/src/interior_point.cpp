@@ -52,13 +52,14 @@ Slacks slacks(const VectorXd& x, const NlpStructure& s) {
   return r;
 }
 
-double barrier(const VectorXd& x, const NlpStructure& s, double mu) {
+/// -sum log(distance to each finite bound); the barrier term is mu times it.
+double logBarrier(const VectorXd& x, const NlpStructure& s) {
   double b = 0.0;
   for (int i = 0; i < s.n; ++i) {
     if (std::isfinite(s.xl[i])) b -= std::log(x[i] - s.xl[i]);
     if (std::isfinite(s.xu[i])) b -= std::log(s.xu[i] - x[i]);
   }
-  return mu * b;
+  return b;
 }
 
 /// Largest step in (0, 1] keeping every bounded component at least (1 - tau) of its distance away.
@@ -147,8 +148,16 @@ void InteriorPoint::assemble(const NlpStructure& s, const std::vector<double>& h
   std::fill(v.begin(), v.end(), 0.0);
   for (std::size_t k = 0; k < hess.size(); ++k) v[hess_pos_[k]] += hess[k];
   for (std::size_t k = 0; k < jac.size(); ++k) v[jac_pos_[k]] += jac[k];
-  for (int i = 0; i < s.n; ++i) v[diag_pos_[i]] += sigma[i] + dw;
-  for (int i = 0; i < s.m; ++i) v[diag_pos_[s.n + i]] -= dc;
+  diag_base_.resize(diag_pos_.size());
+  for (std::size_t i = 0; i < diag_pos_.size(); ++i) diag_base_[i] = v[diag_pos_[i]];
+  setDiagonal(s, sigma, dw, dc);
+}
+
+void InteriorPoint::setDiagonal(const NlpStructure& s, const VectorXd& sigma, double dw, double dc) {
+  // The same sums as adding to the assembled diagonal; the off-diagonal values are left as they are.
+  std::vector<double>& v = kkt_.values();
+  for (int i = 0; i < s.n; ++i) v[diag_pos_[i]] = diag_base_[i] + (sigma[i] + dw);
+  for (int i = 0; i < s.m; ++i) v[diag_pos_[s.n + i]] = diag_base_[s.n + i] - dc;
 }
 
 void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
@@ -219,6 +228,9 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
   bool dw_needed = false;
   double dw_last = 0.0, theta_max = 0.0, theta_min = 0.0;
   std::vector<std::pair<double, double>> filter;  // (theta, phi) pairs, reset when mu changes
+  VectorXd barrier_x;  // the last point whose log barrier was computed, and that value
+  double barrier_x_value = 0.0;
+  bool barrier_known = false;
   auto jacT = [&](const VectorXd& v) {
     VectorXd r = VectorXd::Zero(s.n);
     for (std::size_t k = 0; k < jac.size(); ++k) r[s.jac_col[k]] += jac[k] * v[s.jac_row[k]];
@@ -311,8 +323,14 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     // (bench_refine, 63 refinements, seeds 1 / 2 / 3: 1963 / 2053 / 2874 -> 1953 / 2350 / 2700 iterations,
     // the changes all in a few slow parking-lot cases, both ways); 1e-7 perturbs the steps (seed 1: 2060).
     const double dc = 1e-8;
+    bool assembled = false;  // this iteration's Hessian and Jacobian are in the solver's store
     auto factorAt = [&](double d) {
-      assemble(s, hess, jac, sigma, d, dc);
+      if (assembled) {
+        setDiagonal(s, sigma, d, dc);
+      } else {
+        assemble(s, hess, jac, sigma, d, dc);
+        assembled = true;
+      }
       ++n_fact;
       int neg = -1;
       return kkt_.factor(&neg) && neg == s.m;
@@ -329,7 +347,7 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       if (factored) {
         dw = rungValue(rung);
         if (it == 0) first_rung_[warm != nullptr] = rung;
-        if (restored) assemble(s, hess, jac, sigma, dw, dc);  // the residuals of solveRefined use the stored values
+        if (restored) setDiagonal(s, sigma, dw, dc);  // the residuals of solveRefined use the stored values
       }
     } else {
       for (int attempt = 0; attempt < 40 && dw <= 1e20; ++attempt) {
@@ -385,7 +403,10 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
     // when it sufficiently reduces the constraint violation theta or the barrier objective phi and is not
     // dominated by the filter; near feasibility with a descent direction it must satisfy Armijo on phi.
     const double theta = c.lpNorm<1>();
-    const double phi = res.objective + barrier(x, s, mu);
+    // The log barrier at x is the one of the trial point accepted last iteration (the same bits of x).
+    if (!(barrier_known && x.size() == barrier_x.size() && std::equal(x.begin(), x.end(), barrier_x.begin())))
+      barrier_x_value = logBarrier(x, s);
+    const double phi = res.objective + mu * barrier_x_value;
     const double dphi = bgrad.dot(dx);
     if (filter.empty()) {
       theta_max = 1e4 * std::max(1.0, theta);
@@ -398,7 +419,11 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       const double f_trial = problem.objective(xt, nullptr);
       problem.constraints(xt, c_trial, nullptr);
       const double theta_t = c_trial.lpNorm<1>();
-      const double phi_t = f_trial + barrier(xt, s, mu);
+      const double b_t = logBarrier(xt, s);
+      barrier_x = xt;
+      barrier_x_value = b_t;
+      barrier_known = true;
+      const double phi_t = f_trial + mu * b_t;
       if (!std::isfinite(phi_t) || !std::isfinite(theta_t) || theta_t > theta_max) return false;
       for (const auto& [ft, fp] : filter) {
         if (theta_t >= ft && phi_t >= fp) return false;

@@ -110,10 +110,13 @@ class InteriorPoint {
   void solveRefined(const Eigen::VectorXd& rhs, Eigen::VectorXd& sol);
   void assemble(const NlpStructure& s, const std::vector<double>& hess, const std::vector<double>& jac,
                 const Eigen::VectorXd& sigma, double dw, double dc);
+  /// Rewrites the assembled matrix's diagonal for another dw (the Hessian and Jacobian values stay).
+  void setDiagonal(const NlpStructure& s, const Eigen::VectorXd& sigma, double dw, double dc);
 
   KktSolver kkt_;
   // Where each source entry lands in the KKT solver's (permuted) value store.
   std::vector<int> hess_pos_, jac_pos_, diag_pos_;
+  std::vector<double> diag_base_;  ///< the assembled diagonal before sigma + dw and -dc are added
   std::vector<int> key_jac_row_, key_jac_col_, key_hess_row_, key_hess_col_;
   int key_n_ = -1, key_m_ = -1;
   int first_rung_[2] = {0, 0};  ///< inertia ladder rung the first iteration of the last cold / warm solve needed

@@ -248,7 +248,6 @@ IpmResult InteriorPoint::solve(NlpProblem& problem, const VectorXd& x0, const Ip
       res.status = IpmStatus::kNotFinite;
       break;
     }
-    sl = slacks(x, s);
     const VectorXd jty = jacT(y);  // J^T y, used by the dual infeasibility and the step's right-hand side
     const VectorXd grad_lag = g + jty - zl + zu;
     res.primal_inf = c.lpNorm<Eigen::Infinity>();

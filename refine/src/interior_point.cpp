@@ -134,6 +134,21 @@ void InteriorPoint::buildPattern(const NlpStructure& s) {
   for (std::size_t k = 0; k < s.jac_row.size(); ++k) jac_pos_[k] = slotOf(s.jac_col[k], s.n + s.jac_row[k]);
   diag_pos_.resize(N);
   for (int i = 0; i < N; ++i) diag_pos_[i] = slotOf(i, i);
+  // Which source entry writes a slot first (the others add to it), and the slots no entry writes.
+  std::vector<char> written(kkt_.values().size(), 0);
+  auto split = [&](const std::vector<int>& pos, std::vector<int>& first, std::vector<int>& more) {
+    first.clear();
+    more.clear();
+    for (std::size_t k = 0; k < pos.size(); ++k) {
+      (written[pos[k]] ? more : first).push_back(static_cast<int>(k));
+      written[pos[k]] = 1;
+    }
+  };
+  split(hess_pos_, hess_first_, hess_more_);
+  split(jac_pos_, jac_first_, jac_more_);
+  unwritten_.clear();
+  for (std::size_t p = 0; p < written.size(); ++p)
+    if (!written[p]) unwritten_.push_back(static_cast<int>(p));
   key_n_ = s.n;
   key_m_ = s.m;
   key_jac_row_ = s.jac_row;
@@ -144,10 +159,16 @@ void InteriorPoint::buildPattern(const NlpStructure& s) {
 
 void InteriorPoint::assemble(const NlpStructure& s, const std::vector<double>& hess, const std::vector<double>& jac,
                              const VectorXd& sigma, double dw, double dc) {
+  // The sums of zero-filling the store and adding every entry in order, without the fill: a slot's first
+  // entry is added to 0.0, the later ones to the sum so far.
+  if (hess.size() != hess_pos_.size() || jac.size() != jac_pos_.size())
+    throw std::logic_error("refine: interior point: Hessian / Jacobian value counts differ from the analysed pattern");
   std::vector<double>& v = kkt_.values();
-  std::fill(v.begin(), v.end(), 0.0);
-  for (std::size_t k = 0; k < hess.size(); ++k) v[hess_pos_[k]] += hess[k];
-  for (std::size_t k = 0; k < jac.size(); ++k) v[jac_pos_[k]] += jac[k];
+  for (const int p : unwritten_) v[p] = 0.0;
+  for (const int k : hess_first_) v[hess_pos_[k]] = 0.0 + hess[k];
+  for (const int k : hess_more_) v[hess_pos_[k]] += hess[k];
+  for (const int k : jac_first_) v[jac_pos_[k]] = 0.0 + jac[k];
+  for (const int k : jac_more_) v[jac_pos_[k]] += jac[k];
   diag_base_.resize(diag_pos_.size());
   for (std::size_t i = 0; i < diag_pos_.size(); ++i) diag_base_[i] = v[diag_pos_[i]];
   setDiagonal(s, sigma, dw, dc);

@@ -116,6 +116,8 @@ class InteriorPoint {
   KktSolver kkt_;
   // Where each source entry lands in the KKT solver's (permuted) value store.
   std::vector<int> hess_pos_, jac_pos_, diag_pos_;
+  std::vector<int> hess_first_, hess_more_, jac_first_, jac_more_;  ///< entries writing / adding to their slot
+  std::vector<int> unwritten_;     ///< slots no Hessian or Jacobian entry writes (zero before the diagonal)
   std::vector<double> diag_base_;  ///< the assembled diagonal before sigma + dw and -dc are added
   std::vector<int> key_jac_row_, key_jac_col_, key_hess_row_, key_hess_col_;
   int key_n_ = -1, key_m_ = -1;

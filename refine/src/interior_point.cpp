@@ -188,15 +188,12 @@ void InteriorPoint::solveRefined(const VectorXd& rhs, VectorXd& sol) {
   // changed no iteration count on the benchmark's 63 refinements.)
   kkt_.solve(rhs, sol);
   ++solves_;
-  const int N = static_cast<int>(rhs.size());
-  VectorXd r(N);
   for (int pass = 0; pass < 2; ++pass) {
-    kkt_.residual(rhs, sol, r);
-    if (r.lpNorm<Eigen::Infinity>() <= 1e-8 * std::max(1.0, rhs.lpNorm<Eigen::Infinity>())) break;
-    VectorXd d;
-    kkt_.solve(r, d);
+    kkt_.residual(rhs, sol, refine_r_);
+    if (refine_r_.lpNorm<Eigen::Infinity>() <= 1e-8 * std::max(1.0, rhs.lpNorm<Eigen::Infinity>())) break;
+    kkt_.solve(refine_r_, refine_d_);
     ++solves_;
-    sol += d;
+    sol += refine_d_;
   }
 }
 

@@ -29,6 +29,10 @@ const char* toString(RefineStatus s) {
 }
 
 namespace {
+/// Largest number of (chord or rejected) Gauss-Newton steps of the shooting correction: the long reversing
+/// segments need up to ~15 from the coarse first attempt's collocation error (0.4-0.8 m).
+constexpr int kShootingSteps = 16;
+
 double cpuMs() {
   timespec ts;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
@@ -598,9 +602,15 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
         }
         double residual = 0.0;
         const int steps =
-            detail::correctByShooting(veh.geometry, s0, g0, options_.check_step_m, 8, 1e-8, pieces, &residual, &states);
+            detail::correctByShooting(veh.geometry, s0, g0, options_.check_step_m, kShootingSteps, 1e-8, pieces, &residual, &states);
         if (options_.trace) std::fprintf(stderr, "shooting: %d chord steps, residual %.1e\n", steps, residual);
         for (int k = 0; k < g.N; ++k) controls[k].u = pieces[k].u;
+        // Not converged: the re-simulated end would miss the goal by about the residual, and a steering or
+        // corridor tightening re-solve of this attempt did not bring it back (refine/README.md).
+        if (residual > std::min(options_.goal_tolerance_m, options_.goal_tolerance_rad)) {
+          res.reason = "the shooting correction did not converge: residual " + fmt(residual) + " after " + std::to_string(steps) + " steps";
+          return finish();
+        }
       }
       const double c_sim = cpuMs();
       const Simulation sim = simulate(lib, controls, s0, states, options_, alpha_bound_at_time, rows);

@@ -72,55 +72,92 @@ int correctByShooting(const model::Geometry& g, const std::array<double, 7>& sta
   std::vector<Vec7> B(N);
   Eigen::MatrixXd J;
   Eigen::LDLT<Eigen::MatrixXd> JJt;
+  auto integrate = [&](Eigen::VectorXd* r) {
+    Vec7 x = Eigen::Map<const Vec7>(start.data());
+    int sw = 0;
+    if (states) states->clear();
+    for (int k = 0; k < N; ++k) {
+      x = integrateValue(g, x, pieces[k], substep_m, states);
+      if (pieces[k].switch_after) (*r)[7 + sw++] = x[6];
+    }
+    for (int i = 0; i < 7; ++i) (*r)[i] = x[i] - goal[i];
+    (*r)[2] = std::remainder((*r)[2], 2 * M_PI);
+  };
+  constexpr double kSensitivityStride = 3.0;  // see the chord iterations below
+  auto linearise = [&]() {
+    Vec7 x = Eigen::Map<const Vec7>(start.data());
+    for (int k = 0; k < N; ++k) {
+      Vec7 x1;
+      integrateInterval(g, x, pieces[k], kSensitivityStride * substep_m, &x1, &A[k], &B[k]);
+      x = x1;
+    }
+    // Jacobian of r w.r.t. u: end rows by the backward product of the interval sensitivities; omega at
+    // a switch is linear in u (omega' = u): d omega / d u_k = duration_k for the pieces before it.
+    J = Eigen::MatrixXd::Zero(rows, N);
+    Mat7 P = Mat7::Identity();
+    for (int k = N - 1; k >= 0; --k) {
+      J.block<7, 1>(0, k) = P * B[k];
+      P = P * A[k];
+    }
+    for (std::size_t s = 0; s < switch_at.size(); ++s)
+      for (int k = 0; k <= switch_at[s]; ++k) J(7 + static_cast<int>(s), k) = pieces[k].duration_m;
+    JJt.compute(J * J.transpose());
+  };
   // Chord iterations: the residual is always re-integrated with the given substep (the same RK4 steps as
   // the refiner's final re-simulation); the Jacobian (forward AD, ~8x the cost of a plain integration) is
   // computed at the first point and again only after a step that reduced the residual by less than 10x,
   // with substeps kSensitivityStride times longer (its O(h^4) error only slows the chord steps slightly).
-  // The corrections are small (the collocation's truncation error), so one Jacobian usually serves every
-  // step.
-  constexpr double kSensitivityStride = 3.0;
-  bool have_jacobian = false;
-  double last = std::numeric_limits<double>::infinity();
+  // A trial whose residual (2-norm) exceeds the accepted point's is rejected: back to the accepted u,
+  // re-linearised there if its Jacobian was an older one, else the step halved (backward driving is
+  // unstable, so on a long reversing segment a full step can jack-knife the path).
+  bool have_jacobian = false, jacobian_fresh = false;
+  double last = std::numeric_limits<double>::infinity();  // inf-norm residual at the last linearisation
+  double accepted = std::numeric_limits<double>::infinity();  // 2-norm residual at u_acc
+  double accepted_inf = accepted;
+  double scale = 1.0;
+  Eigen::VectorXd r(rows), r_acc(rows), du;
+  std::vector<double> u_acc(N);
   int steps = 0;
   for (;; ++steps) {
-    Eigen::VectorXd r(rows);
-    {
-      Vec7 x = Eigen::Map<const Vec7>(start.data());
-      int sw = 0;
-      if (states) states->clear();
-      for (int k = 0; k < N; ++k) {
-        x = integrateValue(g, x, pieces[k], substep_m, states);
-        if (pieces[k].switch_after) r[7 + sw++] = x[6];
-      }
-      for (int i = 0; i < 7; ++i) r[i] = x[i] - goal[i];
-      r[2] = std::remainder(r[2], 2 * M_PI);
-    }
+    integrate(&r);
     *residual = r.lpNorm<Eigen::Infinity>();
-    if (*residual <= tolerance || steps >= max_steps) break;
-    if (!have_jacobian || *residual > 0.1 * last) {
-      Vec7 x = Eigen::Map<const Vec7>(start.data());
-      for (int k = 0; k < N; ++k) {
-        Vec7 x1;
-        integrateInterval(g, x, pieces[k], kSensitivityStride * substep_m, &x1, &A[k], &B[k]);
-        x = x1;
+    if (*residual <= tolerance || (steps == 0 && !r.allFinite())) break;
+    if (r.allFinite() && r.norm() < accepted) {
+      accepted = r.norm();
+      accepted_inf = *residual;
+      r_acc = r;
+      for (int k = 0; k < N; ++k) u_acc[k] = pieces[k].u;
+      if (steps >= max_steps) break;
+      jacobian_fresh = !have_jacobian || *residual > 0.1 * last;
+      if (jacobian_fresh) {
+        linearise();
+        have_jacobian = true;
+        last = *residual;
       }
-      // Jacobian of r w.r.t. u: end rows by the backward product of the interval sensitivities; omega at
-      // a switch is linear in u (omega' = u): d omega / d u_k = duration_k for the pieces before it.
-      J = Eigen::MatrixXd::Zero(rows, N);
-      Mat7 P = Mat7::Identity();
-      for (int k = N - 1; k >= 0; --k) {
-        J.block<7, 1>(0, k) = P * B[k];
-        P = P * A[k];
+      scale = std::min(1.0, 2.0 * scale);
+    } else {
+      for (int k = 0; k < N; ++k) pieces[k].u = u_acc[k];
+      if (steps >= max_steps) {  // hand back the accepted point and its integration
+        integrate(&r);
+        *residual = accepted_inf;
+        break;
       }
-      for (std::size_t s = 0; s < switch_at.size(); ++s)
-        for (int k = 0; k <= switch_at[s]; ++k) J(7 + static_cast<int>(s), k) = pieces[k].duration_m;
-      JJt.compute(J * J.transpose());
-      have_jacobian = true;
+      if (!jacobian_fresh) {
+        linearise();
+        jacobian_fresh = true;
+        last = accepted_inf;
+        scale = 1.0;
+      } else {
+        scale *= 0.5;
+      }
     }
-    last = *residual;
-    const Eigen::VectorXd du = -J.transpose() * JJt.solve(r);
-    if (!du.allFinite()) break;
-    for (int k = 0; k < N; ++k) pieces[k].u += du[k];
+    du = -scale * (J.transpose() * JJt.solve(r_acc));
+    if (!du.allFinite()) {  // (pieces hold u_acc)
+      integrate(&r);
+      *residual = r.lpNorm<Eigen::Infinity>();
+      break;
+    }
+    for (int k = 0; k < N; ++k) pieces[k].u = u_acc[k] + du[k];
   }
   return steps;
 }

@@ -13,6 +13,7 @@
 #include <ctime>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -84,7 +85,9 @@ int main(int argc, char** argv) {
   ro.lattice_candidates = static_cast<int>(envNumber("G2T_REFINE_CANDIDATES", ro.lattice_candidates));
   ro.corridor_activation_m = envNumber("G2T_REFINE_ACTIVATION", ro.corridor_activation_m);
   ro.trace = envNumber("G2T_REFINE_TRACE", 0) != 0;
-  ro.max_time_s = envNumber("G2T_REFINE_MAX_TIME", ro.max_time_s);  // callgrind runs need more than the default
+  // No wall-clock budget unless asked for: the benchmark measures the refinement itself, and a loaded
+  // machine (or callgrind) must not turn slow refinements into failures.
+  ro.max_time_s = envNumber("G2T_REFINE_MAX_TIME", std::numeric_limits<double>::infinity());
   refine::Refiner refiner(lib, ro);
   std::vector<Row> rows;
   struct PaperRow {

@@ -118,8 +118,8 @@ class InteriorPoint {
   std::vector<int> hess_pos_, jac_pos_, diag_pos_;
   std::vector<int> hess_first_, hess_more_, jac_first_, jac_more_;  ///< entries writing / adding to their slot
   std::vector<int> unwritten_;     ///< slots no Hessian or Jacobian entry writes (zero before the diagonal)
-  std::vector<double> diag_base_;
-  Eigen::VectorXd refine_r_, refine_d_;  ///< iterative refinement's residual and correction (kept allocated)  ///< the assembled diagonal before sigma + dw and -dc are added
+  std::vector<double> diag_base_;  ///< the assembled diagonal before sigma + dw and -dc are added
+  Eigen::VectorXd refine_r_, refine_d_;  ///< iterative refinement's residual and correction (kept allocated)
   std::vector<int> key_jac_row_, key_jac_col_, key_hess_row_, key_hess_col_;
   int key_n_ = -1, key_m_ = -1;
   int first_rung_[2] = {0, 0};  ///< inertia ladder rung the first iteration of the last cold / warm solve needed

@@ -12,6 +12,7 @@
 #include "footprint_check.hpp"
 #include "g2t/model/equilibrium.hpp"
 #include "g2t/model/integrate.hpp"
+#include "g2t/runtime/deadline.hpp"
 #include "interior_point.hpp"
 #include "shooting.hpp"
 #include "transcription.hpp"
@@ -336,15 +337,6 @@ void goalErrors(const StateArray& end, const StateArray& goal, double* pos, doub
   *ang = std::max({std::abs(std::remainder(end[2] - goal[2], 2 * M_PI)), std::abs(end[3] - goal[3]),
                    std::abs(end[4] - goal[4]), std::abs(end[5] - goal[5])});
 }
-}  // namespace
-
-namespace {
-/// now + seconds; +inf (or more than a year) is no deadline.
-std::chrono::steady_clock::time_point deadlineAfter(double seconds) {
-  if (!(seconds < 3.2e7)) return std::chrono::steady_clock::time_point::max();
-  return std::chrono::steady_clock::now() +
-         std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(std::max(0.0, seconds)));
-}
 
 /// True once `deadline` has passed; res is then failed and its reason says so (once, after any earlier one).
 bool pastDeadline(std::chrono::steady_clock::time_point deadline, double budget_s, RefineResult& res) {
@@ -385,14 +377,14 @@ Refiner::~Refiner() = default;
 RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::VehicleState& start,
                              const runtime::GoalPose& goal, const std::vector<runtime::PlannedMotion>& motions,
                              double lattice_cost) {
-  return refine(grid, start, goal, motions, lattice_cost, deadlineAfter(options_.max_time_s));
+  return refine(grid, start, goal, motions, lattice_cost,
+                runtime::detail::deadlineAfter(std::chrono::steady_clock::now(), options_.max_time_s));
 }
 
 RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::VehicleState& start,
                              const runtime::GoalPose& goal, const std::vector<runtime::PlannedMotion>& motions,
                              double lattice_cost, std::chrono::steady_clock::time_point deadline) {
   const auto t_begin = std::chrono::steady_clock::now();
-  deadline_ = deadline;
   const double cpu_begin = cpuMs();
   RefineResult res;
   res.status = RefineStatus::kFailed;
@@ -427,7 +419,7 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
       return res.reason = "the goal's footprint is in collision or outside the map", finish();
     }
     RefineResult first;
-    for (int attempt = 0; attempt < 2 && !pastDeadline(deadline_, options_.max_time_s, res); ++attempt) {
+    for (int attempt = 0; attempt < 2 && !pastDeadline(deadline, options_.max_time_s, res); ++attempt) {
       // A second attempt when the first does not converge or misses the goal: a finer discretisation (0.7 x
       // the step) and twice the trust region.
       if (attempt == 1) {
@@ -435,7 +427,7 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
         res.iterations = first.iterations;
       }
       if (solveOnGrid(segs, s0, g0, attempt == 0 ? 1.0 : 0.7,
-                      attempt == 0 ? options_.trust_region_m : 2.0 * options_.trust_region_m, res)) {
+                      attempt == 0 ? options_.trust_region_m : 2.0 * options_.trust_region_m, deadline, res)) {
         return finish();
       }
       if (options_.trace) std::fprintf(stderr, "attempt %d failed: %s\n", attempt, res.reason.c_str());
@@ -451,7 +443,7 @@ RefineResult Refiner::refine(const runtime::OccupancyGrid& grid, const runtime::
 
 bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
                           const std::array<double, 7>& s0, const std::array<double, 7>& g0, double scale, double trust_m,
-                          RefineResult& res) {
+                          std::chrono::steady_clock::time_point deadline, RefineResult& res) {
   const schema::Library& lib = *lib_;
   const model::VehicleParams& veh = lib.vehicle;
   const detail::OccupancyRows& rows = *ws_->rows;
@@ -534,7 +526,7 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
       }
       detail::IpmOptions io;
       io.max_iterations = options_.max_iterations;
-      io.deadline = deadline_;
+      io.deadline = deadline;
       io.trace = options_.trace;
       const detail::IpmResult ir = ws_->ipm.solve(tr, x0, io, x_prev.size() > 0 ? &duals_prev : nullptr);
       res.iterations += ir.iterations;
@@ -548,7 +540,7 @@ bool Refiner::solveOnGrid(const std::vector<detail::LatticeSegment>& segs,
       res.max_violation = ir.primal_inf;
       const std::vector<double> trust_before = d.trust_m;
       if (ir.status == detail::IpmStatus::kTimeLimit) {
-        pastDeadline(deadline_, options_.max_time_s, res);
+        pastDeadline(deadline, options_.max_time_s, res);
         return finish();
       }
       if (ir.status != detail::IpmStatus::kConverged && ir.status != detail::IpmStatus::kAcceptable &&
@@ -731,7 +723,8 @@ RefinedPlan planAndRefine(runtime::Planner& planner, Refiner* refiner, const run
   // nearest goal, then other goals with the nearest start. The first refined one is returned; if none
   // refines, the nearest-state lattice plan and its failed refinement are kept.
   const int n = refiner->options().lattice_candidates;
-  const auto deadline = deadlineAfter(refiner->options().max_time_s - out.refinement.time_ms / 1000.0);
+  const auto deadline = runtime::detail::deadlineAfter(std::chrono::steady_clock::now(),
+                                                       refiner->options().max_time_s - out.refinement.time_ms / 1000.0);
   const runtime::LatticeState s_near = out.lattice.motions.front().from, g_near = out.lattice.motions.back().to;
   std::vector<std::pair<runtime::LatticeState, runtime::LatticeState>> tries;
   for (const auto& c : candidatesNear(lib, s_near, start.x3, start.y3, start.theta3, n)) tries.emplace_back(c, g_near);

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "checker_grid.hpp"
-#include "deadline.hpp"
+#include "g2t/runtime/deadline.hpp"
 #include "g2t/model/body_poses.hpp"
 #include "g2t/runtime/astar.hpp"
 #include "g2t/runtime/collision_checker.hpp"

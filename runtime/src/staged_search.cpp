@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <chrono>
 
-#include "deadline.hpp"
+#include "g2t/runtime/deadline.hpp"
 #include "backward_reach.hpp"
 
 namespace g2t::runtime::detail {

@@ -148,14 +148,13 @@ class Refiner {
 
  private:
   struct Workspace;
-  /// One solve (with corridor tightenings) on a collocation grid of `scale` x the options' steps; true when
-  /// refined.
-  /// The map is the workspace's (set by refine()).
+  /// One solve (with corridor tightenings) on a collocation grid of `scale` x the options' steps, stopped at
+  /// `deadline`; true when refined. The map is the workspace's (set by refine()).
   bool solveOnGrid(const std::vector<detail::LatticeSegment>& segs, const std::array<double, 7>& s0,
-                   const std::array<double, 7>& g0, double scale, double trust_m, RefineResult& res);
+                   const std::array<double, 7>& g0, double scale, double trust_m,
+                   std::chrono::steady_clock::time_point deadline, RefineResult& res);
   const schema::Library* lib_;
   RefineOptions options_;
-  std::chrono::steady_clock::time_point deadline_;  ///< of the refine() call running
   std::unique_ptr<Workspace> ws_;
 };
 

@@ -1,7 +1,8 @@
 #pragma once
 // The time point `seconds` after `t0`, saturating: a budget of 1e6 s (11.6 days) or more, +inf included,
 // gives time_point::max(), i.e. no deadline (converting it to clock ticks would overflow). Negative
-// budgets give t0. The one place where plan() turns max_time_s into a deadline.
+// budgets give t0. The one place where a time budget (the planner's and the refiner's max_time_s) becomes
+// a deadline.
 
 #include <algorithm>
 #include <chrono>

@@ -44,52 +44,52 @@ double residualNorm(const model::Geometry& g, const std::array<double, 7>& start
   return std::sqrt(s);
 }
 
-/// 10 m straight ahead, a switch, 24 m straight back (1 m pieces, u = 0): the goal is where that ends; `pieces`
-/// get the reversing steering perturbed by `amplitude` cos(0.5 k) rad/m^2, which the jack-knife mode grows
-/// to an end error of ~0.23 m (2-norm) for the default.
-void reversingCase(std::vector<ShootingPiece>* pieces, std::array<double, 7>* goal, double amplitude = 2e-5) {
-  pieces->clear();
-  for (int k = 0; k < 4; ++k) pieces->push_back({1, 2.5, 0.0, k == 3});
-  for (int k = 0; k < 24; ++k) pieces->push_back({-1, 1.0, 0.0, false});
-  *goal = endOf(model::Geometry{}, {}, *pieces, nullptr);
-  for (int k = 4; k < 28; ++k) (*pieces)[k].u += amplitude * std::cos(0.5 * k);
+/// 10 m straight ahead, a switch, 24 m straight back (1 m pieces, u = 0) from the origin on the default
+/// geometry: the goal is where that ends; `pieces` get the reversing steering perturbed by
+/// `amplitude` cos(0.5 k) rad/m^2, which the jack-knife mode grows to an end error of ~0.23 m (2-norm) for
+/// the default.
+struct ReversingCase {
+  model::Geometry g;
+  std::array<double, 7> start{};
+  std::array<double, 7> goal{};
+  std::vector<ShootingPiece> pieces;
+};
+ReversingCase reversingCase(double amplitude = 2e-5) {
+  ReversingCase c;
+  for (int k = 0; k < 4; ++k) c.pieces.push_back({1, 2.5, 0.0, k == 3});
+  for (int k = 0; k < 24; ++k) c.pieces.push_back({-1, 1.0, 0.0, false});
+  c.goal = endOf(c.g, c.start, c.pieces, nullptr);
+  for (int k = 4; k < 28; ++k) c.pieces[k].u += amplitude * std::cos(0.5 * k);
+  return c;
 }
 
 TEST(Shooting, ConvergesOnAReversingSegmentAndHandsBackItsIntegration) {
-  const model::Geometry g;
-  std::vector<ShootingPiece> pieces;
-  std::array<double, 7> goal;
-  reversingCase(&pieces, &goal);
-  const std::array<double, 7> start{};
-  ASSERT_GT(residualNorm(g, start, goal, pieces), 0.1);  // far from the goal: not a linear correction
+  ReversingCase c = reversingCase();
+  ASSERT_GT(residualNorm(c.g, c.start, c.goal, c.pieces), 0.1);  // far from the goal: not a linear correction
   double residual = -1.0;
   std::vector<std::array<double, 7>> states;
-  refine::detail::correctByShooting(g, start, goal, kSubstep, 30, 1e-8, pieces, &residual, &states);
+  refine::detail::correctByShooting(c.g, c.start, c.goal, kSubstep, 30, 1e-8, c.pieces, &residual, &states);
   EXPECT_LE(residual, 1e-8);
-  EXPECT_LE(residualNorm(g, start, goal, pieces), 1e-7);
+  EXPECT_LE(residualNorm(c.g, c.start, c.goal, c.pieces), 1e-7);
   ASSERT_FALSE(states.empty());
-  const std::array<double, 7> e = endOf(g, start, pieces, nullptr);
+  const std::array<double, 7> e = endOf(c.g, c.start, c.pieces, nullptr);
   for (int i = 0; i < 7; ++i) EXPECT_EQ(states.back()[i], e[i]) << i;
 }
 
 TEST(Shooting, NeverHandsBackAWorseProfileThanItWasGiven) {
-  const model::Geometry g;
-  std::vector<ShootingPiece> given;
-  std::array<double, 7> goal;
-  reversingCase(&given, &goal);
-  const std::array<double, 7> start{};
-  const double r0 = residualNorm(g, start, goal, given);
+  const ReversingCase c = reversingCase();
+  const double r0 = residualNorm(c.g, c.start, c.goal, c.pieces);
   double previous = r0;
   for (int max_steps = 0; max_steps <= 14; ++max_steps) {
-    std::vector<ShootingPiece> pieces = given;
+    std::vector<ShootingPiece> pieces = c.pieces;
     double residual = -1.0;
     std::vector<std::array<double, 7>> states;
-    const int steps = refine::detail::correctByShooting(g, start, goal, kSubstep, max_steps, 1e-8, pieces, &residual, &states);
+    const int steps = refine::detail::correctByShooting(c.g, c.start, c.goal, kSubstep, max_steps, 1e-8, pieces, &residual, &states);
     EXPECT_LE(steps, max_steps);
-    const double r = residualNorm(g, start, goal, pieces);
+    const double r = residualNorm(c.g, c.start, c.goal, pieces);
     EXPECT_LE(r, previous * (1 + 1e-12)) << max_steps;  // accepted points only: monotone in the step budget
     previous = r;
-    const std::array<double, 7> e = endOf(g, start, pieces, nullptr);
+    const std::array<double, 7> e = endOf(c.g, c.start, pieces, nullptr);
     for (int i = 0; i < 7; ++i) EXPECT_EQ(states.back()[i], e[i]) << max_steps << " " << i;
   }
   EXPECT_LT(previous, 0.5 * r0);
